@@ -1,0 +1,18 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>wildos</name>
+  <version>0.1.0</version>
+  <description>WildOS for ROS 1: open-vocabulary object search in large outdoor spaces. Launch files, rviz config and integration tests of the whole stack.</description>
+  <maintainer email="dev@wildos.invalid">WildOS developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>nav_msgs</depend>
+  <depend>tf2_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>wildos_msgs</depend>
+  <depend>wildos_core</depend>
+  <exec_depend>nodelet</exec_depend>
+  <exec_depend>wildos_navgraph</exec_depend>
+  <test_depend>rostest</test_depend>
+</package>

@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.16)
+project(wildos_core)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(benchmark QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES wildos_core
+  DEPENDS EIGEN3
+)
+
+include_directories(include ${EIGEN3_INCLUDE_DIRS})
+
+add_library(wildos_core
+  src/grid/local_map.cpp
+  src/grid/signed_distance_field.cpp
+  src/graph/spatial_index.cpp
+  src/graph/nav_graph.cpp
+  src/graph/nav_graph_io.cpp
+  src/synthetic/synthetic_scene.cpp
+)
+
+# Offline tool: drive through a synthetic forest, build the graph, draw it.
+add_executable(navgraph_demo tools/navgraph_demo.cpp tools/graph_drawing.cpp)
+target_include_directories(navgraph_demo PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(navgraph_demo wildos_core ${OpenCV_LIBS})
+
+if(benchmark_FOUND)
+  add_executable(navgraph_benchmark bench/navgraph_benchmark.cpp)
+  target_link_libraries(navgraph_benchmark wildos_core benchmark::benchmark)
+endif()
+
+install(TARGETS wildos_core navgraph_demo
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene)
+    catkin_add_gtest(test_${name} test/test_${name}.cpp)
+    target_include_directories(test_${name} PRIVATE test)
+    target_link_libraries(test_${name} wildos_core gtest_main)
+  endforeach()
+endif()
