@@ -124,7 +124,7 @@ void NavGraph::updateNodes(const LocalMap& map, Local& local, NavGraphUpdateStat
                    local.near.end());
 }
 
-// Algorithm 3. A sample is also checked against the nodes accepted before it in
+// Algorithm 3 (and the settled-radius refinement, see NavGraphParams). A sample is also checked against the nodes accepted before it in
 // the same update, so that no two nodes lie within each other's free radius.
 void NavGraph::sampleNewNodes(const LocalMap& map, Local& local, NavGraphUpdateStats& stats) {
   std::vector<int> free_cells;
@@ -140,6 +140,9 @@ void NavGraph::sampleNewNodes(const LocalMap& map, Local& local, NavGraphUpdateS
     const int i = free_cells[pick(rng_)];
     const float clearance = std::min(sdf_obs_.at(i), sdf_unk_.at(i));
     if (clearance <= params_.r_trav) continue;
+    if (params_.require_settled_free_radius &&
+        sdf_unk_.at(i) < std::min(sdf_obs_.at(i), static_cast<float>(params_.r_f_max)))
+      continue;
     const Eigen::Vector2d p = map.cellCenter(i % map.width(), i / map.width());
     nearby.clear();
     index_.queryBox(p - reach, p + reach, nearby);

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace wildos {
 namespace {
-constexpr float kInfSq = 1e20f;
+constexpr int32_t kNone = std::numeric_limits<int32_t>::max();  // no seed reachable
 }  // namespace
 
 void SignedDistanceField::compute(const std::vector<uint8_t>& region, int width, int height,
@@ -17,86 +18,101 @@ void SignedDistanceField::compute(const std::vector<uint8_t>& region, int width,
   const int h = height + 2 * pad;
   padded_.assign(static_cast<size_t>(w) * h, border_in_region ? 1 : 0);
   for (int y = 0; y < height; ++y) {
-    std::copy(region.begin() + static_cast<size_t>(y) * width,
-              region.begin() + static_cast<size_t>(y + 1) * width,
-              padded_.begin() + static_cast<size_t>(y + pad) * w + pad);
+    std::transform(region.begin() + static_cast<size_t>(y) * width,
+                   region.begin() + static_cast<size_t>(y + 1) * width,
+                   padded_.begin() + static_cast<size_t>(y + pad) * w + pad,
+                   [](uint8_t c) { return uint8_t(c != 0); });
   }
-  squaredDistance(padded_, w, h, outside_sq_);
-  for (uint8_t& c : padded_) c = c ? 0 : 1;
-  squaredDistance(padded_, w, h, inside_sq_);
+  squaredDistance(padded_, 1, w, h, outside_sq_);  // to the nearest region cell
+  squaredDistance(padded_, 0, w, h, inside_sq_);   // to the nearest cell outside it
 
+  // Both results are transposed (x-major); read them back row by row.
   values_.resize(static_cast<size_t>(width) * height);
+  const float res = static_cast<float>(resolution);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      const size_t p = static_cast<size_t>(y + pad) * w + x + pad;
+      const size_t t = static_cast<size_t>(x + pad) * h + y + pad;
       const bool in = region[static_cast<size_t>(y) * width + x] != 0;
-      const float sq = in ? inside_sq_[p] : outside_sq_[p];
-      const float dist = sq >= kInfSq ? kFar : static_cast<float>(std::sqrt(sq) * resolution);
+      const int32_t sq = in ? inside_sq_[t] : outside_sq_[t];
+      const float dist = sq == kNone ? kFar : std::sqrt(float(sq)) * res;
       values_[static_cast<size_t>(y) * width + x] = in ? -dist : dist;
     }
   }
 }
 
-void SignedDistanceField::squaredDistance(const std::vector<uint8_t>& seed, int w, int h,
-                                          std::vector<float>& out) {
+void SignedDistanceField::squaredDistance(const std::vector<uint8_t>& grid, uint8_t seed, int w,
+                                          int h, std::vector<int32_t>& out) {
+  // Pass 1, along rows: the 1D distance to the nearest seed is two scans. It is
+  // written transposed so that pass 2 also runs over contiguous memory.
   out.resize(static_cast<size_t>(w) * h);
-  for (size_t i = 0; i < out.size(); ++i) out[i] = seed[i] ? 0.0f : kInfSq;
-
-  const int n_max = std::max(w, h);
-  f_.resize(n_max);
-  d_.resize(n_max);
-  z_.resize(n_max + 1);
-  v_.resize(n_max);
-  // 1D transform of f (length n) into d: d(q) = min_p (q - p)^2 + f(p), over the
-  // lower envelope of the parabolas rooted at the finite entries of f.
-  auto transform = [this](int n) {
+  f_.resize(std::max(w, h));
+  for (int y = 0; y < h; ++y) {
+    const uint8_t* row = &grid[static_cast<size_t>(y) * w];
+    int32_t d = kNone;
+    for (int x = 0; x < w; ++x) {
+      d = row[x] == seed ? 0 : (d == kNone ? kNone : d + 1);
+      f_[x] = d;
+    }
+    d = kNone;
+    for (int x = w - 1; x >= 0; --x) {
+      d = row[x] == seed ? 0 : (d == kNone ? kNone : d + 1);
+      const int32_t m = std::min(d, f_[x]);
+      out[static_cast<size_t>(x) * h + y] = m == kNone ? kNone : m * m;
+    }
+  }
+  // Pass 2, along columns: d(q) = min_p (q - p)^2 + f(p), the lower envelope of
+  // the parabolas rooted at the finite entries of f. Breakpoints are kept as
+  // exact fractions num/den (den > 0) and compared by cross-multiplying: no
+  // division on the critical path, no rounding.
+  v_.resize(h);
+  z_num_.resize(h + 1);
+  z_den_.resize(h + 1);
+  for (int x = 0; x < w; ++x) {
+    int32_t* col = &out[static_cast<size_t>(x) * h];
+    std::copy(col, col + h, f_.begin());
     int k = -1;
-    for (int q = 0; q < n; ++q) {
-      if (f_[q] >= kInfSq) continue;
+    for (int q = 0; q < h; ++q) {
+      if (f_[q] == kNone) continue;
+      // Inside a run of seeds only the run's ends matter to cells beyond it.
+      if (f_[q] == 0 && q > 0 && q + 1 < h && f_[q - 1] == 0 && f_[q + 1] == 0) continue;
       if (k < 0) {
         k = 0;
         v_[0] = q;
-        z_[0] = -kInfSq;
-        z_[1] = kInfSq;
         continue;
       }
-      float s;
+      const int64_t fq = int64_t(f_[q]) + int64_t(q) * q;
+      int64_t num, den;
       while (true) {
         const int p = v_[k];
-        s = ((f_[q] + float(q) * q) - (f_[p] + float(p) * p)) / (2.0f * (q - p));
-        if (s > z_[k] || k == 0) break;
+        num = fq - (int64_t(f_[p]) + int64_t(p) * p);
+        den = 2 * int64_t(q - p);
+        // Keep p while q's parabola takes over only after p's own breakpoint.
+        if (k == 0 || num * z_den_[k] > z_num_[k] * den) break;
         --k;
-      }
-      if (s <= z_[k]) {  // only reachable at k == 0 through rounding
-        v_[0] = q;
-        continue;
       }
       ++k;
       v_[k] = q;
-      z_[k] = s;
-      z_[k + 1] = kInfSq;
+      z_num_[k] = num;
+      z_den_[k] = den;
     }
-    if (k < 0) {
-      std::fill(d_.begin(), d_.begin() + n, kInfSq);
-      return;
+    if (k < 0) continue;  // no seed in this column nor in any row through it
+    // Parabola j rules the cells q with z_j <= q <= z_{j+1}: fill segment by segment.
+    const int last = k;
+    int q = 0;
+    for (int j = 0; j <= last && q < h; ++j) {
+      int end = h - 1;
+      if (j < last) {
+        const int64_t n = z_num_[j + 1], d = z_den_[j + 1];
+        const int64_t floor_z = n >= 0 ? n / d : -((-n + d - 1) / d);
+        end = static_cast<int>(std::min<int64_t>(floor_z, h - 1));
+      }
+      const int p = v_[j];
+      const int32_t fp = f_[p];
+      for (; q <= end; ++q) {
+        const int32_t d = (q - p) * (q - p) + fp;
+        col[q] = f_[q] == 0 ? 0 : d;
+      }
     }
-    k = 0;
-    for (int q = 0; q < n; ++q) {
-      while (z_[k + 1] < q) ++k;
-      const int p = v_[k];
-      d_[q] = float(q - p) * (q - p) + f_[p];
-    }
-  };
-  for (int x = 0; x < w; ++x) {  // columns
-    for (int y = 0; y < h; ++y) f_[y] = out[static_cast<size_t>(y) * w + x];
-    transform(h);
-    for (int y = 0; y < h; ++y) out[static_cast<size_t>(y) * w + x] = d_[y];
-  }
-  for (int y = 0; y < h; ++y) {  // rows
-    float* row = &out[static_cast<size_t>(y) * w];
-    std::copy(row, row + w, f_.begin());
-    transform(w);
-    std::copy(d_.begin(), d_.begin() + w, row);
   }
 }
 

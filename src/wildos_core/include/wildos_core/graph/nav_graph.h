@@ -32,6 +32,12 @@ struct NavGraphParams {
   // also drops points that leave the rolling map, which forgets every frontier
   // behind the robot (and with it any way back to a skipped fork). Off by default.
   bool drop_frontiers_outside_map = false;
+  // Algorithm 3 accepts a sample whose free radius is cut short by unknown space.
+  // Along the sensing horizon that space is seen a moment later, but the node
+  // stays, so the literal rule leaves a dense band of nodes along every route.
+  // When set, a sample is accepted only once its free radius is settled: bounded
+  // by an obstacle or by r^f_max rather than by what is still unseen.
+  bool require_settled_free_radius = true;
   // Remove an edge when the current map shows an obstacle across it.
   bool revalidate_edges = true;
 };

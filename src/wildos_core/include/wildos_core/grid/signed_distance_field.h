@@ -28,16 +28,18 @@ class SignedDistanceField {
   int height() const { return height_; }
 
  private:
-  // Squared distance (in cells) to the nearest cell where seed is set, over a
-  // grid of w x h; written to out.
-  void squaredDistance(const std::vector<uint8_t>& seed, int w, int h, std::vector<float>& out);
+  // Squared distance (in cells) from every cell of a w x h grid to the nearest
+  // cell whose value is `seed`; written to out transposed (x-major).
+  void squaredDistance(const std::vector<uint8_t>& grid, uint8_t seed, int w, int h,
+                       std::vector<int32_t>& out);
 
   int width_ = 0;
   int height_ = 0;
   std::vector<float> values_;
   // Scratch buffers kept between calls so that an update allocates nothing.
   std::vector<uint8_t> padded_;
-  std::vector<float> outside_sq_, inside_sq_, f_, d_, z_;
+  std::vector<int32_t> outside_sq_, inside_sq_, f_;
+  std::vector<int64_t> z_num_, z_den_;
   std::vector<int> v_;
 };
 

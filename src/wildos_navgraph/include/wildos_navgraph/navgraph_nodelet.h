@@ -1,0 +1,56 @@
+// NavGraphNodelet: stage 1 of WildOS. Turns each local traversability map into
+// an update of the navigation graph (wildos::NavGraph) and publishes the graph
+// and its rviz markers. Bad input is logged once (throttled) and skipped; the
+// graph built so far is kept.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <wildos_msgs/SaveNavGraph.h>
+
+#include "wildos_core/graph/nav_graph.h"
+#include "wildos_navgraph/graph_markers.h"
+
+namespace wildos_navgraph {
+
+class NavGraphNodelet : public nodelet::Nodelet {
+ public:
+  void onInit() override;
+
+ private:
+  void onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  // Returns false (after logging why) when the map must be skipped.
+  bool acceptable(const nav_msgs::OccupancyGrid& msg);
+  Eigen::Vector2d robotPosition(const ros::Time& stamp, const Eigen::Vector2d& fallback);
+  void publish(const std_msgs::Header& header, const Eigen::Vector2d& robot);
+  bool onSave(wildos_msgs::SaveNavGraph::Request& req, wildos_msgs::SaveNavGraph::Response& res);
+  bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+
+  wildos::NavGraphParams params_;
+  std::unique_ptr<wildos::NavGraph> graph_;
+  std::mutex mutex_;  // the graph: map callbacks and services run on different threads
+
+  std::string fixed_frame_, robot_frame_, graph_file_;
+  double tf_timeout_ = 0.2;
+  double expected_resolution_ = 0.0;  // 0: taken from the first map
+  ros::Time last_stamp_;
+  ros::Duration marker_period_;
+  ros::Time last_marker_time_;
+  GraphMarkerOptions marker_options_;
+
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Subscriber map_sub_;
+  ros::Publisher graph_pub_, marker_pub_, update_time_pub_;
+  ros::ServiceServer save_srv_, reset_srv_;
+};
+
+}  // namespace wildos_navgraph

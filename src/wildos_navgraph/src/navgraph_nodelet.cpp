@@ -1,0 +1,216 @@
+#include "wildos_navgraph/navgraph_nodelet.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/Float64.h>
+#include <visualization_msgs/MarkerArray.h>
+#include <wildos_msgs/NavGraph.h>
+
+#include "wildos_core/graph/nav_graph_io.h"
+#include "wildos_navgraph/conversions.h"
+
+namespace wildos_navgraph {
+namespace {
+constexpr double kThrottle = 5.0;  // [s] one line per kind of bad input per period
+}
+
+void NavGraphNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+
+  // The paper's symbols (Table "WildOS System Parameters", A).
+  pnh.param("r_f_max", params_.r_f_max, params_.r_f_max);
+  pnh.param("N_samples", params_.n_samples, params_.n_samples);
+  pnh.param("r_trav", params_.r_trav, params_.r_trav);
+  pnh.param("r_edge", params_.r_edge, params_.r_edge);
+  pnh.param("edge_clearance", params_.edge_clearance, params_.edge_clearance);
+  double threshold = params_.obstacle_threshold;
+  pnh.param("obstacle_threshold", threshold, threshold);
+  params_.obstacle_threshold = static_cast<float>(threshold);
+  int seed = static_cast<int>(params_.seed);
+  pnh.param("seed", seed, seed);
+  params_.seed = static_cast<uint32_t>(seed);
+  pnh.param("require_settled_free_radius", params_.require_settled_free_radius,
+            params_.require_settled_free_radius);
+  pnh.param("drop_frontiers_outside_map", params_.drop_frontiers_outside_map,
+            params_.drop_frontiers_outside_map);
+  pnh.param("revalidate_edges", params_.revalidate_edges, params_.revalidate_edges);
+
+  pnh.param<std::string>("fixed_frame", fixed_frame_, "map");
+  pnh.param<std::string>("robot_frame", robot_frame_, "base_link");
+  pnh.param("tf_timeout", tf_timeout_, tf_timeout_);
+  pnh.param("expected_resolution", expected_resolution_, expected_resolution_);
+  double marker_rate = 2.0;
+  pnh.param("marker_rate", marker_rate, marker_rate);
+  marker_period_ = ros::Duration(marker_rate > 0 ? 1.0 / marker_rate : 0.0);
+  pnh.param("explored_circle_range", marker_options_.explored_circle_range,
+            marker_options_.explored_circle_range);
+  pnh.param<std::string>("graph_file", graph_file_, "");
+  bool load_graph = false;
+  pnh.param("load_graph", load_graph, load_graph);
+
+  graph_ = std::make_unique<wildos::NavGraph>(params_);
+  NODELET_INFO(
+      "navigation graph: r_f_max %.2f m, N_samples %d, r_trav %.2f m, r_edge %.2f m, "
+      "edge clearance %.2f m, obstacle below traversability %.2f, seed %u, fixed frame '%s'",
+      params_.r_f_max, params_.n_samples, params_.r_trav, params_.r_edge, params_.edge_clearance,
+      params_.obstacle_threshold, params_.seed, fixed_frame_.c_str());
+  if (load_graph && !graph_file_.empty()) {
+    try {
+      wildos::loadNavGraph(*graph_, graph_file_);
+      NODELET_INFO("loaded navigation graph from %s: %zu nodes, %zu edges", graph_file_.c_str(),
+                   graph_->numNodes(), graph_->numEdges());
+    } catch (const std::exception& e) {
+      NODELET_ERROR("could not load the navigation graph (%s); starting with an empty graph",
+                    e.what());
+    }
+  }
+
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(30.0));
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+  graph_pub_ = nh.advertise<wildos_msgs::NavGraph>("nav_graph", 1, true);
+  marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("nav_graph_markers", 1, true);
+  update_time_pub_ = pnh.advertise<std_msgs::Float64>("update_time", 10);
+  save_srv_ = pnh.advertiseService("save_graph", &NavGraphNodelet::onSave, this);
+  reset_srv_ = pnh.advertiseService("reset", &NavGraphNodelet::onReset, this);
+  // Only the newest map matters: queue of one.
+  map_sub_ = nh.subscribe("local_map", 1, &NavGraphNodelet::onLocalMap, this);
+}
+
+bool NavGraphNodelet::acceptable(const nav_msgs::OccupancyGrid& msg) {
+  if (msg.info.width == 0 || msg.info.height == 0) {
+    NODELET_ERROR_THROTTLE(kThrottle, "local map has zero size (%u x %u); skipping it",
+                           msg.info.width, msg.info.height);
+    return false;
+  }
+  const size_t declared = static_cast<size_t>(msg.info.width) * msg.info.height;
+  if (msg.data.size() != declared) {
+    NODELET_ERROR_THROTTLE(kThrottle,
+                           "local map data has %zu cells but %u x %u = %zu were declared; "
+                           "skipping it",
+                           msg.data.size(), msg.info.width, msg.info.height, declared);
+    return false;
+  }
+  if (!(msg.info.resolution > 0.0f) || !std::isfinite(msg.info.resolution)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "local map resolution %f is not a positive number; "
+                           "skipping it", msg.info.resolution);
+    return false;
+  }
+  if (expected_resolution_ <= 0.0) expected_resolution_ = msg.info.resolution;
+  if (std::abs(msg.info.resolution - expected_resolution_) > 1e-6) {
+    NODELET_ERROR_THROTTLE(kThrottle,
+                           "local map resolution changed from %.3f m to %.3f m; skipping it "
+                           "(set ~expected_resolution to accept another)",
+                           expected_resolution_, msg.info.resolution);
+    return false;
+  }
+  if (!last_stamp_.isZero() && msg.header.stamp < last_stamp_) {
+    NODELET_ERROR_THROTTLE(kThrottle,
+                           "local map stamp %.3f is older than the last one processed (%.3f): "
+                           "time went backwards (a bag played in a loop?); skipping it "
+                           "(call ~reset to start a new graph)",
+                           msg.header.stamp.toSec(), last_stamp_.toSec());
+    return false;
+  }
+  return true;
+}
+
+void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  if (!acceptable(*msg)) return;
+  geometry_msgs::TransformStamped fixed_from_grid;
+  try {
+    fixed_from_grid = tf_buffer_->lookupTransform(fixed_frame_, msg->header.frame_id,
+                                                  msg->header.stamp, ros::Duration(tf_timeout_));
+  } catch (const tf2::TransformException& e) {
+    NODELET_ERROR_THROTTLE(kThrottle, "no transform from '%s' to '%s' at t = %.3f (%s); "
+                           "skipping this local map",
+                           msg->header.frame_id.c_str(), fixed_frame_.c_str(),
+                           msg->header.stamp.toSec(), e.what());
+    return;
+  }
+  const wildos::Pose2D origin = gridOriginInFixedFrame(fixed_from_grid.transform, msg->info.origin);
+  wildos::LocalMap map;
+  try {
+    map = toLocalMap(*msg, origin, params_.obstacle_threshold);
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR_THROTTLE(kThrottle, "bad local map (%s); skipping it", e.what());
+    return;
+  }
+  const Eigen::Vector2d map_centre = map.gridToWorld({0.5 * map.width(), 0.5 * map.height()});
+  const Eigen::Vector2d robot = robotPosition(msg->header.stamp, map_centre);
+
+  std::lock_guard<std::mutex> lock(mutex_);
+  const wildos::NavGraphUpdateStats stats = graph_->update(map);
+  last_stamp_ = msg->header.stamp;
+  NODELET_DEBUG("graph update %.2f ms: +%d -%d nodes, %zu nodes, %zu edges", stats.total_ms,
+                stats.nodes_added, stats.nodes_removed, graph_->numNodes(), graph_->numEdges());
+  std_msgs::Float64 t;
+  t.data = stats.total_ms;
+  update_time_pub_.publish(t);
+  std_msgs::Header header;
+  header.stamp = msg->header.stamp;
+  header.frame_id = fixed_frame_;
+  publish(header, robot);
+}
+
+Eigen::Vector2d NavGraphNodelet::robotPosition(const ros::Time& stamp,
+                                               const Eigen::Vector2d& fallback) {
+  try {
+    const auto t = tf_buffer_->lookupTransform(fixed_frame_, robot_frame_, stamp);
+    return {t.transform.translation.x, t.transform.translation.y};
+  } catch (const tf2::TransformException&) {
+    return fallback;  // a robot-centric map is centred on the robot
+  }
+}
+
+void NavGraphNodelet::publish(const std_msgs::Header& header, const Eigen::Vector2d& robot) {
+  // Published as a shared pointer and never touched again: zero copy in a manager.
+  boost::shared_ptr<wildos_msgs::NavGraph> msg(new wildos_msgs::NavGraph);
+  msg->header = header;
+  toMsg(*graph_, robot, *msg);
+  graph_pub_.publish(msg);
+  const ros::Time now = ros::Time::now();
+  if (marker_pub_.getNumSubscribers() > 0 &&
+      (last_marker_time_.isZero() || now - last_marker_time_ >= marker_period_ ||
+       now < last_marker_time_)) {
+    last_marker_time_ = now;
+    marker_pub_.publish(graphMarkers(*graph_, robot, header, marker_options_));
+  }
+}
+
+bool NavGraphNodelet::onSave(wildos_msgs::SaveNavGraph::Request& req,
+                             wildos_msgs::SaveNavGraph::Response& res) {
+  const std::string path = req.path.empty() ? graph_file_ : req.path;
+  if (path.empty()) {
+    res.success = false;
+    res.message = "no path given and ~graph_file is not set";
+    return true;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  try {
+    wildos::saveNavGraph(*graph_, path);
+    res.success = true;
+    res.message = "saved " + std::to_string(graph_->numNodes()) + " nodes to " + path;
+    NODELET_INFO("%s", res.message.c_str());
+  } catch (const std::exception& e) {
+    res.success = false;
+    res.message = e.what();
+    NODELET_ERROR("could not save the navigation graph: %s", e.what());
+  }
+  return true;
+}
+
+bool NavGraphNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  graph_ = std::make_unique<wildos::NavGraph>(params_);
+  last_stamp_ = ros::Time();
+  NODELET_INFO("navigation graph reset");
+  return true;
+}
+
+}  // namespace wildos_navgraph
+
+PLUGINLIB_EXPORT_CLASS(wildos_navgraph::NavGraphNodelet, nodelet::Nodelet)
