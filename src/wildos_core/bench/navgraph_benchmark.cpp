@@ -22,7 +22,7 @@ const Route& route() {
   static const Route r = [] {
     Route out;
     const auto line = meanderingRoute(1100.0, 15.0, 120.0);
-    out.scene = SyntheticScene::forest(7, {-20, -40}, {1120, 40}, 4.0, 0.4, line, 1.5);
+    out.scene = SyntheticScene::forest(7, {-20, -40}, {1120, 40}, 3.5, 0.4, line, 1.5);
     out.poses = resampleRoute(line, 0.2);  // 5 Hz local maps at 1 m/s
     return out;
   }();

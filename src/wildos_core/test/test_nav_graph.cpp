@@ -116,17 +116,21 @@ TEST(NavGraph, EveryEdgeIsCollisionFreeOnTheMapThatBuiltIt) {
 
 TEST(NavGraph, RemovesNodesThatEndInsideObstaclesWithTheirEdges) {
   NavGraph graph;
-  graph.update(openField(0, 0));
-  const size_t before = graph.numNodes();
-  ASSERT_GT(before, 3u);
+  graph.update(openField(0, 0, 200));
+  std::vector<NodeId> buried;
+  graph.forEachNode([&](const NavNode& v) {
+    if (v.position.x() < 0.0) buried.push_back(v.id);
+  });
+  ASSERT_GT(buried.size(), 2u);
   // A rock appears over the left half of the map.
-  const int n = 120;
+  const int n = 200;
   std::vector<float> t(n * n, 1.0f);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n / 2; ++x) t[y * n + x] = 0.0f;
-  const LocalMap rock(n, n, 0.1, Pose2D{-6.0, -6.0, 0.0}, t, 0.5f);
-  graph.update(rock);
-  EXPECT_LT(graph.numNodes(), before);
+  const LocalMap rock(n, n, 0.1, Pose2D{-10.0, -10.0, 0.0}, t, 0.5f);
+  const auto stats = graph.update(rock);
+  EXPECT_GE(stats.nodes_removed, static_cast<int>(buried.size()));
+  for (NodeId id : buried) EXPECT_EQ(graph.node(id), nullptr);
   graph.forEachNode([&](const NavNode& v) {
     EXPECT_GE(v.position.x(), 0.0) << "node " << v.id << " inside the rock";
     for (const NavEdge& e : v.edges) EXPECT_NE(graph.node(e.to), nullptr);

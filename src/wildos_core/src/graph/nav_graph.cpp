@@ -5,7 +5,6 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "wildos_core/grid/grid_line.h"
 
@@ -15,14 +14,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-// Key of the map cell a world point falls in, for spotting a frontier cell that a
-// node already owns; exact when the rolling map moves by whole cells.
-uint64_t cellKey(const Eigen::Vector2d& p, double res) {
-  const auto cx = static_cast<int32_t>(std::floor(p.x() / res));
-  const auto cy = static_cast<int32_t>(std::floor(p.y() / res));
-  return (uint64_t(uint32_t(cx)) << 32) | uint32_t(cy);
 }
 
 }  // namespace
@@ -158,14 +149,40 @@ void NavGraph::sampleNewNodes(const LocalMap& map, Local& local, NavGraphUpdateS
   }
 }
 
-bool NavGraph::withinExploredRadius(const Eigen::Vector2d& p, const std::vector<NodeId>& candidates,
-                                    double tolerance) const {
-  for (NodeId j : candidates) {
-    const NavNode& v = nodes_[j];
-    if ((v.position - p).squaredNorm() < std::pow(std::max(0.0, v.explored_radius - tolerance), 2))
-      return true;
+void NavGraph::markExplored(const LocalMap& map, const std::vector<NodeId>& nodes,
+                            double tolerance) {
+  // Union of the discs |c - p| < r^e - tolerance over the map's cell centres c,
+  // as per-row difference arrays: one add per disc row, then a prefix sum.
+  const int w = map.width(), h = map.height();
+  coverage_.assign(static_cast<size_t>(w + 1) * h, 0);
+  for (NodeId id : nodes) {
+    const NavNode& v = nodes_[id];
+    const double r = (v.explored_radius - tolerance) / map.resolution();
+    if (r <= 0.0) continue;
+    const Eigen::Vector2d g = map.worldToGrid(v.position);
+    const int y0 = std::max(0, static_cast<int>(std::floor(g.y() - r - 0.5)));
+    const int y1 = std::min(h - 1, static_cast<int>(std::ceil(g.y() + r - 0.5)));
+    for (int iy = y0; iy <= y1; ++iy) {
+      const double dy = iy + 0.5 - g.y();
+      if (dy * dy >= r * r) continue;
+      const double half = std::sqrt(r * r - dy * dy);
+      const int x0 = std::max(0, static_cast<int>(std::floor(g.x() - half - 0.5)) + 1);
+      const int x1 = std::min(w - 1, static_cast<int>(std::ceil(g.x() + half - 0.5)) - 1);
+      if (x0 > x1) continue;
+      int32_t* row = &coverage_[static_cast<size_t>(iy) * (w + 1)];
+      ++row[x0];
+      --row[x1 + 1];
+    }
   }
-  return false;
+  explored_.assign(static_cast<size_t>(w) * h, 0);
+  for (int iy = 0; iy < h; ++iy) {
+    const int32_t* row = &coverage_[static_cast<size_t>(iy) * (w + 1)];
+    int32_t sum = 0;
+    for (int ix = 0; ix < w; ++ix) {
+      sum += row[ix];
+      explored_[static_cast<size_t>(iy) * w + ix] = sum > 0;
+    }
+  }
 }
 
 // Algorithm 4.
@@ -176,18 +193,18 @@ void NavGraph::updateFrontierNodes(const LocalMap& map, const Local& local,
   const double tolerance = 0.5 * res;
 
   // Step 1: drop frontier points that became known (or fell inside an explored
-  // radius, Fig. 2h); remember the ones kept, to avoid assigning a cell twice.
-  std::unordered_set<uint64_t> owned;
+  // radius, Fig. 2h); remember the cells kept, so that none is assigned twice.
+  markExplored(map, local.near, tolerance);
+  owned_.assign(map.states().size(), 0);
   for (NodeId id : local.near) {
     NavNode& v = nodes_[id];
     if (!v.isFrontier()) continue;
     auto keep = [&](const Eigen::Vector2f& pf) {
-      const Eigen::Vector2d p = pf.cast<double>();
       int ix, iy;
-      if (!map.worldToCell(p, ix, iy)) return !params_.drop_frontiers_outside_map;
-      if (map.state(ix, iy) != CellState::kUnknown) return false;
-      if (withinExploredRadius(p, local.near, tolerance)) return false;
-      owned.insert(cellKey(p, res));
+      if (!map.worldToCell(pf.cast<double>(), ix, iy)) return !params_.drop_frontiers_outside_map;
+      const int i = map.index(ix, iy);
+      if (map.state(i) != CellState::kUnknown || explored_[i]) return false;
+      owned_[i] = 1;
       return true;
     };
     const size_t before = v.frontier_points.size();
@@ -212,27 +229,28 @@ void NavGraph::updateFrontierNodes(const LocalMap& map, const Local& local,
                             (iy > 0 && map.state(ix, iy - 1) == CellState::kFree) ||
                             (iy + 1 < h && map.state(ix, iy + 1) == CellState::kFree);
       if (!boundary) continue;
+      const int target = map.index(ix, iy);
+      if (owned_[target] || explored_[target]) continue;
       const Eigen::Vector2d p = map.cellCenter(ix, iy);
-      if (owned.count(cellKey(p, res))) continue;
-      if (withinExploredRadius(p, local.near, tolerance)) continue;
       by_distance.clear();
       for (NodeId id : local.in_map) {
         by_distance.emplace_back((nodes_[id].position - p).squaredNorm(), id);
       }
-      std::sort(by_distance.begin(), by_distance.end());
-      const int target = map.index(ix, iy);
-      for (const auto& [d2, id] : by_distance) {
-        // Collision-free: the segment crosses known, obstacle-free cells until it
+      // The nearest few nodes almost always see the cell: sort the rest only if not.
+      const size_t head = std::min<size_t>(8, by_distance.size());
+      std::partial_sort(by_distance.begin(), by_distance.begin() + head, by_distance.end());
+      for (size_t k = 0; k < by_distance.size(); ++k) {
+        if (k == head) std::sort(by_distance.begin() + head, by_distance.end());
+        const auto [d2, id] = by_distance[k];
+        // Collision-free: the line crosses known, obstacle-free cells until it
         // reaches the unknown cell itself.
         const bool visible = walkLine(map, nodes_[id].position, p, [&](int i) {
-          if (i == target) return true;
-          const CellState s = map.state(i);
-          return s == CellState::kFree;
+          return i == target || map.state(i) == CellState::kFree;
         });
         if (!visible) continue;
         nodes_[id].frontier_points.push_back(p.cast<float>());
         max_frontier_reach_ = std::max(max_frontier_reach_, std::sqrt(d2));
-        owned.insert(cellKey(p, res));
+        owned_[target] = 1;
         ++stats.frontier_points_added;
         break;
       }

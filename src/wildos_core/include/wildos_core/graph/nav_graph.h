@@ -111,8 +111,8 @@ class NavGraph {
   void removeNode(NodeId id, NavGraphUpdateStats& stats);
   void addEdge(NodeId a, NodeId b, float cost);
   bool connected(NodeId a, NodeId b) const;
-  bool withinExploredRadius(const Eigen::Vector2d& p, const std::vector<NodeId>& candidates,
-                            double tolerance) const;
+  // explored_[cell] = 1 where a cell centre lies within r^e - tolerance of a node.
+  void markExplored(const LocalMap& map, const std::vector<NodeId>& nodes, double tolerance);
 
   NavGraphParams params_;
   std::vector<NavNode> nodes_;  // slot = id; removed nodes leave an empty slot
@@ -127,7 +127,9 @@ class NavGraph {
   double max_frontier_reach_ = 0.0;
 
   SignedDistanceField sdf_obs_, sdf_unk_;
-  std::vector<uint8_t> region_scratch_;
+  // Per-update scratch over the map's cells, kept to avoid reallocation.
+  std::vector<uint8_t> region_scratch_, explored_, owned_;
+  std::vector<int32_t> coverage_;
 };
 
 }  // namespace wildos
