@@ -7,22 +7,28 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(catkin REQUIRED COMPONENTS roscpp nav_msgs tf2_msgs rosgraph_msgs wildos_msgs wildos_core)
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nav_msgs std_msgs rosgraph_msgs tf2_ros wildos_msgs wildos_core)
+find_package(Eigen3 REQUIRED)
 catkin_package()
+include_directories(${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# A synthetic robot driving through a scene: local maps and TF, for trying the
+# stack without a robot and for the integration tests.
+add_executable(synthetic_drive test/synthetic_drive.cpp)
+target_link_libraries(synthetic_drive ${catkin_LIBRARIES})
+add_dependencies(synthetic_drive ${catkin_EXPORTED_TARGETS})
+install(TARGETS synthetic_drive RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  find_package(GTest REQUIRED)
-  include_directories(${catkin_INCLUDE_DIRS})
-  # Drives a synthetic robot through a scene, publishing its local maps and TF.
-  add_executable(synthetic_drive test/synthetic_drive.cpp)
-  target_link_libraries(synthetic_drive ${catkin_LIBRARIES})
-  add_dependencies(synthetic_drive ${catkin_EXPORTED_TARGETS})
-
   add_rostest_gtest(test_navgraph_pipeline test/navgraph_pipeline.test test/test_navgraph_pipeline.cpp)
   target_link_libraries(test_navgraph_pipeline ${catkin_LIBRARIES})
   add_rostest_gtest(test_navgraph_bad_input test/navgraph_bad_input.test test/test_navgraph_bad_input.cpp)
   target_link_libraries(test_navgraph_bad_input ${catkin_LIBRARIES})
+  foreach(t test_navgraph_pipeline test_navgraph_bad_input)
+    add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
+  endforeach()
 endif()

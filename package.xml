@@ -8,11 +8,13 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>nav_msgs</depend>
-  <depend>tf2_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>tf2_ros</depend>
   <depend>wildos_msgs</depend>
   <depend>wildos_core</depend>
   <exec_depend>nodelet</exec_depend>
   <exec_depend>wildos_navgraph</exec_depend>
+  <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
 </package>

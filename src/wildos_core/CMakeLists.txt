@@ -28,6 +28,7 @@ add_library(wildos_core
   src/graph/nav_graph.cpp
   src/graph/nav_graph_io.cpp
   src/synthetic/synthetic_scene.cpp
+  src/synthetic/rolling_map.cpp
 )
 
 # Offline tool: drive through a synthetic forest, build the graph, draw it.
@@ -47,7 +48,7 @@ install(TARGETS wildos_core navgraph_demo
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene)
+  foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_include_directories(test_${name} PRIVATE test)
     target_link_libraries(test_${name} wildos_core gtest_main)

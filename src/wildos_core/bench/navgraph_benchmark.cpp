@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "wildos_core/graph/nav_graph.h"
+#include "wildos_core/synthetic/rolling_map.h"
 #include "wildos_core/synthetic/synthetic_scene.h"
 
 using namespace wildos;
@@ -42,12 +43,13 @@ const Grown& grownTo(size_t n) {
   if (!slot) {
     const Route& r = route();
     NavGraph graph;
+    RollingMap rolling;
     size_t k = 0;
     for (; k + 1 < r.poses.size() && graph.numNodes() < n; ++k) {
-      graph.update(r.scene.sense(r.poses[k], LocalMapSensor{}));
+      graph.update(rolling.integrate(r.scene.sense(r.poses[k], LocalMapSensor{})));
     }
-    slot = std::make_unique<Grown>(
-        Grown{graph, r.scene.sense(r.poses[k], LocalMapSensor{}), 0.2 * k});
+    const LocalMap next = rolling.integrate(r.scene.sense(r.poses[k], LocalMapSensor{}));
+    slot = std::make_unique<Grown>(Grown{graph, next, 0.2 * k});
   }
   return *slot;
 }

@@ -13,6 +13,7 @@
 #include "graph_drawing.h"
 #include "wildos_core/graph/nav_graph.h"
 #include "wildos_core/graph/nav_graph_io.h"
+#include "wildos_core/synthetic/rolling_map.h"
 #include "wildos_core/synthetic/synthetic_scene.h"
 
 using namespace wildos;
@@ -42,8 +43,9 @@ int main(int argc, char** argv) {
   NavGraph graph(params);
   const auto poses = resampleRoute(route, 0.2);  // 5 Hz maps at 1 m/s
   double total_ms = 0.0, max_ms = 0.0;
+  RollingMap rolling;
   for (size_t k = 0; k < poses.size(); ++k) {
-    const auto stats = graph.update(scene.sense(poses[k], LocalMapSensor{}));
+    const auto stats = graph.update(rolling.integrate(scene.sense(poses[k], LocalMapSensor{})));
     total_ms += stats.total_ms;
     max_ms = std::max(max_ms, stats.total_ms);
     if (k % 100 == 0) {

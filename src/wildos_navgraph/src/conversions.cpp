@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <geometry_msgs/Point32.h>
 
 namespace wildos_navgraph {

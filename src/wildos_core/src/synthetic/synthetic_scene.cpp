@@ -84,24 +84,39 @@ LocalMap SyntheticScene::sense(const Eigen::Vector2d& robot, const LocalMapSenso
     });
   }
 
-  // Cast rays densely enough that every cell within r_max is crossed.
+  // Cast rays densely enough that every cell within r_max is crossed, walking
+  // each through every cell it crosses (Amanatides-Woo): a ray cannot slip past
+  // the face of an obstacle at a grazing angle.
   std::vector<float> traversability(static_cast<size_t>(n) * n, LocalMap::kUnknown);
   const double max_cells = sensor.r_max / res;
   const int rays = static_cast<int>(std::ceil(2.0 * M_PI * max_cells * 2.0));
   const Eigen::Vector2d g0 = (robot - lo) / res;
   for (int k = 0; k < rays; ++k) {
     const double a = 2.0 * M_PI * k / rays;
-    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
-    for (double t = 0.0; t <= max_cells; t += 0.5) {
-      const Eigen::Vector2d g = g0 + t * dir;
-      const int ix = int(std::floor(g.x())), iy = int(std::floor(g.y()));
-      if (ix < 0 || iy < 0 || ix >= n || iy >= n) break;
+    const double dx = std::cos(a), dy = std::sin(a);
+    int ix = int(std::floor(g0.x())), iy = int(std::floor(g0.y()));
+    const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+    const double delta_x = dx != 0 ? std::abs(1.0 / dx) : INFINITY;
+    const double delta_y = dy != 0 ? std::abs(1.0 / dy) : INFINITY;
+    double next_x = dx != 0 ? ((dx > 0 ? ix + 1 - g0.x() : g0.x() - ix) * delta_x) : INFINITY;
+    double next_y = dy != 0 ? ((dy > 0 ? iy + 1 - g0.y() : g0.y() - iy) * delta_y) : INFINITY;
+    double t = 0.0;
+    while (t <= max_cells && ix >= 0 && iy >= 0 && ix < n && iy < n) {
       const size_t i = static_cast<size_t>(iy) * n + ix;
       if (solid[i]) {
         traversability[i] = 0.0f;
         break;
       }
       traversability[i] = ground[i];
+      if (next_x < next_y) {
+        t = next_x;
+        next_x += delta_x;
+        ix += step_x;
+      } else {
+        t = next_y;
+        next_y += delta_y;
+        iy += step_y;
+      }
     }
   }
   return LocalMap(n, n, res, origin, std::move(traversability), obstacle_threshold);

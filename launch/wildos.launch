@@ -1,0 +1,34 @@
+<!-- WildOS on a robot: a nodelet manager with the navigation-graph stage.
+     Point local_map_topic at the robot's traversability OccupancyGrid
+     (0 safe ... 100 lethal, -1 unknown), e.g. from elevation mapping. -->
+<launch>
+  <arg name="manager" default="wildos_manager"/>
+  <arg name="start_manager" default="true"  doc="false: load into an existing manager named $(arg manager)"/>
+  <arg name="loader_args" default=""       doc="extra nodelet loader arguments, e.g. --no-bond"/>
+  <arg name="local_map_topic" default="local_map"/>
+  <arg name="nav_graph_topic" default="nav_graph"/>
+  <arg name="fixed_frame" default="map"     doc="REP 105: map, or odom on a robot without global localisation"/>
+  <arg name="robot_frame" default="base_link"/>
+  <arg name="graph_file" default=""         doc="where ~save_graph writes, and what load_graph reads"/>
+  <arg name="load_graph" default="false"/>
+  <arg name="navgraph_config" default="$(find wildos_navgraph)/config/navgraph.yaml"/>
+  <arg name="rviz" default="false"/>
+
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
+        output="screen" required="true">
+    <param name="num_worker_threads" value="4"/>
+  </node>
+
+  <node pkg="nodelet" type="nodelet" name="navgraph" output="screen"
+        args="load wildos_navgraph/NavGraphNodelet $(arg manager) $(arg loader_args)">
+    <rosparam command="load" file="$(arg navgraph_config)"/>
+    <param name="fixed_frame" value="$(arg fixed_frame)"/>
+    <param name="robot_frame" value="$(arg robot_frame)"/>
+    <param name="graph_file" value="$(arg graph_file)"/>
+    <param name="load_graph" value="$(arg load_graph)"/>
+    <remap from="local_map" to="$(arg local_map_topic)"/>
+    <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wildos)/rviz/wildos.rviz"/>
+</launch>

@@ -1,0 +1,148 @@
+// Bad local maps reach the navigation-graph nodelet: each kind must give one
+// clear (throttled) error line, be skipped, keep the graph, and leave the
+// manager running.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <rosgraph_msgs/Log.h>
+#include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <wildos_msgs/NavGraph.h>
+
+#include "wildos_core/synthetic/synthetic_scene.h"
+
+namespace {
+
+class NavGraphBadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("local_map", 10);
+    graph_sub_ = nh_.subscribe<wildos_msgs::NavGraph>(
+        "nav_graph", 10, [this](const wildos_msgs::NavGraph::ConstPtr& g) {
+          graph_ = g;
+          ++graphs_;
+        });
+    log_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 100, [this](const rosgraph_msgs::Log::ConstPtr& l) {
+      if (l->level == rosgraph_msgs::Log::ERROR) errors_.push_back(l->msg);
+    });
+    for (const char* child : {"odom", "base_link"}) {
+      geometry_msgs::TransformStamped t;
+      t.header.stamp = ros::Time::now();
+      t.header.frame_id = std::string(child) == "odom" ? "map" : "odom";
+      t.child_frame_id = child;
+      t.transform.rotation.w = 1.0;
+      transforms_.push_back(t);
+    }
+    tf_.sendTransform(transforms_);
+    scene_.circles = {{{3.0, 1.0}, 0.6}, {{-2.0, -3.0}, 0.8}};
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+    while (ros::ok() && map_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) spin(0.05);
+  }
+
+  nav_msgs::OccupancyGrid goodMap(double x) const {
+    const wildos::LocalMap m = scene_.sense({x, 0.0}, wildos::LocalMapSensor{});
+    nav_msgs::OccupancyGrid grid;
+    grid.header.stamp = ros::Time::now();
+    grid.header.frame_id = "odom";
+    grid.info.resolution = static_cast<float>(m.resolution());
+    grid.info.width = m.width();
+    grid.info.height = m.height();
+    grid.info.origin.position.x = m.origin().x;
+    grid.info.origin.position.y = m.origin().y;
+    grid.info.origin.orientation.w = 1.0;
+    grid.data = wildos::toOccupancy(m);
+    return grid;
+  }
+
+  void spin(double seconds) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::ok() && ros::WallTime::now() < end) {
+      ros::spinOnce();
+      ros::WallDuration(0.01).sleep();
+    }
+  }
+
+  // Publishes a good map and waits for the graph it produces.
+  void feedGood(double x) {
+    const int before = graphs_;
+    map_pub_.publish(goodMap(x));
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+    while (ros::ok() && graphs_ == before && ros::WallTime::now() < deadline) spin(0.02);
+    ASSERT_GT(graphs_, before) << "a good map produced no graph";
+  }
+
+  // Sends the same bad map three times; expects exactly one error containing
+  // `needle`, no graph update, and the graph unchanged.
+  void expectSkipped(const nav_msgs::OccupancyGrid& bad, const std::string& needle) {
+    spin(0.3);
+    errors_.clear();
+    const int graphs_before = graphs_;
+    const size_t nodes_before = graph_->nodes.size();
+    for (int i = 0; i < 3; ++i) {
+      map_pub_.publish(bad);
+      spin(0.4);
+    }
+    spin(0.5);
+    int matching = 0;
+    for (const auto& e : errors_) matching += e.find(needle) != std::string::npos;
+    EXPECT_EQ(matching, 1) << "expected one throttled error containing '" << needle << "'";
+    EXPECT_EQ(graphs_, graphs_before) << "a bad map changed the graph";
+    EXPECT_EQ(graph_->nodes.size(), nodes_before);
+  }
+
+  ros::NodeHandle nh_;
+  ros::Publisher map_pub_;
+  ros::Subscriber graph_sub_, log_sub_;
+  tf2_ros::StaticTransformBroadcaster tf_;
+  std::vector<geometry_msgs::TransformStamped> transforms_;
+  wildos::SyntheticScene scene_;
+  wildos_msgs::NavGraph::ConstPtr graph_;
+  int graphs_ = 0;
+  std::vector<std::string> errors_;
+};
+
+TEST_F(NavGraphBadInput, EachBadMapIsLoggedOnceSkippedAndTheGraphKept) {
+  for (double x : {0.0, 0.5, 1.0}) feedGood(x);
+  ASSERT_TRUE(graph_);
+  const size_t built = graph_->nodes.size();
+  ASSERT_GT(built, 3u);
+
+  nav_msgs::OccupancyGrid wrong_size = goodMap(1.0);
+  wrong_size.data.resize(wrong_size.data.size() / 2);
+  expectSkipped(wrong_size, "were declared");
+
+  nav_msgs::OccupancyGrid zero = goodMap(1.0);
+  zero.info.width = 0;
+  zero.data.clear();
+  expectSkipped(zero, "zero size");
+
+  nav_msgs::OccupancyGrid coarse = goodMap(1.0);
+  coarse.info.resolution = 0.2f;
+  expectSkipped(coarse, "resolution changed");
+
+  nav_msgs::OccupancyGrid lost = goodMap(1.0);
+  lost.header.frame_id = "nowhere";
+  expectSkipped(lost, "no transform");
+
+  nav_msgs::OccupancyGrid old = goodMap(1.0);
+  old.header.stamp = graph_->header.stamp - ros::Duration(5.0);  // a bag restarting its loop
+  expectSkipped(old, "older than");
+
+  nav_msgs::OccupancyGrid garbage = goodMap(1.0);
+  std::fill(garbage.data.begin(), garbage.data.begin() + 10, int8_t(-7));
+  expectSkipped(garbage, "outside [-1, 100]");
+
+  // The manager is alive and the graph grows on from where it was.
+  feedGood(2.0);
+  EXPECT_GE(graph_->nodes.size(), built);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_navgraph_bad_input");
+  return RUN_ALL_TESTS();
+}
