@@ -37,12 +37,14 @@ struct Grown {
   double driven_m = 0.0;
 };
 
-const Grown& grownTo(size_t n) {
-  static std::map<size_t, std::unique_ptr<Grown>> cache;
-  auto& slot = cache[n];
+const Grown& grownTo(size_t n, bool literal_sampling = false) {
+  static std::map<std::pair<size_t, bool>, std::unique_ptr<Grown>> cache;
+  auto& slot = cache[{n, literal_sampling}];
   if (!slot) {
     const Route& r = route();
-    NavGraph graph;
+    NavGraphParams params;
+    params.require_settled_free_radius = !literal_sampling;
+    NavGraph graph(params);
     RollingMap rolling;
     size_t k = 0;
     for (; k + 1 < r.poses.size() && graph.numNodes() < n; ++k) {
@@ -55,7 +57,7 @@ const Grown& grownTo(size_t n) {
 }
 
 void BM_NavGraphUpdate(benchmark::State& state) {
-  const Grown& grown = grownTo(static_cast<size_t>(state.range(0)));
+  const Grown& grown = grownTo(static_cast<size_t>(state.range(0)), state.range(1) != 0);
   NavGraphUpdateStats last;
   for (auto _ : state) {
     state.PauseTiming();
@@ -75,8 +77,11 @@ void BM_NavGraphUpdate(benchmark::State& state) {
   state.counters["frontier_ms"] = last.frontier_ms;
   state.counters["edges_ms"] = last.edges_ms;
 }
+// Second argument 1: Algorithm 3 read literally (require_settled_free_radius off),
+// the baseline that shows what the settled-radius refinement saves.
 BENCHMARK(BM_NavGraphUpdate)
-    ->Arg(100)->Arg(1000)->Arg(10000)
+    ->ArgNames({"nodes", "literal"})
+    ->Args({100, 0})->Args({1000, 0})->Args({10000, 0})->Args({10000, 1})
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
