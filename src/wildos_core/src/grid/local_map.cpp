@@ -93,22 +93,19 @@ bool LocalMap::contains(const Eigen::Vector2d& p) const {
 
 Eigen::Vector2d LocalMap::boundsMin() const {
   Eigen::Vector2d lo = gridToWorld({0, 0});
-  for (const Eigen::Vector2d& c : {gridToWorld({double(width_), 0.0}),
-                                   gridToWorld({0.0, double(height_)}),
-                                   gridToWorld({double(width_), double(height_)})}) {
-    lo = lo.cwiseMin(c);
-  }
+  for (const Eigen::Vector2d& c : farCorners()) lo = lo.cwiseMin(c);
   return lo;
 }
 
 Eigen::Vector2d LocalMap::boundsMax() const {
   Eigen::Vector2d hi = gridToWorld({0, 0});
-  for (const Eigen::Vector2d& c : {gridToWorld({double(width_), 0.0}),
-                                   gridToWorld({0.0, double(height_)}),
-                                   gridToWorld({double(width_), double(height_)})}) {
-    hi = hi.cwiseMax(c);
-  }
+  for (const Eigen::Vector2d& c : farCorners()) hi = hi.cwiseMax(c);
   return hi;
+}
+
+std::array<Eigen::Vector2d, 3> LocalMap::farCorners() const {
+  return {gridToWorld({double(width_), 0.0}), gridToWorld({0.0, double(height_)}),
+          gridToWorld({double(width_), double(height_)})};
 }
 
 }  // namespace wildos

@@ -37,6 +37,17 @@ bool polygonContains(const std::vector<Vec2>& poly, const Vec2& p) {
   return inside;
 }
 
+template <class Enum, size_t N>
+bool parseName(const std::array<const char*, N>& names, const std::string& name, Enum& out) {
+  for (size_t i = 0; i < N; ++i) {
+    if (name == names[i]) {
+      out = static_cast<Enum>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 bool isTraversable(GroundClass c) { return c != GroundClass::kWater && c != GroundClass::kBush; }
@@ -44,25 +55,13 @@ bool isTraversable(GroundClass c) { return c != GroundClass::kWater && c != Grou
 const char* groundClassName(GroundClass c) { return kGroundNames.at(static_cast<size_t>(c)); }
 
 bool parseGroundClass(const std::string& name, GroundClass& out) {
-  for (size_t i = 0; i < kGroundNames.size(); ++i) {
-    if (name == kGroundNames[i]) {
-      out = static_cast<GroundClass>(i);
-      return true;
-    }
-  }
-  return false;
+  return parseName(kGroundNames, name, out);
 }
 
 const char* obstacleKindName(ObstacleKind k) { return kObstacleNames.at(static_cast<size_t>(k)); }
 
 bool parseObstacleKind(const std::string& name, ObstacleKind& out) {
-  for (size_t i = 0; i < kObstacleNames.size(); ++i) {
-    if (name == kObstacleNames[i]) {
-      out = static_cast<ObstacleKind>(i);
-      return true;
-    }
-  }
-  return false;
+  return parseName(kObstacleNames, name, out);
 }
 
 Eigen::Vector3f groundColour(GroundClass c) {

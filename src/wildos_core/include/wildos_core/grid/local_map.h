@@ -2,6 +2,7 @@
 // (Sec. IV-B), with unknown cells, placed in the fixed frame by a 2D pose.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -64,6 +65,8 @@ class LocalMap {
   Eigen::Vector2d boundsMax() const;
 
  private:
+  std::array<Eigen::Vector2d, 3> farCorners() const;  // the corners other than the origin
+
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 0.1;
