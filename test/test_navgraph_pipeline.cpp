@@ -130,15 +130,28 @@ TEST_F(NavGraphPipeline, NoFrontierNodesInTheExploredCorridorBehindTheRobot) {
   EXPECT_GT(at_opening, 0u);
 }
 
-TEST(PluginExports, RospackListsTheNavGraphNodelet) {
-  FILE* pipe = popen("rospack plugins --attrib=plugin nodelet 2>&1", "r");
-  ASSERT_NE(pipe, nullptr);
+std::string run(const char* command) {
+  FILE* pipe = popen(command, "r");
   std::string out;
+  if (!pipe) return out;
   char buf[512];
   while (fgets(buf, sizeof(buf), pipe)) out += buf;
   pclose(pipe);
+  return out;
+}
+
+TEST(PluginExports, RospackListsTheNavGraphNodelet) {
+  const std::string out = run("rospack plugins --attrib=plugin nodelet 2>&1");
   EXPECT_NE(out.find("wildos_navgraph"), std::string::npos) << out;
   EXPECT_NE(out.find("nodelet_plugins.xml"), std::string::npos) << out;
+}
+
+// roslaunch finds a launch file by walking the package: the workspace links
+// must not lead it back into the repository (it would find each file many times).
+TEST(LaunchFiles, ResolveByPackageAndName) {
+  const std::string out = run("roslaunch --files wildos navgraph_synthetic.launch 2>&1");
+  EXPECT_EQ(out.find("multiple files"), std::string::npos) << out;
+  EXPECT_NE(out.find("wildos.launch"), std::string::npos) << out;
 }
 
 }  // namespace

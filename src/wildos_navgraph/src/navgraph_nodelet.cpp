@@ -45,7 +45,7 @@ void NavGraphNodelet::onInit() {
   pnh.param("expected_resolution", expected_resolution_, expected_resolution_);
   double marker_rate = 2.0;
   pnh.param("marker_rate", marker_rate, marker_rate);
-  marker_period_ = ros::Duration(marker_rate > 0 ? 1.0 / marker_rate : 0.0);
+  marker_period_ = ros::WallDuration(marker_rate > 0 ? 1.0 / marker_rate : 0.5);
   pnh.param("explored_circle_range", marker_options_.explored_circle_range,
             marker_options_.explored_circle_range);
   pnh.param<std::string>("graph_file", graph_file_, "");
@@ -77,6 +77,7 @@ void NavGraphNodelet::onInit() {
   save_srv_ = pnh.advertiseService("save_graph", &NavGraphNodelet::onSave, this);
   reset_srv_ = pnh.advertiseService("reset", &NavGraphNodelet::onReset, this);
   // Only the newest map matters: queue of one.
+  marker_timer_ = nh.createWallTimer(marker_period_, &NavGraphNodelet::onMarkerTimer, this);
   map_sub_ = nh.subscribe("local_map", 1, &NavGraphNodelet::onLocalMap, this);
 }
 
@@ -172,13 +173,25 @@ void NavGraphNodelet::publish(const std_msgs::Header& header, const Eigen::Vecto
   msg->header = header;
   toMsg(*graph_, robot, *msg);
   graph_pub_.publish(msg);
-  const ros::Time now = ros::Time::now();
-  if (marker_pub_.getNumSubscribers() > 0 &&
-      (last_marker_time_.isZero() || now - last_marker_time_ >= marker_period_ ||
-       now < last_marker_time_)) {
-    last_marker_time_ = now;
-    marker_pub_.publish(graphMarkers(*graph_, robot, header, marker_options_));
-  }
+  last_header_ = header;
+  last_robot_ = robot;
+  markers_pending_ = true;
+  const ros::WallTime now = ros::WallTime::now();
+  if (now - last_marker_time_ >= marker_period_) publishMarkers();
+}
+
+// Markers cost more than the graph message: at most marker_rate per second, and
+// the last graph is always drawn (onMarkerTimer catches up).
+void NavGraphNodelet::publishMarkers() {
+  markers_pending_ = false;
+  last_marker_time_ = ros::WallTime::now();
+  if (marker_pub_.getNumSubscribers() == 0) return;
+  marker_pub_.publish(graphMarkers(*graph_, last_robot_, last_header_, marker_options_));
+}
+
+void NavGraphNodelet::onMarkerTimer(const ros::WallTimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (markers_pending_) publishMarkers();
 }
 
 bool NavGraphNodelet::onSave(wildos_msgs::SaveNavGraph::Request& req,

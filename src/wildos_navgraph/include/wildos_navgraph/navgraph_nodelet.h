@@ -31,6 +31,8 @@ class NavGraphNodelet : public nodelet::Nodelet {
   bool acceptable(const nav_msgs::OccupancyGrid& msg);
   Eigen::Vector2d robotPosition(const ros::Time& stamp, const Eigen::Vector2d& fallback);
   void publish(const std_msgs::Header& header, const Eigen::Vector2d& robot);
+  void publishMarkers();
+  void onMarkerTimer(const ros::WallTimerEvent&);
   bool onSave(wildos_msgs::SaveNavGraph::Request& req, wildos_msgs::SaveNavGraph::Response& res);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
 
@@ -42,8 +44,12 @@ class NavGraphNodelet : public nodelet::Nodelet {
   double tf_timeout_ = 0.2;
   double expected_resolution_ = 0.0;  // 0: taken from the first map
   ros::Time last_stamp_;
-  ros::Duration marker_period_;
-  ros::Time last_marker_time_;
+  ros::WallDuration marker_period_;
+  ros::WallTime last_marker_time_;
+  ros::WallTimer marker_timer_;
+  bool markers_pending_ = false;
+  std_msgs::Header last_header_;
+  Eigen::Vector2d last_robot_ = Eigen::Vector2d::Zero();
   GraphMarkerOptions marker_options_;
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
