@@ -123,8 +123,9 @@ void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   if (!acceptable(*msg)) return;
   geometry_msgs::TransformStamped fixed_from_grid;
   try {
+    waitForTransform(msg->header.frame_id, msg->header.stamp);
     fixed_from_grid = tf_buffer_->lookupTransform(fixed_frame_, msg->header.frame_id,
-                                                  msg->header.stamp, ros::Duration(tf_timeout_));
+                                                  msg->header.stamp);
   } catch (const tf2::TransformException& e) {
     NODELET_ERROR_THROTTLE(kThrottle, "no transform from '%s' to '%s' at t = %.3f (%s); "
                            "skipping this local map",
@@ -155,6 +156,15 @@ void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   header.stamp = msg->header.stamp;
   header.frame_id = fixed_frame_;
   publish(header, robot);
+}
+
+// Waits on the wall clock, not on ROS time: under a simulator's lockstep clock,
+// ROS time stands still until this very node has answered, so tf2's own timed
+// wait would never end.
+void NavGraphNodelet::waitForTransform(const std::string& frame, const ros::Time& stamp) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
+  while (!tf_buffer_->canTransform(fixed_frame_, frame, stamp) && ros::WallTime::now() < deadline)
+    ros::WallDuration(0.002).sleep();
 }
 
 Eigen::Vector2d NavGraphNodelet::robotPosition(const ros::Time& stamp,

@@ -29,6 +29,7 @@ class NavGraphNodelet : public nodelet::Nodelet {
   void onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   // Returns false (after logging why) when the map must be skipped.
   bool acceptable(const nav_msgs::OccupancyGrid& msg);
+  void waitForTransform(const std::string& frame, const ros::Time& stamp);
   Eigen::Vector2d robotPosition(const ros::Time& stamp, const Eigen::Vector2d& fallback);
   void publish(const std_msgs::Header& header, const Eigen::Vector2d& robot);
   void publishMarkers();

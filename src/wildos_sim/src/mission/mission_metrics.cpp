@@ -12,7 +12,7 @@ const char* outcomeName(MissionOutcome o) {
     case MissionOutcome::kSuccess: return "success";
     case MissionOutcome::kCollision: return "collision";
     case MissionOutcome::kTimeout: return "timeout";
-    case MissionOutcome::kAborted: return "aborted";
+    case MissionOutcome::kStuck: return "stuck";
   }
   return "unknown";
 }

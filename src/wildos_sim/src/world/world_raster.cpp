@@ -54,7 +54,11 @@ WorldRaster::WorldRaster(const World& world, double resolution)
     });
   }
   for (size_t k = 0; k < world.obstacles.size(); ++k) {
-    const Obstacle& o = world.obstacles[k];
+    Obstacle o = world.obstacles[k];
+    // A fence thinner than a cell would fall between cell centres and leak: every
+    // cell the line passes through has its centre within half a diagonal of it.
+    if (o.shape == Obstacle::Shape::kPolyline)
+      o.thickness = std::max(o.thickness, resolution_ * std::sqrt(2.0));
     Vec2 lo, hi;
     o.bounds(lo, hi);
     forCellsIn(lo, hi, [&](int ix, int iy, const Vec2& c) {

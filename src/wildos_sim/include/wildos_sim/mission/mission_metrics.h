@@ -8,7 +8,7 @@
 
 namespace wildos_sim {
 
-enum class MissionOutcome { kRunning, kSuccess, kCollision, kTimeout, kAborted };
+enum class MissionOutcome { kRunning, kSuccess, kCollision, kTimeout, kStuck };
 const char* outcomeName(MissionOutcome o);
 
 // Success weighted by path length: S * L / max(L, P), with L the shortest path

@@ -1,0 +1,43 @@
+<!-- A headless closed-loop mission: wildos_sim (world, sensors, robot, local
+     planner, lockstep /clock) + the WildOS stack + a global planner.
+     roslaunch wildos mission.launch world:=fence_corridor planner:=straight_to_goal out_dir:=/tmp/m -->
+<launch>
+  <arg name="world" default="open_field" doc="a name in wildos_sim/worlds, or a path to a .yaml world"/>
+  <arg name="planner" default="straight_to_goal" doc="straight_to_goal (more with the planner stage)"/>
+  <arg name="seed" default="0"/>
+  <arg name="out_dir" default="" doc="where results.json and mission.png go (empty: nowhere)"/>
+  <arg name="lockstep" default="true" doc="false: real time"/>
+  <arg name="realtime_factor" default="1.0"/>
+  <arg name="cameras" default="true"/>
+  <arg name="camera_width" default="480"  doc="the paper's cameras are 960 x 540"/>
+  <arg name="camera_height" default="270"/>
+  <arg name="lidar" default="true"/>
+  <arg name="stuck_timeout" default="120.0" doc="[s] abort when the robot has not moved 1 m for this long"/>
+  <arg name="rviz" default="false"/>
+  <arg name="exit_when_done" default="true" doc="false: the simulator stays up after the mission (tests)"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <include file="$(find wildos)/launch/wildos.launch">
+    <arg name="loader_args" value="--no-bond"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+
+  <node pkg="wildos_sim" type="sim_node" name="wildos_sim" output="screen" required="$(arg exit_when_done)">
+    <param name="linger" value="$(eval not arg('exit_when_done'))"/>
+    <param name="world" value="$(eval arg('world') if arg('world').endswith('.yaml') else find('wildos_sim') + '/worlds/' + arg('world') + '.yaml')"/>
+    <param name="planner" value="$(arg planner)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="out_dir" value="$(arg out_dir)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="realtime_factor" value="$(arg realtime_factor)"/>
+    <param name="cameras" value="$(arg cameras)"/>
+    <param name="camera_width" value="$(arg camera_width)"/>
+    <param name="camera_height" value="$(arg camera_height)"/>
+    <param name="lidar" value="$(arg lidar)"/>
+    <param name="stuck_timeout" value="$(arg stuck_timeout)"/>
+  </node>
+
+  <node if="$(eval planner == 'straight_to_goal')" pkg="wildos_sim" type="straight_to_goal_node"
+        name="straight_to_goal" output="screen"/>
+</launch>

@@ -1,0 +1,149 @@
+// One plan of the scored-graph planner (Algorithm 9: coarse grid, d~ of every
+// frontier, Dijkstra to the auxiliary goal, local goal) on navigation graphs of
+// 1,000 and 10,000 nodes grown by NavGraph along the kilometre-long forest route
+// of the navigation-graph benchmark, with 100 or 1,000 frontier nodes (and all of
+// the frontiers the graph has), for a goal ahead of the robot and one behind it;
+// and the copy of a NavGraph into a PlanningGraph.
+//
+// Why grown graphs rather than synthesised layouts: the planner's cost depends on
+// the node density (about 10 nodes per metre of route), the degree (about 40
+// neighbours), the explored radii (which set the free cells of the coarse grid)
+// and the number of frontier points per node; NavGraph gives all of them as the
+// robot would. The frontier count is set by keeping every k-th frontier node
+// (spread along the route) and turning the others into explored nodes.
+
+#include <map>
+#include <memory>
+#include <random>
+
+#include <benchmark/benchmark.h>
+
+#include "wildos_core/graph/nav_graph.h"
+#include "wildos_core/planning/scored_graph_planner.h"
+#include "wildos_core/synthetic/rolling_map.h"
+#include "wildos_core/synthetic/synthetic_scene.h"
+
+using namespace wildos;
+
+namespace {
+
+struct Grown {
+  NavGraph graph;
+  Eigen::Vector2d robot;  // where the robot is after growing it
+};
+
+// The graphs after driving until they have 1,000 and 10,000 nodes (one drive).
+const std::map<size_t, Grown>& grownGraphs() {
+  static const std::map<size_t, Grown> graphs = [] {
+    const auto line = meanderingRoute(1100.0, 15.0, 120.0);
+    const SyntheticScene scene =
+        SyntheticScene::forest(7, {-20, -40}, {1120, 40}, 3.5, 0.4, line, 1.5);
+    const auto poses = resampleRoute(line, 0.2);  // 5 Hz local maps at 1 m/s
+    std::map<size_t, Grown> out;
+    NavGraph graph;
+    RollingMap rolling;
+    for (size_t k = 0; k < poses.size(); ++k) {
+      graph.update(rolling.integrate(scene.sense(poses[k], LocalMapSensor{})));
+      for (size_t n : {size_t(1000), size_t(10000)})
+        if (graph.numNodes() >= n && !out.count(n)) out.emplace(n, Grown{graph, poses[k]});
+      if (out.size() == 2) break;
+    }
+    return out;
+  }();
+  return graphs;
+}
+
+// frontiers = 0 keeps every frontier the graph has. 80 % of the kept frontiers
+// carry 16 random heading scores (the worst case for the search: well-scored
+// frontiers anywhere along the route), the rest are unscored (s_def).
+PlanningGraph planningGraph(const NavGraph& nav, size_t frontiers) {
+  size_t total = 0;
+  nav.forEachNode([&](const NavNode& v) { total += v.isFrontier(); });
+  const size_t keep = frontiers == 0 ? total : std::min(frontiers, total);
+  PlanningGraph g;
+  g.reserve(nav.numNodes());
+  size_t seen = 0;
+  nav.forEachNode([&](const NavNode& v) {
+    // Keep frontier number seen when it crosses the next multiple of total/keep.
+    bool frontier = false;
+    if (v.isFrontier()) {
+      frontier = (seen * keep) / total != ((seen + 1) * keep) / total;
+      ++seen;
+    }
+    g.addNode(v.id, v.position, v.explored_radius, frontier,
+              frontier ? v.frontier_points : std::vector<Eigen::Vector2f>{});
+  });
+  nav.forEachNode([&](const NavNode& v) {
+    for (const NavEdge& e : v.edges)
+      if (e.to > v.id) g.addEdge(v.id, e.to, e.cost);
+  });
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (NodeIndex i : g.frontierIndices()) {
+    if (unit(rng) >= 0.8f) continue;
+    std::vector<float> s(16);
+    for (float& x : s) x = unit(rng);
+    g.setScores(g.node(i).id, s, 5.0f);
+  }
+  return g;
+}
+
+// Args: nodes, frontier nodes (0 = all the graph has), goal (0 = 300 m ahead of
+// the robot beyond the route's end, outside the coarse grid; 1 = 40 m beside the
+// route's start, a kilometre behind the robot, inside the grid).
+void BM_Plan(benchmark::State& state) {
+  const Grown& grown = grownGraphs().at(static_cast<size_t>(state.range(0)));
+  const PlanningGraph graph = planningGraph(grown.graph, static_cast<size_t>(state.range(1)));
+  const Eigen::Vector2d goal = state.range(2) == 0
+                                   ? Eigen::Vector2d(grown.robot + Eigen::Vector2d(300.0, 50.0))
+                                   : Eigen::Vector2d(20.0, 40.0);
+  ScoredGraphPlanner planner;
+  PlanResult result;
+  for (auto _ : state) {
+    result = planner.plan(graph, grown.robot, goal);
+    benchmark::DoNotOptimize(result.cost);
+  }
+  state.counters["nodes"] = static_cast<double>(graph.numNodes());
+  state.counters["edges"] = static_cast<double>(graph.numEdges());
+  state.counters["frontiers"] = static_cast<double>(graph.numFrontierNodes());
+  state.counters["grid_cells"] =
+      static_cast<double>(planner.coarseGrid().width()) * planner.coarseGrid().height();
+  int gx, gy;
+  state.counters["goal_in_grid"] = planner.coarseGrid().worldToCell(goal, gx, gy);
+  state.counters["path_nodes"] = static_cast<double>(result.node_path.size());
+  state.counters["exact"] = result.status == PlanStatus::kExactSolution;
+  state.counters["approximate"] = result.status == PlanStatus::kApproximateSolution;
+}
+BENCHMARK(BM_Plan)
+    ->ArgNames({"nodes", "frontiers", "goal_behind"})
+    ->Args({1000, 100, 0})
+    ->Args({1000, 0, 0})
+    ->Args({10000, 100, 0})
+    ->Args({10000, 1000, 0})
+    ->Args({10000, 0, 0})
+    ->Args({1000, 100, 1})
+    ->Args({10000, 1000, 1})
+    ->Args({10000, 0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
+// What the ROS layer pays per cycle before planning: copying the graph.
+void BM_PlanningGraphFromNavGraph(benchmark::State& state) {
+  const Grown& grown = grownGraphs().at(static_cast<size_t>(state.range(0)));
+  for (auto _ : state) {
+    PlanningGraph g = PlanningGraph::fromNavGraph(grown.graph);
+    benchmark::DoNotOptimize(g.numEdges());
+  }
+}
+BENCHMARK(BM_PlanningGraphFromNavGraph)
+    ->ArgNames({"nodes"})
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
+}  // namespace
+
+BENCHMARK_MAIN();

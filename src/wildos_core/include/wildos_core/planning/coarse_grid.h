@@ -1,0 +1,103 @@
+// CoarseGrid: the safe distance approximation d~(v_i, p_goal) of the paper
+// (Sec. IV-F "Safe Distance Approximation", used by Algorithm 9): a coarse
+// occupancy grid around the graph whose cells inside any node's explored radius
+// are blocked, and one 8-connected Dijkstra from the goal through the unexplored
+// cells that gives every cell its collision-free distance to the goal at once.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "wildos_core/planning/planning_graph.h"
+
+namespace wildos {
+
+struct CoarseGridParams {
+  double cell_size = 1.0;  // [m] side of a coarse cell (authors' value)
+  // [m] unexplored ring around the graph's extent (authors' value). At least one
+  // cell is always kept: border cells then are never explored, so the straight
+  // line from a border cell to a goal beyond that border never crosses explored
+  // space and may seed the search.
+  double margin = 10.0;
+  // Cells (including a one-cell guard ring) beyond which build() refuses to
+  // allocate: 16 M cells is a 4 km x 4 km extent at 1 m, about 130 MB of scratch.
+  size_t max_cells = 16000000;
+};
+
+class CoarseGrid {
+ public:
+  // Throws std::invalid_argument on a non-positive cell size or a negative margin.
+  explicit CoarseGrid(const CoarseGridParams& params = CoarseGridParams());
+
+  // Lays the grid over the bounding box of every node's explored disc and every
+  // frontier point, plus the margin (origin snapped to the cell lattice, so the
+  // grid does not shift as the graph grows), and marks a cell explored when its
+  // centre lies within a node's explored radius. Forgets earlier distances.
+  // Throws std::length_error when the grid would exceed max_cells.
+  void build(const PlanningGraph& graph);
+
+  // One Dijkstra from the goal (8-connected, steps of 1 and sqrt(2) cells, no
+  // corner cutting past an explored cell). A goal inside the grid seeds its own
+  // cell; a goal outside seeds the unexplored border cells on the sides that
+  // face it with their Euclidean distance to it (every other border cell is
+  // reached through the grid, which never under-estimates). A goal in an
+  // explored cell is reached through the explored cells side-connected to it,
+  // and through no other explored cell. Throws std::invalid_argument on a
+  // non-finite goal.
+  void computeDistances(const Eigen::Vector2d& goal);
+
+  // d~ of a set of points: min over the points p of the shortest grid path from
+  // a cell of p's 3x3 neighbourhood (plus the hop from p to that cell's centre),
+  // and never less than |p - goal|. Frontier points sit on the edge of explored
+  // space, often in an explored cell: the neighbourhood finds the unexplored cell
+  // beside them. +inf when no point reaches the goal (or before computeDistances).
+  double safeDistance(const std::vector<Eigen::Vector2f>& points) const;
+  // d~ of a node: over its frontier points, or over its position if it has none.
+  double safeDistance(const PlanningGraph& graph, NodeIndex index) const;
+
+  const CoarseGridParams& params() const { return params_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double cellSize() const { return params_.cell_size; }
+  const Eigen::Vector2d& origin() const { return origin_; }  // lower corner of cell (0, 0)
+  bool worldToCell(const Eigen::Vector2d& p, int& ix, int& iy) const;
+  Eigen::Vector2d cellCenter(int ix, int iy) const;
+  bool explored(int ix, int iy) const { return blocked_[padded(ix, iy)] == 1; }
+  // Grid-path distance from the cell centre to the goal; +inf when unreachable.
+  float distance(int ix, int iy) const { return dist_[padded(ix, iy)]; }
+  bool hasDistances() const { return has_distances_; }
+  const Eigen::Vector2d& goal() const { return goal_; }
+
+ private:
+  // The arrays carry a one-cell blocked guard ring so that the search needs no
+  // bounds checks: cell (ix, iy) is at (iy + 1) * stride + ix + 1.
+  size_t padded(int ix, int iy) const { return size_t(iy + 1) * size_t(stride_) + size_t(ix + 1); }
+  double pointDistance(const Eigen::Vector2d& p, double best) const;
+  void rasteriseExplored(const PlanningGraph& graph);
+  void seed(size_t cell, double d);
+  void search();
+  void openGoalRegion(size_t goal_cell);
+
+  struct Seed {
+    float d;
+    uint32_t cell;
+  };
+  CoarseGridParams params_;
+  double margin_;  // effective margin: at least one cell
+  int width_ = 0, height_ = 0, stride_ = 2;
+  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
+  bool has_distances_ = false;
+  std::vector<uint8_t> blocked_;      // 0 free, 1 explored, 2 guard ring
+  std::vector<float> dist_;           // padded layout
+  std::vector<int32_t> span_counts_;  // per-row difference array of the disc spans
+  std::vector<uint8_t> settled_;      // padded layout, scratch of the search
+  std::vector<Seed> seeds_;
+  std::vector<uint32_t> opened_;      // explored cells opened for the current search
+  std::vector<uint32_t> buckets_[3];  // the search front, by floor(d / cell_size) mod 3
+};
+
+}  // namespace wildos

@@ -1,0 +1,114 @@
+// PlanningGraph: the planner's compact copy of the scored navigation graph
+// G^score_t = (V_t, E_t, S_t, D_t) of the paper (Sec. IV-E, IV-F): nodes, weighted
+// adjacency and, per frontier node, the N_bins goal-heading scores s^(k) and the
+// distance D at which they were set (the multi-heading score of Sec. IV-E).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "wildos_core/graph/nav_graph.h"
+#include "wildos_core/graph/spatial_index.h"
+
+namespace wildos {
+
+// Nodes are addressed by a dense index 0..numNodes()-1 inside the planner (cheap
+// arrays for the searches) and by their persistent NodeId outside it.
+using NodeIndex = uint32_t;
+
+struct PlanningEdge {
+  NodeIndex to;
+  float cost;  // [m] as in the navigation graph
+};
+
+struct PlanningNode {
+  NodeId id = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  float explored_radius = 0.0f;  // r^e [m]
+  bool is_frontier = false;      // v in F^geo_t
+  std::vector<Eigen::Vector2f> frontier_points;
+};
+
+class PlanningGraph {
+ public:
+  static constexpr int kDefaultNumBins = 16;  // N_bins (parameter table)
+
+  // Throws std::invalid_argument when n_bins < 1.
+  explicit PlanningGraph(int n_bins = kDefaultNumBins);
+
+  // Copies nodes and edges of a navigation graph; no node is scored yet.
+  static PlanningGraph fromNavGraph(const NavGraph& graph, int n_bins = kDefaultNumBins);
+
+  void reserve(size_t num_nodes);
+
+  // Adds a node and returns its index. Throws std::invalid_argument on a duplicate
+  // id, a non-finite position or a negative or non-finite explored radius.
+  NodeIndex addNode(NodeId id, const Eigen::Vector2d& position, float explored_radius,
+                    bool is_frontier, std::vector<Eigen::Vector2f> frontier_points = {});
+
+  // Adds the undirected edge (a, b); add each edge once. Throws
+  // std::invalid_argument on an unknown id, a self loop or a cost that is negative
+  // or not finite.
+  void addEdge(NodeId a, NodeId b, float cost);
+
+  // S_t(v) = [s^(0) .. s^(N_bins-1)] and D_t(v) of node `id` (D may be +inf, as
+  // Algorithm 8 sets it for never-projected frontiers). Replaces earlier scores.
+  // Throws std::invalid_argument on an unknown id or scores.size() != numBins().
+  void setScores(NodeId id, const std::vector<float>& scores, float distance);
+  void clearScores(NodeId id);
+
+  int numBins() const { return n_bins_; }
+  size_t numNodes() const { return nodes_.size(); }
+  size_t numEdges() const { return num_edges_; }
+  size_t numFrontierNodes() const { return frontier_indices_.size(); }
+
+  const PlanningNode& node(NodeIndex index) const { return nodes_[index]; }
+  const std::vector<PlanningEdge>& edges(NodeIndex index) const { return adjacency_[index]; }
+  const std::vector<NodeIndex>& frontierIndices() const { return frontier_indices_; }
+  std::optional<NodeIndex> indexOf(NodeId id) const;
+
+  bool hasScores(NodeIndex index) const { return score_slot_[index] >= 0; }
+  // The N_bins scores of a node, or nullptr when it is unscored.
+  const float* scores(NodeIndex index) const;
+  // D of a node; +inf when it is unscored.
+  float scoreDistance(NodeIndex index) const;
+
+  // Heading bin of a direction: round(atan2(dy, dx) / (2 pi / N)) mod N, so bin k
+  // is centred on the heading k * 2 pi / N (bin 0 = +x).
+  static int headingBin(const Eigen::Vector2d& direction, int n_bins);
+  int headingBin(const Eigen::Vector2d& direction) const { return headingBin(direction, n_bins_); }
+
+  // The node nearest to p (lowest index on ties); none for an empty graph or a
+  // non-finite p. Cost: the index buckets around p, not the graph.
+  std::optional<NodeIndex> nearestNode(const Eigen::Vector2d& p) const;
+  // Appends the nodes within `radius` of p.
+  void nodesWithin(const Eigen::Vector2d& p, double radius, std::vector<NodeIndex>& out) const;
+
+ private:
+  NodeIndex requireIndex(NodeId id) const;
+  bool insertId(NodeId id, NodeIndex index);
+
+  int n_bins_;
+  std::vector<PlanningNode> nodes_;
+  std::vector<std::vector<PlanningEdge>> adjacency_;
+  std::vector<NodeIndex> frontier_indices_;
+  // id -> index: a flat table for ids up to a few times the node count (the
+  // navigation graph's ids are dense: never reused, handed out in order), a hash
+  // map for the rest. Copying a graph looks up both ends of every edge.
+  std::vector<NodeIndex> index_by_id_;
+  std::unordered_map<NodeId, NodeIndex> sparse_index_;
+  size_t num_edges_ = 0;
+  SpatialIndex spatial_index_;
+  // Scores live in one flat array, n_bins_ per scored node, so that the many
+  // unscored nodes cost 4 bytes each and lookups stay contiguous.
+  std::vector<int32_t> score_slot_;  // per node: slot or -1 (unscored)
+  std::vector<float> score_values_;  // n_bins_ per slot
+  std::vector<float> score_distance_;
+  std::vector<int32_t> free_slots_;  // slots released by clearScores, reused first
+};
+
+}  // namespace wildos

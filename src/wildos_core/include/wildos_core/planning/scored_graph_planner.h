@@ -1,0 +1,173 @@
+// ScoredGraphPlanner: high-level planning on the scored navigation graph, the
+// paper's Algorithm 9 (Sec. IV-F): an auxiliary goal node joined to every frontier
+// node v_i with cost z(s_i^(j)) d~(v_i, p_goal), z(s) = 1 - alpha log(s + epsilon)
+// (Eq. planning_scale_func), Dijkstra from the node nearest the robot, and a local
+// goal d_local along the path. Constant z = 2 gives the Vanilla GraphNav baseline.
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <unordered_set>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "wildos_core/planning/coarse_grid.h"
+#include "wildos_core/planning/planning_graph.h"
+
+namespace wildos {
+
+// Hysteresis against the oscillation of the paper's limitation 1: the frontier
+// chosen last time is kept while it is still a selectable frontier and its total
+// cost stays within cost_ratio of the best one. Off by default: the authors switch
+// their own hold off in the field, and its benefit is still to be measured.
+struct CommitmentParams {
+  bool enabled = false;
+  double cost_ratio = 1.2;  // >= 1; 1 keeps the frontier only on a tie
+};
+
+class CommitmentPolicy {
+ public:
+  // Throws std::invalid_argument when cost_ratio < 1.
+  explicit CommitmentPolicy(const CommitmentParams& params = CommitmentParams());
+
+  const CommitmentParams& params() const { return params_; }
+  // The frontier to hold on to, if the policy is enabled and one was recorded.
+  std::optional<NodeId> held() const { return params_.enabled ? held_ : std::nullopt; }
+  // The largest total cost at which the held frontier is still kept when the
+  // best alternative costs best_cost.
+  double keepBound(double best_cost) const { return params_.cost_ratio * best_cost; }
+  bool keep(double held_cost, double best_cost) const { return held_cost <= keepBound(best_cost); }
+  // Records the frontier chosen by a plan (none: nothing to hold any more).
+  void record(std::optional<NodeId> chosen_frontier) { held_ = chosen_frontier; }
+  void reset() { held_.reset(); }
+
+ private:
+  CommitmentParams params_;
+  std::optional<NodeId> held_;
+};
+
+struct ScoredGraphPlannerParams {
+  double alpha = 20.0;  // alpha: heuristic scaling factor (parameter table)
+  // epsilon of z(s) = 1 - alpha log(s + epsilon). The authors use none, so a zero
+  // score costs +inf and silently blacklists the frontier. We keep the paper's
+  // small constant: a zero-scored frontier costs z = 1 + 20 ln(1000) = 139 times
+  // its distance, a last resort that stays selectable, so the robot does not stop
+  // while a reachable frontier remains; hard exclusion is the blacklist's job.
+  // 1e-3 is the constant the authors use for the same purpose elsewhere (the image
+  // step cost, the triangulation weights). epsilon = 0 reproduces the authors'.
+  double epsilon = 1e-3;
+  int n_bins = PlanningGraph::kDefaultNumBins;  // N_bins: must match the graph's
+  double s_def = 0.3;                // s_def: score of an unscored frontier (or of a NaN score)
+  double d_local = 5.0;              // d_local [m]: local goal distance along the path
+  double goal_radius = 3.0;          // [m] nodes this close to the goal join it directly
+  double d_reach = 0.5;              // d_reach [m]: goal acceptance radius
+  double max_start_distance = 10.0;  // [m] (r_max): farther from every node = no start
+  CoarseGridParams coarse_grid;      // 1 m cells, 10 m margin
+  // When set, z(s) = constant_z for every frontier: 2.0 is Vanilla GraphNav.
+  std::optional<double> constant_z;
+  std::vector<NodeId> blacklist;  // nodes never taken as the exit to the goal
+  CommitmentParams commitment;
+};
+
+enum class PlanStatus {
+  kExactSolution,        // the path reaches the goal through a node within goal_radius
+  kApproximateSolution,  // the path ends at a frontier node
+  kGoalReached,          // the robot is within d_reach of the goal
+  kNoSolution,           // neither the goal nor any frontier can be reached
+  kExhausted,            // no frontier node is left and the goal is not near the graph
+  kNoStart,              // the robot is farther than max_start_distance from every node
+  kInvalidGoal,          // the goal is NaN or infinite
+};
+const char* toString(PlanStatus status);
+
+// The auxiliary edge e_goal(v_i) of one frontier node, for visualisation.
+struct FrontierEdge {
+  NodeId id = 0;
+  int bin = 0;                 // j: the heading bin from the node toward the goal
+  double score = 0.0;          // s_i^(j) used (s_def when unscored)
+  double z = 0.0;              // z(s_i^(j))
+  double safe_distance = 0.0;  // d~(v_i, p_goal)
+  double cost = 0.0;           // z d~; +inf when blacklisted or unreachable
+  bool blacklisted = false;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kNoSolution;
+  std::vector<NodeId> node_path;  // start node ... exit node
+  // Robot position, node positions, then the goal (exact solution) or the mean of
+  // the chosen frontier's points (approximate solution).
+  std::vector<Eigen::Vector2d> path;
+  // d_local along `path` (its end when shorter); the robot position when there is
+  // no path, the goal when it is reached.
+  Eigen::Vector2d local_goal = Eigen::Vector2d::Zero();
+  std::optional<NodeId> start_node;
+  std::optional<NodeId> chosen_frontier;     // the exit node of an approximate solution
+  // Total cost to the auxiliary goal node; +inf without a path, 0 at the goal.
+  double cost = std::numeric_limits<double>::infinity();
+  bool held_by_commitment = false;           // the commitment kept the previous frontier
+  // One per frontier node of the graph; empty when planning stopped before the
+  // search (invalid goal, goal reached, no start).
+  std::vector<FrontierEdge> frontier_edges;
+};
+
+class ScoredGraphPlanner {
+ public:
+  // Throws std::invalid_argument on parameters outside their domain.
+  explicit ScoredGraphPlanner(const ScoredGraphPlannerParams& params = ScoredGraphPlannerParams());
+
+  // Algorithm 9. Not const: it keeps the commitment state and reuses its scratch.
+  // Throws std::invalid_argument when graph.numBins() != params.n_bins and
+  // std::length_error when the graph is too large for the coarse grid.
+  PlanResult plan(const PlanningGraph& graph, const Eigen::Vector2d& robot,
+                  const Eigen::Vector2d& goal);
+
+  // z(s) of Eq. planning_scale_func (or the constant); +inf for s + epsilon <= 0.
+  double z(double s) const;
+
+  const ScoredGraphPlannerParams& params() const { return params_; }
+  void setBlacklist(const std::vector<NodeId>& ids);
+  bool isBlacklisted(NodeId id) const { return blacklist_.count(id) != 0; }
+  const CommitmentPolicy& commitment() const { return commitment_; }
+  void resetCommitment() { commitment_.reset(); }
+  // The grid of the last plan that needed one (for visualisation and tests).
+  const CoarseGrid& coarseGrid() const { return grid_; }
+
+ private:
+  struct QueueEntry {
+    double d;
+    NodeIndex node;  // numNodes() stands for the auxiliary goal node
+    bool operator<(const QueueEntry& o) const { return d < o.d || (d == o.d && node < o.node); }
+  };
+  double scoreOf(const PlanningGraph& graph, NodeIndex index, int bin) const;
+  void addExitEdges(const PlanningGraph& graph, const Eigen::Vector2d& goal, PlanResult& result);
+  // Dijkstra from `start` to the auxiliary goal node; returns the exit node (the
+  // last graph node of the best path) or none. Leaves the queue for resumeUntil.
+  std::optional<NodeIndex> search(const PlanningGraph& graph, NodeIndex start);
+  // Continues the search until `node` is settled or the queue's next cost exceeds
+  // `bound`; returns whether `node` is settled.
+  bool resumeUntil(const PlanningGraph& graph, NodeIndex node, double bound);
+  void push(double d, NodeIndex node);
+  QueueEntry pop();
+  void settle(const PlanningGraph& graph, NodeIndex u, double d);
+  void finishPath(const PlanningGraph& graph, const Eigen::Vector2d& robot,
+                  const Eigen::Vector2d& goal, NodeIndex exit, PlanResult& result) const;
+
+  ScoredGraphPlannerParams params_;
+  std::unordered_set<NodeId> blacklist_;
+  CommitmentPolicy commitment_;
+  CoarseGrid grid_;
+  // Per-plan scratch sized to the graph, kept to avoid reallocation.
+  std::vector<double> dist_;
+  std::vector<double> exit_cost_;  // auxiliary edge cost per node (+inf: none)
+  std::vector<uint8_t> exact_exit_;
+  std::vector<NodeIndex> parent_;
+  std::vector<uint8_t> settled_;
+  std::vector<NodeIndex> near_goal_;
+  std::vector<QueueEntry> queue_;
+};
+
+// The point `distance` metres along a polyline (its last point when shorter).
+Eigen::Vector2d pointAlongPath(const std::vector<Eigen::Vector2d>& path, double distance);
+
+}  // namespace wildos

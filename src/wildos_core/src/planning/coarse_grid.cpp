@@ -1,0 +1,281 @@
+#include "wildos_core/planning/coarse_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace wildos {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+// Values of blocked_: the search enters only kFree cells.
+constexpr uint8_t kFree = 0, kExplored = 1, kGuard = 2;
+
+}  // namespace
+
+CoarseGrid::CoarseGrid(const CoarseGridParams& params) : params_(params) {
+  if (!(params.cell_size > 0.0) || !std::isfinite(params.cell_size))
+    throw std::invalid_argument("CoarseGrid: cell_size must be positive");
+  if (!(params.margin >= 0.0) || !std::isfinite(params.margin))
+    throw std::invalid_argument("CoarseGrid: margin must be >= 0");
+  margin_ = std::max(params.margin, params.cell_size);
+}
+
+bool CoarseGrid::worldToCell(const Eigen::Vector2d& p, int& ix, int& iy) const {
+  const double fx = std::floor((p.x() - origin_.x()) / params_.cell_size);
+  const double fy = std::floor((p.y() - origin_.y()) / params_.cell_size);
+  // Compare as doubles first: a far point would overflow the int conversion.
+  if (!(fx >= 0.0 && fx < width_ && fy >= 0.0 && fy < height_)) return false;
+  ix = static_cast<int>(fx);
+  iy = static_cast<int>(fy);
+  return true;
+}
+
+Eigen::Vector2d CoarseGrid::cellCenter(int ix, int iy) const {
+  return origin_ + params_.cell_size * Eigen::Vector2d(ix + 0.5, iy + 0.5);
+}
+
+void CoarseGrid::build(const PlanningGraph& graph) {
+  has_distances_ = false;
+  if (graph.numNodes() == 0) {
+    width_ = height_ = 0;
+    stride_ = 2;
+    blocked_.assign(4, kGuard);
+    dist_.assign(4, kInf);
+    return;
+  }
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (NodeIndex i = 0; i < graph.numNodes(); ++i) {
+    const PlanningNode& v = graph.node(i);
+    lo = lo.cwiseMin(v.position - Eigen::Vector2d::Constant(v.explored_radius));
+    hi = hi.cwiseMax(v.position + Eigen::Vector2d::Constant(v.explored_radius));
+    for (const Eigen::Vector2f& p : v.frontier_points) {
+      if (!p.allFinite()) continue;
+      lo = lo.cwiseMin(p.cast<double>());
+      hi = hi.cwiseMax(p.cast<double>());
+    }
+  }
+  const double cs = params_.cell_size;
+  origin_ = ((lo.array() - margin_) / cs).floor() * cs;
+  const Eigen::Array2d cells = ((hi - origin_).array() + margin_) / cs;
+  const double w = std::max(1.0, std::ceil(cells.x())), h = std::max(1.0, std::ceil(cells.y()));
+  if ((w + 2.0) * (h + 2.0) > static_cast<double>(params_.max_cells))
+    throw std::length_error("CoarseGrid: the graph spans " + std::to_string(w * cs) + " x " +
+                            std::to_string(h * cs) + " m, more than max_cells allows");
+  width_ = static_cast<int>(w);
+  height_ = static_cast<int>(h);
+  stride_ = width_ + 2;
+  rasteriseExplored(graph);
+  dist_.assign(blocked_.size(), kInf);
+}
+
+void CoarseGrid::rasteriseExplored(const PlanningGraph& graph) {
+  // Each disc adds +1 at the first and -1 past the last cell of its span in every
+  // row it covers; a running sum along the row then counts the discs over each
+  // cell. Cost: the rows the discs cover plus the cells, not the discs' area.
+  const int row = width_ + 1;
+  span_counts_.assign(size_t(row) * size_t(height_), 0);
+  const double cs = params_.cell_size;
+  for (NodeIndex i = 0; i < graph.numNodes(); ++i) {
+    const PlanningNode& v = graph.node(i);
+    const double r = v.explored_radius;
+    if (r <= 0.0) continue;
+    // Cell centres are at origin + (k + 0.5) cs; a centre c lies in the disc when
+    // |c - p| <= r.
+    const double gx = (v.position.x() - origin_.x()) / cs - 0.5;
+    const double gy = (v.position.y() - origin_.y()) / cs - 0.5;
+    const double rc = r / cs;
+    const int y0 = std::max(0, static_cast<int>(std::ceil(gy - rc)));
+    const int y1 = std::min(height_ - 1, static_cast<int>(std::floor(gy + rc)));
+    for (int iy = y0; iy <= y1; ++iy) {
+      const double dy = iy - gy;
+      const double half = std::sqrt(std::max(0.0, rc * rc - dy * dy));
+      const int x0 = std::max(0, static_cast<int>(std::ceil(gx - half)));
+      const int x1 = std::min(width_ - 1, static_cast<int>(std::floor(gx + half)));
+      if (x0 > x1) continue;
+      int32_t* counts = span_counts_.data() + size_t(iy) * size_t(row);
+      ++counts[x0];
+      --counts[x1 + 1];
+    }
+  }
+  blocked_.assign(size_t(stride_) * size_t(height_ + 2), kGuard);
+  for (int iy = 0; iy < height_; ++iy) {
+    const int32_t* counts = span_counts_.data() + size_t(iy) * size_t(row);
+    uint8_t* out = blocked_.data() + padded(0, iy);
+    int32_t running = 0;
+    for (int ix = 0; ix < width_; ++ix) {
+      running += counts[ix];
+      out[ix] = running > 0 ? kExplored : kFree;
+    }
+  }
+}
+
+void CoarseGrid::seed(size_t cell, double d) {
+  const float df = static_cast<float>(d);
+  if (df < dist_[cell]) {
+    dist_[cell] = df;
+    seeds_.push_back({df, static_cast<uint32_t>(cell)});
+  }
+}
+
+void CoarseGrid::computeDistances(const Eigen::Vector2d& goal) {
+  if (!goal.allFinite()) throw std::invalid_argument("CoarseGrid: goal is not finite");
+  goal_ = goal;
+  has_distances_ = true;
+  std::fill(dist_.begin(), dist_.end(), kInf);
+  seeds_.clear();
+  if (width_ == 0 || height_ == 0) return;
+
+  int gx, gy;
+  if (worldToCell(goal, gx, gy)) {
+    const size_t cell = padded(gx, gy);
+    if (blocked_[cell] == kExplored) openGoalRegion(cell);
+    seed(cell, (cellCenter(gx, gy) - goal).norm());
+  } else {
+    const double x_end = origin_.x() + width_ * params_.cell_size;
+    const double y_end = origin_.y() + height_ * params_.cell_size;
+    auto seedBorder = [&](int ix, int iy) {
+      const size_t c = padded(ix, iy);
+      if (blocked_[c] == kFree) seed(c, (cellCenter(ix, iy) - goal).norm());
+    };
+    if (goal.x() < origin_.x())
+      for (int iy = 0; iy < height_; ++iy) seedBorder(0, iy);
+    if (goal.x() >= x_end)
+      for (int iy = 0; iy < height_; ++iy) seedBorder(width_ - 1, iy);
+    if (goal.y() < origin_.y())
+      for (int ix = 0; ix < width_; ++ix) seedBorder(ix, 0);
+    if (goal.y() >= y_end)
+      for (int ix = 0; ix < width_; ++ix) seedBorder(ix, height_ - 1);
+  }
+  if (!seeds_.empty()) {
+    std::sort(seeds_.begin(), seeds_.end(), [](const Seed& a, const Seed& b) { return a.d < b.d; });
+    search();
+  }
+  for (uint32_t c : opened_) blocked_[c] = kExplored;
+  opened_.clear();
+}
+
+void CoarseGrid::openGoalRegion(size_t goal_cell) {
+  // Read literally, a goal inside explored space (an object the robot has seen
+  // but no node reaches within goal_radius) would leave every frontier at +inf
+  // and the planner without a plan. The explored cells side-connected to the
+  // goal's cell are opened for this one search instead: the goal is then reached
+  // through its own explored region, never through unrelated explored space.
+  const ptrdiff_t s = stride_;
+  const ptrdiff_t sides[4] = {1, -1, s, -s};
+  opened_.clear();
+  blocked_[goal_cell] = kFree;
+  opened_.push_back(static_cast<uint32_t>(goal_cell));
+  for (size_t k = 0; k < opened_.size(); ++k) {
+    for (ptrdiff_t step : sides) {
+      const size_t n = static_cast<size_t>(static_cast<ptrdiff_t>(opened_[k]) + step);
+      if (blocked_[n] != kExplored) continue;
+      blocked_[n] = kFree;
+      opened_.push_back(static_cast<uint32_t>(n));
+    }
+  }
+}
+
+void CoarseGrid::search() {
+  // Dijkstra with a bucket queue whose bucket width is the smallest step (one
+  // cell): a cell in the lowest bucket cannot be improved through another cell
+  // of that bucket, so the bucket is settled in any order and the result is
+  // exact. A step adds less than two widths (sqrt 2), so three rotating buckets
+  // hold the whole front; seeds join when the front reaches their bucket.
+  // O(cells) with no heap: the front is a list the search appends to.
+  const double inv_width = 1.0 / params_.cell_size;
+  auto bucketOf = [inv_width](float d) { return static_cast<int64_t>(std::floor(d * inv_width)); };
+  const float straight = static_cast<float>(params_.cell_size);
+  const float diagonal = static_cast<float>(params_.cell_size * std::sqrt(2.0));
+  const ptrdiff_t s = stride_;
+  const ptrdiff_t straight_steps[4] = {1, -1, s, -s};
+  // A diagonal step needs both cells it squeezes between to be free: otherwise
+  // the path would slip through the corner of two explored cells.
+  const ptrdiff_t diagonal_steps[4][3] = {
+      {1 + s, 1, s}, {1 - s, 1, -s}, {-1 + s, -1, s}, {-1 - s, -1, -s}};
+  settled_.assign(dist_.size(), 0);
+  for (auto& b : buckets_) b.clear();
+  float* dist = dist_.data();
+  uint8_t* settled = settled_.data();
+  const uint8_t* blocked = blocked_.data();
+
+  size_t next_seed = 0;
+  int64_t current = bucketOf(seeds_.front().d);
+  while (true) {
+    while (next_seed < seeds_.size() && bucketOf(seeds_[next_seed].d) <= current)
+      buckets_[current % 3].push_back(seeds_[next_seed++].cell);
+    std::vector<uint32_t>& bucket = buckets_[current % 3];
+    if (bucket.empty()) {
+      if (buckets_[(current + 1) % 3].empty() && buckets_[(current + 2) % 3].empty()) {
+        if (next_seed == seeds_.size()) break;
+        current = bucketOf(seeds_[next_seed].d);  // skip the gap to the next seed
+      } else {
+        ++current;
+      }
+      continue;
+    }
+    for (size_t k = 0; k < bucket.size(); ++k) {
+      const ptrdiff_t c = bucket[k];
+      if (settled[c]) continue;  // an older entry of a cell settled cheaper
+      settled[c] = 1;
+      const float d = dist[c];
+      auto relax = [&](ptrdiff_t n, float step) {
+        const float nd = d + step;
+        if (nd < dist[n]) {
+          dist[n] = nd;
+          // Never the current bucket, even if rounding puts nd on its edge.
+          const int64_t b = std::max(bucketOf(nd), current + 1);
+          buckets_[b % 3].push_back(static_cast<uint32_t>(n));
+        }
+      };
+      for (ptrdiff_t step : straight_steps)
+        if (!blocked[c + step]) relax(c + step, straight);
+      for (const auto& step : diagonal_steps)
+        if (!blocked[c + step[0]] && !blocked[c + step[1]] && !blocked[c + step[2]])
+          relax(c + step[0], diagonal);
+    }
+    bucket.clear();
+    ++current;
+  }
+}
+
+double CoarseGrid::pointDistance(const Eigen::Vector2d& p, double best) const {
+  int ix, iy;
+  if (!worldToCell(p, ix, iy)) return std::numeric_limits<double>::infinity();
+  const double euclidean = (p - goal_).norm();
+  // d~(p) >= |p - goal|: a point that cannot beat `best` needs no grid look-up.
+  if (euclidean >= best) return std::numeric_limits<double>::infinity();
+  double d_min = std::numeric_limits<double>::infinity();
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int nx = ix + dx, ny = iy + dy;
+      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+      const double d_cell = dist_[padded(nx, ny)];
+      if (d_cell >= std::min(d_min, best)) continue;  // the hop only adds to it
+      d_min = std::min(d_min, d_cell + (p - cellCenter(nx, ny)).norm());
+    }
+  }
+  return std::max(d_min, euclidean);
+}
+
+double CoarseGrid::safeDistance(const std::vector<Eigen::Vector2f>& points) const {
+  double best = std::numeric_limits<double>::infinity();
+  if (!has_distances_) return best;
+  for (const Eigen::Vector2f& p : points) {
+    if (!p.allFinite()) continue;
+    best = std::min(best, pointDistance(p.cast<double>(), best));
+  }
+  return best;
+}
+
+double CoarseGrid::safeDistance(const PlanningGraph& graph, NodeIndex index) const {
+  const PlanningNode& v = graph.node(index);
+  if (!v.frontier_points.empty()) return safeDistance(v.frontier_points);
+  if (!has_distances_) return std::numeric_limits<double>::infinity();
+  return pointDistance(v.position, std::numeric_limits<double>::infinity());
+}
+
+}  // namespace wildos

@@ -1,0 +1,197 @@
+#include "wildos_core/planning/planning_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace wildos {
+namespace {
+
+// Bucket size of the nearest-node index: about the node spacing of a navigation
+// graph (r^f_max), so a query near the graph touches a handful of buckets.
+constexpr double kIndexCellSize = 4.0;
+constexpr NodeIndex kNoIndex = std::numeric_limits<NodeIndex>::max();
+
+}  // namespace
+
+PlanningGraph::PlanningGraph(int n_bins) : n_bins_(n_bins), spatial_index_(kIndexCellSize) {
+  if (n_bins < 1) throw std::invalid_argument("PlanningGraph: n_bins must be >= 1");
+}
+
+PlanningGraph PlanningGraph::fromNavGraph(const NavGraph& graph, int n_bins) {
+  PlanningGraph out(n_bins);
+  out.reserve(graph.numNodes());
+  graph.forEachNode([&](const NavNode& v) {
+    out.addNode(v.id, v.position, v.explored_radius, v.isFrontier(), v.frontier_points);
+  });
+  // NavGraph already stores each edge in both end nodes: copy every node's own
+  // list, which writes the adjacency in order instead of scattering the far ends.
+  size_t directed = 0;
+  graph.forEachNode([&](const NavNode& v) {
+    std::vector<PlanningEdge>& adjacency = out.adjacency_[out.requireIndex(v.id)];
+    adjacency.reserve(v.edges.size());
+    for (const NavEdge& e : v.edges) {
+      if (!std::isfinite(e.cost) || e.cost < 0.0f)
+        throw std::invalid_argument("PlanningGraph: edge from " + std::to_string(v.id) +
+                                    " has an invalid cost");
+      adjacency.push_back({out.requireIndex(e.to), e.cost});
+    }
+    directed += v.edges.size();
+  });
+  out.num_edges_ = directed / 2;
+  return out;
+}
+
+void PlanningGraph::reserve(size_t num_nodes) {
+  nodes_.reserve(num_nodes);
+  adjacency_.reserve(num_nodes);
+  score_slot_.reserve(num_nodes);
+}
+
+bool PlanningGraph::insertId(NodeId id, NodeIndex index) {
+  if (indexOf(id)) return false;
+  const size_t dense_limit = std::max<size_t>(size_t(1) << 16, 4 * (nodes_.size() + 1));
+  if (id < dense_limit) {
+    if (id >= index_by_id_.size())
+      index_by_id_.resize(std::max<size_t>(size_t(id) + 1, 2 * index_by_id_.size()), kNoIndex);
+    index_by_id_[id] = index;
+  } else {
+    sparse_index_.emplace(id, index);
+  }
+  return true;
+}
+
+NodeIndex PlanningGraph::addNode(NodeId id, const Eigen::Vector2d& position, float explored_radius,
+                                 bool is_frontier, std::vector<Eigen::Vector2f> frontier_points) {
+  if (!position.allFinite())
+    throw std::invalid_argument("PlanningGraph: node " + std::to_string(id) +
+                                " has a non-finite position");
+  if (!std::isfinite(explored_radius) || explored_radius < 0.0f)
+    throw std::invalid_argument("PlanningGraph: node " + std::to_string(id) +
+                                " has an invalid explored radius");
+  const NodeIndex index = static_cast<NodeIndex>(nodes_.size());
+  if (!insertId(id, index))
+    throw std::invalid_argument("PlanningGraph: duplicate node id " + std::to_string(id));
+  PlanningNode node;
+  node.id = id;
+  node.position = position;
+  node.explored_radius = explored_radius;
+  node.is_frontier = is_frontier;
+  node.frontier_points = std::move(frontier_points);
+  nodes_.push_back(std::move(node));
+  adjacency_.emplace_back();
+  score_slot_.push_back(-1);
+  if (is_frontier) frontier_indices_.push_back(index);
+  spatial_index_.insert(index, position);
+  return index;
+}
+
+NodeIndex PlanningGraph::requireIndex(NodeId id) const {
+  const std::optional<NodeIndex> index = indexOf(id);
+  if (!index) throw std::invalid_argument("PlanningGraph: unknown node id " + std::to_string(id));
+  return *index;
+}
+
+void PlanningGraph::addEdge(NodeId a, NodeId b, float cost) {
+  const NodeIndex ia = requireIndex(a), ib = requireIndex(b);
+  if (ia == ib) throw std::invalid_argument("PlanningGraph: self loop at " + std::to_string(a));
+  // Dijkstra is only correct for non-negative costs.
+  if (!std::isfinite(cost) || cost < 0.0f)
+    throw std::invalid_argument("PlanningGraph: edge " + std::to_string(a) + "-" +
+                                std::to_string(b) + " has an invalid cost");
+  adjacency_[ia].push_back({ib, cost});
+  adjacency_[ib].push_back({ia, cost});
+  ++num_edges_;
+}
+
+void PlanningGraph::setScores(NodeId id, const std::vector<float>& scores, float distance) {
+  const NodeIndex index = requireIndex(id);
+  if (static_cast<int>(scores.size()) != n_bins_)
+    throw std::invalid_argument("PlanningGraph: node " + std::to_string(id) + " got " +
+                                std::to_string(scores.size()) + " scores for " +
+                                std::to_string(n_bins_) + " bins");
+  int32_t slot = score_slot_[index];
+  if (slot < 0) {
+    if (!free_slots_.empty()) {
+      slot = free_slots_.back();
+      free_slots_.pop_back();
+    } else {
+      slot = static_cast<int32_t>(score_distance_.size());
+      score_distance_.push_back(0.0f);
+      score_values_.resize(score_values_.size() + n_bins_);
+    }
+    score_slot_[index] = slot;
+  }
+  std::copy(scores.begin(), scores.end(), score_values_.begin() + size_t(slot) * n_bins_);
+  score_distance_[slot] = distance;
+}
+
+void PlanningGraph::clearScores(NodeId id) {
+  const NodeIndex index = requireIndex(id);
+  if (score_slot_[index] < 0) return;
+  free_slots_.push_back(score_slot_[index]);
+  score_slot_[index] = -1;
+}
+
+std::optional<NodeIndex> PlanningGraph::indexOf(NodeId id) const {
+  if (id < index_by_id_.size() && index_by_id_[id] != kNoIndex) return index_by_id_[id];
+  if (sparse_index_.empty()) return std::nullopt;
+  const auto it = sparse_index_.find(id);
+  if (it == sparse_index_.end()) return std::nullopt;
+  return it->second;
+}
+
+const float* PlanningGraph::scores(NodeIndex index) const {
+  const int32_t slot = score_slot_[index];
+  return slot < 0 ? nullptr : score_values_.data() + size_t(slot) * n_bins_;
+}
+
+float PlanningGraph::scoreDistance(NodeIndex index) const {
+  const int32_t slot = score_slot_[index];
+  return slot < 0 ? std::numeric_limits<float>::infinity() : score_distance_[slot];
+}
+
+int PlanningGraph::headingBin(const Eigen::Vector2d& direction, int n_bins) {
+  const double bin_width = 2.0 * M_PI / n_bins;
+  const long k = std::lround(std::atan2(direction.y(), direction.x()) / bin_width);
+  // atan2 spans (-pi, pi]: negative headings wrap to the upper bins.
+  return static_cast<int>(((k % n_bins) + n_bins) % n_bins);
+}
+
+std::optional<NodeIndex> PlanningGraph::nearestNode(const Eigen::Vector2d& p) const {
+  if (nodes_.empty() || !p.allFinite()) return std::nullopt;
+  std::vector<uint32_t> candidates;
+  // Grow a square around p until the best node lies within its inscribed circle:
+  // no node outside the square can then be nearer.
+  for (double half = kIndexCellSize;; half *= 2.0) {
+    candidates.clear();
+    spatial_index_.queryBox(p - Eigen::Vector2d::Constant(half),
+                            p + Eigen::Vector2d::Constant(half), candidates);
+    double best = std::numeric_limits<double>::infinity();
+    std::optional<NodeIndex> best_index;
+    for (uint32_t i : candidates) {
+      const double d = (nodes_[i].position - p).squaredNorm();
+      if (d < best || (d == best && i < *best_index)) {
+        best = d;
+        best_index = i;
+      }
+    }
+    if (best_index && (best <= half * half || candidates.size() == nodes_.size()))
+      return best_index;
+  }
+}
+
+void PlanningGraph::nodesWithin(const Eigen::Vector2d& p, double radius,
+                                std::vector<NodeIndex>& out) const {
+  if (!p.allFinite() || !std::isfinite(radius) || radius < 0.0) return;
+  std::vector<uint32_t> candidates;
+  spatial_index_.queryBox(p - Eigen::Vector2d::Constant(radius),
+                          p + Eigen::Vector2d::Constant(radius), candidates);
+  const double r2 = radius * radius;
+  for (uint32_t i : candidates)
+    if ((nodes_[i].position - p).squaredNorm() <= r2) out.push_back(i);
+}
+
+}  // namespace wildos

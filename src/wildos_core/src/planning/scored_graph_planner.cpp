@@ -1,0 +1,312 @@
+#include "wildos_core/planning/scored_graph_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace wildos {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr NodeIndex kNoParent = std::numeric_limits<NodeIndex>::max();
+
+void require(bool ok, const char* what) {
+  if (!ok) throw std::invalid_argument(std::string("ScoredGraphPlanner: ") + what);
+}
+
+}  // namespace
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kExactSolution:
+      return "exact solution";
+    case PlanStatus::kApproximateSolution:
+      return "approximate solution";
+    case PlanStatus::kGoalReached:
+      return "goal reached";
+    case PlanStatus::kNoSolution:
+      return "no solution";
+    case PlanStatus::kExhausted:
+      return "exhausted";
+    case PlanStatus::kNoStart:
+      return "no start";
+    case PlanStatus::kInvalidGoal:
+      return "invalid goal";
+  }
+  return "unknown";
+}
+
+CommitmentPolicy::CommitmentPolicy(const CommitmentParams& params) : params_(params) {
+  if (!(params.cost_ratio >= 1.0))
+    throw std::invalid_argument("CommitmentPolicy: cost_ratio must be >= 1");
+}
+
+Eigen::Vector2d pointAlongPath(const std::vector<Eigen::Vector2d>& path, double distance) {
+  if (path.empty()) return Eigen::Vector2d::Zero();
+  double left = std::max(0.0, distance);
+  for (size_t k = 1; k < path.size(); ++k) {
+    const Eigen::Vector2d step = path[k] - path[k - 1];
+    const double length = step.norm();
+    if (left <= length && length > 0.0) return path[k - 1] + step * (left / length);
+    left -= length;
+  }
+  return path.back();
+}
+
+ScoredGraphPlanner::ScoredGraphPlanner(const ScoredGraphPlannerParams& params)
+    : params_(params),
+      blacklist_(params.blacklist.begin(), params.blacklist.end()),
+      commitment_(params.commitment),
+      grid_(params.coarse_grid) {
+  require(params.alpha > 0.0 && std::isfinite(params.alpha), "alpha must be > 0");
+  require(params.epsilon >= 0.0 && std::isfinite(params.epsilon), "epsilon must be >= 0");
+  require(params.n_bins >= 1, "n_bins must be >= 1");
+  require(params.s_def >= 0.0 && params.s_def <= 1.0, "s_def must lie in [0, 1]");
+  require(params.d_local >= 0.0 && std::isfinite(params.d_local), "d_local must be >= 0");
+  require(params.goal_radius >= 0.0 && std::isfinite(params.goal_radius),
+          "goal_radius must be >= 0");
+  require(params.d_reach >= 0.0 && std::isfinite(params.d_reach), "d_reach must be >= 0");
+  require(params.max_start_distance > 0.0, "max_start_distance must be > 0");
+  require(!params.constant_z || (*params.constant_z > 0.0 && std::isfinite(*params.constant_z)),
+          "constant_z must be > 0");
+}
+
+void ScoredGraphPlanner::setBlacklist(const std::vector<NodeId>& ids) {
+  params_.blacklist = ids;
+  blacklist_ = std::unordered_set<NodeId>(ids.begin(), ids.end());
+}
+
+double ScoredGraphPlanner::z(double s) const {
+  if (params_.constant_z) return *params_.constant_z;
+  const double v = s + params_.epsilon;
+  return v > 0.0 ? 1.0 - params_.alpha * std::log(v) : kInf;
+}
+
+double ScoredGraphPlanner::scoreOf(const PlanningGraph& graph, NodeIndex index, int bin) const {
+  const float* s = graph.scores(index);
+  if (s == nullptr || !std::isfinite(s[bin])) return params_.s_def;
+  return std::clamp(static_cast<double>(s[bin]), 0.0, 1.0);
+}
+
+void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::Vector2d& goal,
+                                      PlanResult& result) {
+  const size_t n = graph.numNodes();
+  exit_cost_.assign(n, kInf);
+  exact_exit_.assign(n, 0);
+  near_goal_.clear();
+  graph.nodesWithin(goal, params_.goal_radius, near_goal_);
+  for (NodeIndex i : near_goal_) {
+    if (isBlacklisted(graph.node(i).id)) continue;
+    exit_cost_[i] = (graph.node(i).position - goal).norm();
+    exact_exit_[i] = 1;
+  }
+  const std::vector<NodeIndex>& frontiers = graph.frontierIndices();
+  if (frontiers.empty()) return;
+  // One search from the goal gives d~ of every frontier (DESIGN principle 6).
+  grid_.build(graph);
+  grid_.computeDistances(goal);
+  result.frontier_edges.reserve(frontiers.size());
+  for (NodeIndex i : frontiers) {
+    const PlanningNode& v = graph.node(i);
+    FrontierEdge e;
+    e.id = v.id;
+    e.bin = graph.headingBin(goal - v.position);
+    e.score = scoreOf(graph, i, e.bin);
+    e.z = z(e.score);
+    e.safe_distance = grid_.safeDistance(graph, i);
+    e.blacklisted = isBlacklisted(v.id);
+    // z = inf (a zero score with epsilon = 0) times d~ = 0 would be NaN.
+    e.cost = e.blacklisted || std::isinf(e.z) || std::isinf(e.safe_distance)
+                 ? kInf
+                 : e.z * e.safe_distance;
+    // A frontier node within goal_radius already joins the goal exactly.
+    if (!exact_exit_[i]) exit_cost_[i] = e.cost;
+    result.frontier_edges.push_back(e);
+  }
+}
+
+// The queue is a 4-ary min-heap: half the depth of a binary heap, and the four
+// children of an entry (16 bytes each) share one cache line.
+void ScoredGraphPlanner::push(double d, NodeIndex node) {
+  const QueueEntry e{d, node};
+  size_t i = queue_.size();
+  queue_.push_back(e);
+  while (i > 0) {
+    const size_t parent = (i - 1) / 4;
+    if (!(e < queue_[parent])) break;
+    queue_[i] = queue_[parent];
+    i = parent;
+  }
+  queue_[i] = e;
+}
+
+ScoredGraphPlanner::QueueEntry ScoredGraphPlanner::pop() {
+  const QueueEntry top = queue_.front();
+  const QueueEntry last = queue_.back();
+  queue_.pop_back();
+  const size_t n = queue_.size();
+  if (n == 0) return top;
+  size_t i = 0;
+  while (true) {
+    const size_t first = 4 * i + 1;
+    if (first >= n) break;
+    size_t best = first;
+    const size_t end = std::min(first + 4, n);
+    for (size_t c = first + 1; c < end; ++c)
+      if (queue_[c] < queue_[best]) best = c;
+    if (!(queue_[best] < last)) break;
+    queue_[i] = queue_[best];
+    i = best;
+  }
+  queue_[i] = last;
+  return top;
+}
+
+void ScoredGraphPlanner::settle(const PlanningGraph& graph, NodeIndex u, double d) {
+  settled_[u] = 1;
+  // No test for settled neighbours: with non-negative costs they never improve,
+  // and the unpredictable branch would cost more than the comparison it saves.
+  for (const PlanningEdge& e : graph.edges(u)) {
+    const double nd = d + e.cost;
+    if (nd < dist_[e.to]) {
+      dist_[e.to] = nd;
+      parent_[e.to] = u;
+      push(nd, e.to);
+    }
+  }
+}
+
+std::optional<NodeIndex> ScoredGraphPlanner::search(const PlanningGraph& graph, NodeIndex start) {
+  const NodeIndex goal_node = static_cast<NodeIndex>(graph.numNodes());
+  dist_.assign(graph.numNodes(), kInf);
+  parent_.assign(graph.numNodes(), kNoParent);
+  settled_.assign(graph.numNodes(), 0);
+  queue_.clear();
+  // Every path to the auxiliary goal ends with an auxiliary edge, so a node at
+  // distance d cannot lead to the goal for less than d + min_exit: the goal entry
+  // is queued at its cost minus min_exit, and once popped no node left can beat it.
+  // This keeps the search near the robot when the exits cost far more than the
+  // way to them (z d~, with z from about 1 up to 139), and is exact.
+  double min_exit = kInf;
+  for (double c : exit_cost_) min_exit = std::min(min_exit, c);
+  if (std::isinf(min_exit)) return std::nullopt;
+  double best = kInf;
+  std::optional<NodeIndex> exit;
+  dist_[start] = 0.0;
+  push(0.0, start);
+  while (!queue_.empty()) {
+    const QueueEntry e = pop();
+    if (e.node == goal_node) return exit;
+    if (settled_[e.node]) continue;  // lazy deletion of superseded entries
+    const double through = e.d + exit_cost_[e.node];
+    if (through < best) {
+      best = through;
+      exit = e.node;
+      push(through - min_exit, goal_node);
+    }
+    settle(graph, e.node, e.d);
+  }
+  return exit;
+}
+
+bool ScoredGraphPlanner::resumeUntil(const PlanningGraph& graph, NodeIndex node, double bound) {
+  const NodeIndex goal_node = static_cast<NodeIndex>(graph.numNodes());
+  while (!settled_[node] && !queue_.empty() && queue_.front().d <= bound) {
+    const QueueEntry e = pop();
+    if (e.node == goal_node || settled_[e.node]) continue;
+    settle(graph, e.node, e.d);
+  }
+  return settled_[node] != 0;
+}
+
+void ScoredGraphPlanner::finishPath(const PlanningGraph& graph, const Eigen::Vector2d& robot,
+                                    const Eigen::Vector2d& goal, NodeIndex exit,
+                                    PlanResult& result) const {
+  std::vector<NodeIndex> chain;
+  for (NodeIndex v = exit; v != kNoParent; v = parent_[v]) chain.push_back(v);
+  std::reverse(chain.begin(), chain.end());
+  result.node_path.reserve(chain.size());
+  result.path.reserve(chain.size() + 2);
+  result.path.push_back(robot);
+  for (NodeIndex v : chain) {
+    result.node_path.push_back(graph.node(v).id);
+    result.path.push_back(graph.node(v).position);
+  }
+  if (exact_exit_[exit]) {
+    result.path.push_back(goal);
+  } else if (!graph.node(exit).frontier_points.empty()) {
+    // As the authors do: end where the frontier is, not at the node that sees it.
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2f& p : graph.node(exit).frontier_points) mean += p.cast<double>();
+    result.path.push_back(mean / static_cast<double>(graph.node(exit).frontier_points.size()));
+  }
+  result.local_goal = pointAlongPath(result.path, params_.d_local);
+}
+
+PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vector2d& robot,
+                                    const Eigen::Vector2d& goal) {
+  if (graph.numBins() != params_.n_bins)
+    throw std::invalid_argument("ScoredGraphPlanner: the graph has " +
+                                std::to_string(graph.numBins()) + " heading bins, N_bins is " +
+                                std::to_string(params_.n_bins));
+  PlanResult result;
+  result.local_goal = robot;
+  if (!goal.allFinite()) {
+    result.status = PlanStatus::kInvalidGoal;
+    return result;
+  }
+  if (robot.allFinite() && (robot - goal).norm() <= params_.d_reach) {
+    result.status = PlanStatus::kGoalReached;
+    result.cost = 0.0;
+    result.path = {robot, goal};
+    result.local_goal = goal;
+    commitment_.record(std::nullopt);
+    return result;
+  }
+  const std::optional<NodeIndex> start = graph.nearestNode(robot);
+  if (!start || (graph.node(*start).position - robot).norm() > params_.max_start_distance) {
+    result.status = PlanStatus::kNoStart;
+    return result;
+  }
+  result.start_node = graph.node(*start).id;
+
+  addExitEdges(graph, goal, result);
+  std::optional<NodeIndex> exit = search(graph, *start);
+  if (!exit) {
+    const bool exhausted = graph.numFrontierNodes() == 0 && near_goal_.empty();
+    result.status = exhausted ? PlanStatus::kExhausted : PlanStatus::kNoSolution;
+    commitment_.record(std::nullopt);
+    return result;
+  }
+
+  // Commitment applies to exploration only: a path to the goal itself always wins.
+  const std::optional<NodeId> held = commitment_.held();
+  if (held && !exact_exit_[*exit] && graph.node(*exit).id != *held) {
+    const std::optional<NodeIndex> h = graph.indexOf(*held);
+    // Still a frontier, not blacklisted and with a finite d~.
+    if (h && !exact_exit_[*h] && std::isfinite(exit_cost_[*h])) {
+      const double best = dist_[*exit] + exit_cost_[*exit];
+      // Search on only as far as the held frontier could still be kept.
+      if (resumeUntil(graph, *h, commitment_.keepBound(best) - exit_cost_[*h]) &&
+          commitment_.keep(dist_[*h] + exit_cost_[*h], best)) {
+        exit = *h;
+        result.held_by_commitment = true;
+      }
+    }
+  }
+
+  result.cost = dist_[*exit] + exit_cost_[*exit];
+  if (exact_exit_[*exit]) {
+    result.status = PlanStatus::kExactSolution;
+  } else {
+    result.status = PlanStatus::kApproximateSolution;
+    result.chosen_frontier = graph.node(*exit).id;
+  }
+  commitment_.record(result.chosen_frontier);
+  finishPath(graph, robot, goal, *exit, result);
+  return result;
+}
+
+}  // namespace wildos

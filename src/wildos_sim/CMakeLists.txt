@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.16)
+project(wildos_sim)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp rosgraph_msgs std_msgs geometry_msgs nav_msgs sensor_msgs tf2_ros wildos_msgs wildos_core)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(ompl REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(benchmark QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES wildos_sim_core
+  CATKIN_DEPENDS wildos_core
+  DEPENDS EIGEN3
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}
+  ${OpenCV_INCLUDE_DIRS})
+
+# The ROS-free simulator: world, sensors, robot, local planner, missions.
+add_library(wildos_sim_core
+  src/world/world.cpp
+  src/world/world_raster.cpp
+  src/world/world_loader.cpp
+  src/world/procedural.cpp
+  src/sensors/obstacle_index.cpp
+  src/sensors/camera_rig.cpp
+  src/sensors/camera_renderer.cpp
+  src/sensors/lidar.cpp
+  src/sensors/local_map_sensor.cpp
+  src/robot/unicycle.cpp
+  src/planning/local_planner.cpp
+  src/planning/path_follower.cpp
+  src/planning/geodesic.cpp
+  src/mission/mission_metrics.cpp
+  src/mission/mission_picture.cpp
+  src/mission/simulation.cpp
+)
+target_link_libraries(wildos_sim_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} yaml-cpp ${OpenCV_LIBS})
+target_compile_definitions(wildos_sim_core PUBLIC
+  WILDOS_SIM_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
+
+add_executable(sim_node src/ros/sim_node.cpp)
+target_link_libraries(sim_node wildos_sim_core ${catkin_LIBRARIES})
+add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
+
+add_executable(straight_to_goal_node src/ros/straight_to_goal_node.cpp)
+target_link_libraries(straight_to_goal_node ${catkin_LIBRARIES})
+
+if(benchmark_FOUND)
+  add_executable(sim_benchmark bench/sim_benchmark.cpp)
+  target_link_libraries(sim_benchmark wildos_sim_core benchmark::benchmark)
+endif()
+
+install(TARGETS wildos_sim_core sim_node straight_to_goal_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  file(GLOB sim_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/test test/test_*.cpp)
+  foreach(test_file ${sim_tests})
+    get_filename_component(name ${test_file} NAME_WE)
+    catkin_add_gtest(sim_${name} test/${test_file})
+    target_link_libraries(sim_${name} wildos_sim_core gtest_main)
+  endforeach()
+endif()

@@ -1,0 +1,35 @@
+// Top-down picture of a mission: the true world (ground classes, obstacles,
+// objects), the robot's trajectory, the final navigation graph in the paper's
+// colours, the goal, the prior goal g0 and the goal estimate.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "wildos_sim/world/world.h"
+#include "wildos_sim/world/world_raster.h"
+
+namespace wildos_sim {
+
+struct GraphDrawing {
+  std::vector<Vec2> free_nodes, frontier_nodes;
+  std::vector<std::pair<Vec2, Vec2>> edges;
+};
+
+struct MissionDrawing {
+  std::vector<Vec2> trajectory;
+  GraphDrawing graph;
+  std::optional<Vec2> estimate;  // triangulated goal, when there is one
+  std::string caption;
+};
+
+// pixels_per_metre is lowered automatically so that the picture stays below
+// max_side pixels on its longer side.
+cv::Mat drawMission(const World& world, const WorldRaster& raster, const MissionDrawing& drawing,
+                    double pixels_per_metre = 4.0, int max_side = 2400);
+
+}  // namespace wildos_sim

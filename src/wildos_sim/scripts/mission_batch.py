@@ -1,0 +1,74 @@
+#!/usr/bin/python3
+"""Runs worlds x planners x seeds through `wildos mission` and prints mean +- 95 % CI.
+
+Usage: mission_batch.py --wildos PATH --out DIR --worlds a,b --planners p,q --seeds 1,2,3
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+# Two-sided 97.5 % Student t quantiles, 1..30 degrees of freedom.
+T975 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+        2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+        2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+
+
+def mean_ci(values):
+    n = len(values)
+    if n == 0:
+        return float('nan'), 0.0
+    mean = sum(values) / n
+    if n < 2:
+        return mean, 0.0
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
+    t = T975[n - 2] if n - 1 <= len(T975) else 1.96
+    return mean, t * sd / math.sqrt(n)
+
+
+def fmt(values, digits=1):
+    mean, half = mean_ci(values)
+    return f"{mean:.{digits}f} ± {half:.{digits}f}" if values else "—"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--wildos', required=True)
+    ap.add_argument('--out', required=True)
+    ap.add_argument('--worlds', required=True)
+    ap.add_argument('--planners', required=True)
+    ap.add_argument('--seeds', required=True)
+    args = ap.parse_args()
+    worlds = args.worlds.split(',')
+    planners = args.planners.split(',')
+    seeds = [int(s) for s in args.seeds.split(',')]
+    rows = []
+    for world in worlds:
+        for planner in planners:
+            results = []
+            for seed in seeds:
+                out = os.path.join(args.out, f"{world}_{planner}_{seed}")
+                print(f"== {world} / {planner} / seed {seed}", flush=True)
+                subprocess.run([args.wildos, 'mission', '--world', world, '--planner', planner,
+                                '--seed', str(seed), '--out', out], check=False)
+                path = os.path.join(out, 'results.json')
+                if os.path.exists(path):
+                    with open(path) as f:
+                        results.append(json.load(f))
+                else:
+                    print(f"   no results.json in {out}", file=sys.stderr)
+            rows.append((world, planner, results))
+    print()
+    print("| world | planner | runs | success | path length [m] | time [s] | SPL | stops |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|")
+    for world, planner, results in rows:
+        ok = [r for r in results if r.get('success')]
+        print(f"| {world} | {planner} | {len(results)} | {len(ok)}/{len(results)} | "
+              f"{fmt([r['path_length_m'] for r in ok])} | {fmt([r['time_s'] for r in ok])} | "
+              f"{fmt([r['spl'] for r in results], 2)} | {fmt([r['stops'] for r in results])} |")
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,454 @@
+// wildos_sim node: runs a Simulation and publishes what the paper's robot would
+// (local traversability map, three cameras with CameraInfo, LiDAR, odometry, TF
+// map -> odom -> base_link -> sensors, /clock), takes the stack's local goal,
+// and at the end writes results.json and mission.png. In lockstep mode (the
+// default) simulated time advances only once the stack has answered the latest
+// local map, so a mission does not depend on how busy the machine is.
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <opencv2/imgcodecs.hpp>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+#include <std_msgs/String.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <wildos_msgs/NavGraph.h>
+
+#include "wildos_core/synthetic/synthetic_scene.h"
+#include "wildos_sim/mission/mission_picture.h"
+#include "wildos_sim/mission/simulation.h"
+#include "wildos_sim/world/world_loader.h"
+
+using namespace wildos_sim;
+
+namespace {
+
+geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& t, const std::string& parent,
+                                            const std::string& child, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped out;
+  out.header.stamp = stamp;
+  out.header.frame_id = parent;
+  out.child_frame_id = child;
+  out.transform.translation.x = t.translation().x();
+  out.transform.translation.y = t.translation().y();
+  out.transform.translation.z = t.translation().z();
+  const Eigen::Quaterniond q(t.rotation());
+  out.transform.rotation.x = q.x();
+  out.transform.rotation.y = q.y();
+  out.transform.rotation.z = q.z();
+  out.transform.rotation.w = q.w();
+  return out;
+}
+
+Eigen::Isometry3d planar(const wildos::Pose2D& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
+  t.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+template <class T>
+sensor_msgs::ImagePtr image(const std_msgs::Header& header, int w, int h, const std::string& enc,
+                            const std::vector<T>& data, int channels) {
+  sensor_msgs::ImagePtr img(new sensor_msgs::Image);
+  img->header = header;
+  img->width = w;
+  img->height = h;
+  img->encoding = enc;
+  img->step = static_cast<uint32_t>(w * channels * sizeof(T));
+  img->data.resize(img->step * h);
+  std::memcpy(img->data.data(), data.data(), img->data.size());
+  return img;
+}
+
+}  // namespace
+
+class SimNode {
+ public:
+  SimNode() : pnh_("~") {}
+
+  int run() {
+    std::string world_file, out_dir, planner_name;
+    pnh_.param<std::string>("world", world_file, "");
+    pnh_.param<std::string>("out_dir", out_dir, "");
+    pnh_.param<std::string>("planner", planner_name, "");
+    pnh_.param("lockstep", lockstep_, true);
+    pnh_.param("ack_timeout", ack_timeout_, 30.0);
+    pnh_.param("realtime_factor", realtime_factor_, 1.0);
+    pnh_.param("progress_period", progress_period_, 10.0);
+    pnh_.param<std::string>("fixed_frame", fixed_frame_, "map");
+    pnh_.param("publish_ground_truth", ground_truth_, true);
+    int seed = 0;
+    pnh_.param("seed", seed, seed);
+
+    SimulationConfig config;
+    pnh_.param("camera_width", config.rig.width, 480);
+    pnh_.param("camera_height", config.rig.height, 270);
+    pnh_.param("cameras", config.cameras, config.cameras);
+    pnh_.param("lidar", config.lidar, config.lidar);
+    pnh_.param("dt", config.dt, config.dt);
+    pnh_.param("stuck_timeout", config.stuck_timeout, config.stuck_timeout);
+    config.local_planner.seed = static_cast<uint32_t>(seed) * 7919u + 17u;
+
+    World world;
+    try {
+      world = loadWorld(world_file);
+    } catch (const std::exception& e) {
+      ROS_FATAL("wildos_sim: cannot load the world: %s", e.what());
+      return 1;
+    }
+    ROS_INFO("wildos_sim: world '%s' (%.0f x %.0f m, %zu obstacles), goal '%s', %s",
+             world.name.c_str(), world.max.x() - world.min.x(), world.max.y() - world.min.y(),
+             world.obstacles.size(), world.mission.goal_object.c_str(),
+             lockstep_ ? "lockstep" : "real time");
+    sim_ = std::make_unique<Simulation>(std::move(world), config);
+
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("local_map", 1);
+    odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
+    g0_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("prior_goal", 1, true);
+    path_pub_ = nh_.advertise<nav_msgs::Path>("sim/local_path", 1);
+    outcome_pub_ = nh_.advertise<std_msgs::String>("sim/outcome", 1, true);
+    cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("lidar/points", 1);
+    for (size_t i = 0; i < sim_->rig().size(); ++i) {
+      const std::string cam = "camera_" + sim_->rig().mount(i).name;
+      CameraPubs pubs;
+      pubs.frame = cam + "_optical";
+      pubs.image = nh_.advertise<sensor_msgs::Image>(cam + "/image_raw", 1);
+      pubs.info = nh_.advertise<sensor_msgs::CameraInfo>(cam + "/camera_info", 1);
+      if (ground_truth_) {
+        pubs.depth = nh_.advertise<sensor_msgs::Image>(cam + "/ground_truth/depth", 1);
+        pubs.label = nh_.advertise<sensor_msgs::Image>(cam + "/ground_truth/labels", 1);
+        pubs.traversability = nh_.advertise<sensor_msgs::Image>(cam + "/ground_truth/traversability", 1);
+        pubs.frontier = nh_.advertise<sensor_msgs::Image>(cam + "/ground_truth/frontiers", 1);
+        pubs.object = nh_.advertise<sensor_msgs::Image>(cam + "/ground_truth/object_mask", 1);
+      }
+      cameras_.push_back(pubs);
+    }
+    // Lockstep: each local map must be answered by a graph and by a local goal
+    // stamped with the map's stamp (or later) before time moves on.
+    pnh_.param("wait_for_graph", wait_for_graph_, true);
+    pnh_.param("wait_for_local_goal", wait_for_goal_, true);
+    goal_sub_ = nh_.subscribe("local_goal", 1, &SimNode::onLocalGoal, this);
+    graph_sub_ = nh_.subscribe("nav_graph", 1, &SimNode::onGraph, this);
+    publishStatic();
+
+    ros::AsyncSpinner spinner(2);
+    spinner.start();
+    loop();
+    finish(out_dir, planner_name, seed);
+    bool linger = false;  // keep serving (latched outcome, TF) until shut down: for tests
+    pnh_.param("linger", linger, linger);
+    if (linger) ros::waitForShutdown();
+    spinner.stop();
+    return 0;
+  }
+
+ private:
+  struct CameraPubs {
+    std::string frame;
+    ros::Publisher image, info, depth, label, traversability, frontier, object;
+  };
+
+  void onLocalGoal(const geometry_msgs::PoseStamped::ConstPtr& goal) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_goal_ = Vec2(goal->pose.position.x, goal->pose.position.y);
+    goal_stamp_ = std::max(goal_stamp_, goal->header.stamp.toSec());
+  }
+  void onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    graph_ = graph;
+    graph_stamp_ = std::max(graph_stamp_, graph->header.stamp.toSec());
+  }
+
+  void publishStatic();
+  void loop();
+  void publishClock();
+  void publishPose(const ros::Time& stamp);
+  void publishLocalMap(const ros::Time& stamp);
+  void publishCameras(const ros::Time& stamp);
+  void publishLidar(const ros::Time& stamp);
+  void waitForAcks(const ros::Time& stamp);
+  void finish(const std::string& out_dir, const std::string& planner, int seed);
+
+  ros::NodeHandle nh_, pnh_;
+  std::unique_ptr<Simulation> sim_;
+  bool lockstep_ = true, ground_truth_ = true;
+  double ack_timeout_ = 30.0, realtime_factor_ = 1.0, progress_period_ = 10.0;
+  std::string fixed_frame_;
+  ros::Publisher clock_pub_, map_pub_, odom_pub_, g0_pub_, path_pub_, cloud_pub_, outcome_pub_;
+  std::vector<CameraPubs> cameras_;
+  ros::Subscriber goal_sub_, graph_sub_;
+  bool wait_for_graph_ = true, wait_for_goal_ = true;
+  double graph_stamp_ = -1.0, goal_stamp_ = -1.0;  // latest answers (sim seconds)
+  bool warned_ack_ = false;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  tf2_ros::TransformBroadcaster tf_;
+  std::mutex mutex_;
+  std::optional<Vec2> pending_goal_;
+  wildos_msgs::NavGraph::ConstPtr graph_;
+  nav_msgs::OccupancyGridConstPtr last_map_;
+};
+
+void SimNode::publishStatic() {
+  std::vector<geometry_msgs::TransformStamped> t;
+  const ros::Time stamp(0.0);
+  t.push_back(toTransform(Eigen::Isometry3d::Identity(), fixed_frame_, "odom", stamp));
+  for (size_t i = 0; i < sim_->rig().size(); ++i)
+    t.push_back(toTransform(sim_->rig().opticalInBase(i), "base_link", cameras_[i].frame, stamp));
+  if (sim_->hasLidar())
+    t.push_back(toTransform(sim_->lidar().sensorInBase(), "base_link", "lidar", stamp));
+  static_tf_.sendTransform(t);
+  const Vec2 g0 = sim_->world().mission.prior_goal;
+  geometry_msgs::PoseStamped goal;
+  goal.header.frame_id = fixed_frame_;
+  goal.pose.position.x = g0.x();
+  goal.pose.position.y = g0.y();
+  goal.pose.orientation.w = 1.0;
+  g0_pub_.publish(goal);
+}
+
+void SimNode::publishClock() {
+  rosgraph_msgs::Clock c;
+  c.clock = ros::Time(sim_->time());
+  clock_pub_.publish(c);
+}
+
+void SimNode::publishPose(const ros::Time& stamp) {
+  const wildos::Pose2D& p = sim_->pose();
+  tf_.sendTransform(toTransform(planar(p), "odom", "base_link", stamp));
+  nav_msgs::Odometry odom;
+  odom.header.stamp = stamp;
+  odom.header.frame_id = "odom";
+  odom.child_frame_id = "base_link";
+  odom.pose.pose.position.x = p.x;
+  odom.pose.pose.position.y = p.y;
+  odom.pose.pose.orientation.z = std::sin(0.5 * p.yaw);
+  odom.pose.pose.orientation.w = std::cos(0.5 * p.yaw);
+  odom.twist.twist.linear.x = sim_->linearVelocity();
+  odom.twist.twist.angular.z = sim_->angularVelocity();
+  odom_pub_.publish(odom);
+}
+
+void SimNode::publishLocalMap(const ros::Time& stamp) {
+  const wildos::LocalMap& map = sim_->senseLocalMap();
+  nav_msgs::OccupancyGridPtr grid(new nav_msgs::OccupancyGrid);
+  grid->header.stamp = stamp;
+  grid->header.frame_id = "odom";  // odom == map here: the simulator localises perfectly
+  grid->info.map_load_time = stamp;
+  grid->info.resolution = static_cast<float>(map.resolution());
+  grid->info.width = static_cast<uint32_t>(map.width());
+  grid->info.height = static_cast<uint32_t>(map.height());
+  grid->info.origin.position.x = map.origin().x;
+  grid->info.origin.position.y = map.origin().y;
+  grid->info.origin.orientation.w = 1.0;
+  grid->data = wildos::toOccupancy(map);
+  map_pub_.publish(grid);
+  last_map_ = grid;
+
+  nav_msgs::Path path;
+  path.header.stamp = stamp;
+  path.header.frame_id = fixed_frame_;
+  for (const wildos::Pose2D& q : sim_->localPath()) {
+    geometry_msgs::PoseStamped ps;
+    ps.header = path.header;
+    ps.pose.position.x = q.x;
+    ps.pose.position.y = q.y;
+    ps.pose.orientation.z = std::sin(0.5 * q.yaw);
+    ps.pose.orientation.w = std::cos(0.5 * q.yaw);
+    path.poses.push_back(ps);
+  }
+  path_pub_.publish(path);
+}
+
+void SimNode::publishCameras(const ros::Time& stamp) {
+  const std::vector<CameraFrame>& frames = sim_->renderCameras();
+  for (size_t i = 0; i < frames.size() && i < cameras_.size(); ++i) {
+    const CameraFrame& f = frames[i];
+    const CameraPubs& pubs = cameras_[i];
+    std_msgs::Header header;
+    header.stamp = stamp;
+    header.frame_id = pubs.frame;
+    pubs.image.publish(image(header, f.width, f.height, "rgb8", f.rgb, 3));
+    sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
+    info->header = header;
+    info->width = f.width;
+    info->height = f.height;
+    info->distortion_model = "plumb_bob";
+    info->D.assign(5, 0.0);
+    const auto K = sim_->rig().camera(i).K();
+    std::copy(K.begin(), K.end(), info->K.begin());
+    info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    info->P = {K[0], 0, K[2], 0, 0, K[4], K[5], 0, 0, 0, 1, 0};
+    pubs.info.publish(info);
+    if (!ground_truth_) continue;
+    pubs.depth.publish(image(header, f.width, f.height, "32FC1", f.depth, 1));
+    pubs.label.publish(image(header, f.width, f.height, "mono8", f.label, 1));
+    pubs.traversability.publish(image(header, f.width, f.height, "32FC1", f.traversability, 1));
+    pubs.frontier.publish(image(header, f.width, f.height, "mono8", f.frontier, 1));
+    pubs.object.publish(image(header, f.width, f.height, "mono8", f.object_mask, 1));
+  }
+}
+
+void SimNode::publishLidar(const ros::Time& stamp) {
+  const std::vector<LidarPoint>& points = sim_->scanLidar();
+  sensor_msgs::PointCloud2Ptr cloud(new sensor_msgs::PointCloud2);
+  cloud->header.stamp = stamp;
+  cloud->header.frame_id = "lidar";
+  sensor_msgs::PointCloud2Modifier modifier(*cloud);
+  modifier.setPointCloud2Fields(4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1,
+                                sensor_msgs::PointField::FLOAT32, "z", 1,
+                                sensor_msgs::PointField::FLOAT32, "label", 1,
+                                sensor_msgs::PointField::FLOAT32);
+  modifier.resize(points.size());
+  sensor_msgs::PointCloud2Iterator<float> x(*cloud, "x"), y(*cloud, "y"), z(*cloud, "z"),
+      label(*cloud, "label");
+  for (const LidarPoint& p : points) {
+    *x = p.x;
+    *y = p.y;
+    *z = p.z;
+    *label = p.label;
+    ++x, ++y, ++z, ++label;
+  }
+  cloud_pub_.publish(cloud);
+}
+
+void SimNode::waitForAcks(const ros::Time& stamp) {
+  const double t = stamp.toSec();
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(ack_timeout_);
+  ros::WallTime next_offer = ros::WallTime::now() + ros::WallDuration(1.0);
+  while (ros::ok()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const bool graph_ok = !wait_for_graph_ || graph_stamp_ >= t - 1e-6;
+      const bool goal_ok = !wait_for_goal_ || goal_stamp_ >= t - 1e-6;
+      if (graph_ok && goal_ok) return;
+      if (ros::WallTime::now() > deadline) {
+        if (!warned_ack_) {
+          ROS_WARN("wildos_sim: no answer to the local map at t = %.2f s within %.0f s "
+                   "(graph %s, local goal %s); time goes on without it",
+                   t, ack_timeout_, graph_ok ? "ok" : "missing", goal_ok ? "ok" : "missing");
+          warned_ack_ = true;
+        }
+        return;
+      }
+    }
+    // The stack may still be starting, or a message was lost: offer the map again.
+    if (ros::WallTime::now() > next_offer) {
+      map_pub_.publish(last_map_);
+      next_offer = ros::WallTime::now() + ros::WallDuration(1.0);
+    }
+    ros::WallDuration(0.001).sleep();
+  }
+}
+
+void SimNode::loop() {
+  double next_progress = 0.0;
+  const ros::WallTime wall_start = ros::WallTime::now();
+  publishClock();
+  while (ros::ok() && sim_->outcome() == MissionOutcome::kRunning) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (pending_goal_) sim_->setLocalGoal(*pending_goal_);
+      pending_goal_.reset();
+    }
+    const Simulation::Due due = sim_->step();
+    const ros::Time stamp(sim_->time());
+    publishClock();
+    publishPose(stamp);
+    if (due.cameras) publishCameras(stamp);
+    if (due.lidar) publishLidar(stamp);
+    if (due.local_map) {
+      publishLocalMap(stamp);
+      if (lockstep_) waitForAcks(stamp);
+    }
+    if (!lockstep_) {  // real time: hold each step to its share of the wall clock
+      const ros::WallTime target =
+          wall_start + ros::WallDuration(sim_->time() / std::max(1e-3, realtime_factor_));
+      const ros::WallDuration wait = target - ros::WallTime::now();
+      if (wait > ros::WallDuration(0)) wait.sleep();
+    }
+    if (sim_->time() >= next_progress) {
+      next_progress += progress_period_;
+      const auto status = sim_->localPlanStatus();
+      ROS_INFO("[sim %6.1f s] driven %6.1f m, %6.1f m to the goal, local planner: %s",
+               sim_->time(), sim_->report().path_length_m, sim_->distanceToGoal(),
+               status ? statusName(*status) : "waiting for a local goal");
+    }
+  }
+}
+
+void SimNode::finish(const std::string& out_dir, const std::string& planner, int seed) {
+  const MissionReport r = sim_->report();
+  ROS_INFO("wildos_sim: mission %s after %.1f s, %.1f m driven (shortest %.1f m), SPL %.2f, "
+           "%d stops",
+           outcomeName(r.outcome), r.time_s, r.path_length_m, r.shortest_path_m, r.spl, r.stops);
+  std_msgs::String outcome;
+  outcome.data = outcomeName(r.outcome);
+  outcome_pub_.publish(outcome);
+  if (out_dir.empty()) return;
+  std::ofstream json(out_dir + "/results.json");
+  json << std::setprecision(6) << "{\n"
+       << "  \"world\": \"" << sim_->world().name << "\",\n"
+       << "  \"planner\": \"" << planner << "\",\n"
+       << "  \"seed\": " << seed << ",\n"
+       << "  \"success\": " << (r.outcome == MissionOutcome::kSuccess ? "true" : "false") << ",\n"
+       << "  \"outcome\": \"" << outcomeName(r.outcome) << "\",\n"
+       << "  \"time_s\": " << r.time_s << ",\n"
+       << "  \"path_length_m\": " << r.path_length_m << ",\n"
+       << "  \"shortest_path_m\": " << (std::isfinite(r.shortest_path_m) ? r.shortest_path_m : -1.0) << ",\n"
+       << "  \"spl\": " << r.spl << ",\n"
+       << "  \"distance_to_goal_m\": " << r.distance_to_goal_m << ",\n"
+       << "  \"stops\": " << r.stops << ",\n"
+       << "  \"compute_ms\": {\"local_map\": " << r.times.local_map_ms
+       << ", \"cameras\": " << r.times.cameras_ms << ", \"lidar\": " << r.times.lidar_ms
+       << ", \"local_planner\": " << r.times.local_planner_ms << "}\n"
+       << "}\n";
+  MissionDrawing drawing;
+  drawing.trajectory = sim_->trajectory();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (graph_) {
+      std::map<uint32_t, Vec2> at;
+      for (const auto& n : graph_->nodes) {
+        const Vec2 p(n.position.x, n.position.y);
+        at[n.id] = p;
+        (n.is_frontier ? drawing.graph.frontier_nodes : drawing.graph.free_nodes).push_back(p);
+      }
+      for (const auto& e : graph_->edges)
+        if (at.count(e.source) && at.count(e.target))
+          drawing.graph.edges.emplace_back(at[e.source], at[e.target]);
+    }
+  }
+  std::ostringstream caption;
+  caption << sim_->world().name << " | " << planner << " | seed " << seed << " | "
+          << outcomeName(r.outcome) << " after " << std::fixed << std::setprecision(1) << r.time_s
+          << " s, " << r.path_length_m << " m, SPL " << std::setprecision(2) << r.spl;
+  drawing.caption = caption.str();
+  cv::imwrite(out_dir + "/mission.png", drawMission(sim_->world(), sim_->raster(), drawing));
+  ROS_INFO("wildos_sim: wrote %s/results.json and %s/mission.png", out_dir.c_str(), out_dir.c_str());
+}
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "wildos_sim");
+  SimNode node;
+  const int rc = node.run();
+  ros::shutdown();
+  return rc;
+}

@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include "wildos_sim/mission/simulation.h"
+#include "wildos_sim/world/world_loader.h"
+
+using namespace wildos_sim;
+
+namespace {
+
+SimulationConfig fastConfig() {
+  SimulationConfig c;
+  c.cameras = false;
+  c.lidar = false;
+  c.stuck_timeout = 20.0;
+  return c;
+}
+
+// Drives the closed loop the way the stack would: on each local map, a local
+// goal at most 5 m ahead on the straight line to `goal`.
+MissionOutcome drive(Simulation& sim, const Vec2& goal, double max_time) {
+  while (sim.outcome() == MissionOutcome::kRunning && sim.time() < max_time) {
+    const Simulation::Due due = sim.step();
+    if (!due.local_map) continue;
+    sim.senseLocalMap();
+    const Vec2 p(sim.pose().x, sim.pose().y);
+    const Vec2 d = goal - p;
+    sim.setLocalGoal(d.norm() > 5.0 ? Vec2(p + 5.0 * d.normalized()) : goal);
+  }
+  return sim.outcome();
+}
+
+World field() {
+  return parseWorld(R"(
+name: field
+extent: {min: [-20, -20], max: [20, 40]}
+default_ground: grass
+objects:
+  - {name: orange flag, shape: cylinder, position: [0, 25], radius: 0.3, height: 2.0, colour: orange}
+mission: {start: [0, 0], start_yaw_deg: 90, goal_object: orange flag, prior_goal: [0, 25]}
+)", "field");
+}
+
+}  // namespace
+
+TEST(Simulation, ReachesAnObjectAcrossAnOpenField) {
+  const SimulationConfig config = fastConfig();
+  Simulation sim(field(), config);
+  EXPECT_EQ(drive(sim, {0, 25}, 120.0), MissionOutcome::kSuccess);
+  // Success distance from the flag's surface: d_reach + body + planner margin.
+  const double reach =
+      0.5 + config.footprint.circumradius() + config.local_planner.safety_margin;
+  const MissionReport r = sim.report();
+  EXPECT_NEAR(r.shortest_path_m, 25.0 - 0.3 - reach, 0.5);
+  EXPECT_GT(r.spl, 0.9);
+  EXPECT_LE(sim.distanceToGoal(), reach + 1e-9);
+  EXPECT_EQ(r.stops, 0);
+}
+
+TEST(Simulation, StopsAtAClosedWallAndCountsTheStop) {
+  World w = field();
+  Obstacle wall;
+  wall.kind = ObstacleKind::kWall;
+  wall.shape = Obstacle::Shape::kPolyline;
+  wall.points = {{-19.9, 12.0}, {19.9, 12.0}};
+  wall.thickness = 0.3;
+  wall.height = 2.0;
+  w.obstacles.push_back(wall);
+  Simulation sim(std::move(w), fastConfig());
+  EXPECT_EQ(drive(sim, {0, 25}, 200.0), MissionOutcome::kStuck);
+  EXPECT_GE(sim.report().stops, 1);
+  EXPECT_LT(sim.pose().y, 12.0);
+  EXPECT_EQ(sim.report().shortest_path_m, std::numeric_limits<double>::infinity());
+}
+
+TEST(Simulation, TouchingAnObstacleIsACollision) {
+  World w = field();
+  Obstacle rock;
+  rock.kind = ObstacleKind::kRock;
+  rock.center = {0.3, 0.0};  // under the robot's body at the start
+  rock.radius = 0.2;
+  w.obstacles.push_back(rock);
+  Simulation sim(std::move(w), fastConfig());
+  sim.step();
+  EXPECT_EQ(sim.outcome(), MissionOutcome::kCollision);
+}
+
+TEST(Simulation, TimesOutAtTheTimeLimit) {
+  World w = field();
+  w.mission.time_limit = 3.0;
+  Simulation sim(std::move(w), fastConfig());
+  EXPECT_EQ(drive(sim, {0, 25}, 10.0), MissionOutcome::kTimeout);
+  EXPECT_NEAR(sim.time(), 3.0, 0.051);
+}
