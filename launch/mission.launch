@@ -2,7 +2,9 @@
      planner, lockstep /clock) + the WildOS stack + a global planner.
      roslaunch wildos mission.launch world:=fence_corridor planner:=straight_to_goal out_dir:=/tmp/m -->
 <launch>
-  <arg name="world" default="open_field" doc="a name in wildos_sim/worlds, or a path to a .yaml world"/>
+  <arg name="world" default="open_field" doc="a name in wildos_sim/worlds, a path to a .yaml world, or procedural_off_road / procedural_urban (generated from seed)"/>
+  <arg name="procedural_size" default="200.0" doc="[m] side of a procedural world"/>
+  <arg name="procedural_goal_distance" default="100.0" doc="[m] start to goal in a procedural world"/>
   <arg name="planner" default="straight_to_goal" doc="straight_to_goal (more with the planner stage)"/>
   <arg name="seed" default="0"/>
   <arg name="out_dir" default="" doc="where results.json and mission.png go (empty: nowhere)"/>
@@ -25,7 +27,9 @@
 
   <node pkg="wildos_sim" type="sim_node" name="wildos_sim" output="screen" required="$(arg exit_when_done)">
     <param name="linger" value="$(eval not arg('exit_when_done'))"/>
-    <param name="world" value="$(eval arg('world') if arg('world').endswith('.yaml') else find('wildos_sim') + '/worlds/' + arg('world') + '.yaml')"/>
+    <param name="world" value="$(eval arg('world') if arg('world').endswith('.yaml') or arg('world').startswith('procedural_') else find('wildos_sim') + '/worlds/' + arg('world') + '.yaml')"/>
+    <param name="procedural_size" value="$(arg procedural_size)"/>
+    <param name="procedural_goal_distance" value="$(arg procedural_goal_distance)"/>
     <param name="planner" value="$(arg planner)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="out_dir" value="$(arg out_dir)"/>

@@ -33,6 +33,7 @@
 #include "wildos_core/synthetic/synthetic_scene.h"
 #include "wildos_sim/mission/mission_picture.h"
 #include "wildos_sim/mission/simulation.h"
+#include "wildos_sim/world/procedural.h"
 #include "wildos_sim/world/world_loader.h"
 
 using namespace wildos_sim;
@@ -108,7 +109,21 @@ class SimNode {
 
     World world;
     try {
-      world = loadWorld(world_file);
+      // "procedural_off_road" / "procedural_urban": a world generated from ~seed.
+      if (world_file.rfind("procedural_", 0) == 0) {
+        ProceduralSpec spec;
+        spec.kind = world_file == "procedural_urban" ? ProceduralSpec::Kind::kUrban
+                                                     : ProceduralSpec::Kind::kOffRoad;
+        spec.seed = static_cast<uint32_t>(seed);
+        double side = spec.size.x();
+        pnh_.param("procedural_size", side, side);
+        spec.size = Vec2(side, side);
+        pnh_.param("procedural_goal_distance", spec.goal_distance, spec.goal_distance);
+        pnh_.param("procedural_prior_goal_error", spec.prior_goal_error, 10.0);
+        world = generateWorld(spec);
+      } else {
+        world = loadWorld(world_file);
+      }
     } catch (const std::exception& e) {
       ROS_FATAL("wildos_sim: cannot load the world: %s", e.what());
       return 1;

@@ -30,6 +30,6 @@ struct MissionDrawing {
 // pixels_per_metre is lowered automatically so that the picture stays below
 // max_side pixels on its longer side.
 cv::Mat drawMission(const World& world, const WorldRaster& raster, const MissionDrawing& drawing,
-                    double pixels_per_metre = 4.0, int max_side = 2400);
+                    double pixels_per_metre = 8.0, int max_side = 2400);
 
 }  // namespace wildos_sim
