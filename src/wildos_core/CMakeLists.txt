@@ -29,6 +29,9 @@ add_library(wildos_core
   src/graph/nav_graph_io.cpp
   src/synthetic/synthetic_scene.cpp
   src/synthetic/rolling_map.cpp
+  src/planning/planning_graph.cpp
+  src/planning/coarse_grid.cpp
+  src/planning/scored_graph_planner.cpp
 )
 
 # Offline tool: drive through a synthetic forest, build the graph, draw it.
@@ -39,6 +42,8 @@ target_link_libraries(navgraph_demo wildos_core ${OpenCV_LIBS})
 if(benchmark_FOUND)
   add_executable(navgraph_benchmark bench/navgraph_benchmark.cpp)
   target_link_libraries(navgraph_benchmark wildos_core benchmark::benchmark)
+  add_executable(planner_benchmark bench/planner_benchmark.cpp)
+  target_link_libraries(planner_benchmark wildos_core benchmark::benchmark)
 endif()
 
 install(TARGETS wildos_core navgraph_demo
@@ -48,7 +53,8 @@ install(TARGETS wildos_core navgraph_demo
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map)
+  foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map
+                planning_graph coarse_grid scored_graph_planner)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_include_directories(test_${name} PRIVATE test)
     target_link_libraries(test_${name} wildos_core gtest_main)

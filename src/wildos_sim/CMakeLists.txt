@@ -23,8 +23,9 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS}
-  ${OpenCV_INCLUDE_DIRS})
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+# OMPL's own headers warn under -Wpedantic: include them as system headers.
+include_directories(SYSTEM ${OMPL_INCLUDE_DIRS})
 
 # The ROS-free simulator: world, sensors, robot, local planner, missions.
 add_library(wildos_sim_core

@@ -52,7 +52,8 @@ def main():
                 out = os.path.join(args.out, f"{world}_{planner}_{seed}")
                 print(f"== {world} / {planner} / seed {seed}", flush=True)
                 subprocess.run([args.wildos, 'mission', '--world', world, '--planner', planner,
-                                '--seed', str(seed), '--out', out], check=False)
+                                '--seed', str(seed), '--out', out], check=False,
+                               env=dict(os.environ, WILDOS_SKIP_BUILD='1'))
                 path = os.path.join(out, 'results.json')
                 if os.path.exists(path):
                     with open(path) as f:

@@ -91,3 +91,28 @@ TEST(Simulation, TimesOutAtTheTimeLimit) {
   EXPECT_EQ(drive(sim, {0, 25}, 10.0), MissionOutcome::kTimeout);
   EXPECT_NEAR(sim.time(), 3.0, 0.051);
 }
+
+TEST(Simulation, SameWorldAndSeedGiveTheSameTrajectory) {
+  SimulationConfig config = fastConfig();
+  config.local_planner.time_budget = 60.0;  // only the iteration bound may stop RRT*
+  Simulation a(field(), config), b(field(), config);
+  drive(a, {0, 25}, 60.0);
+  drive(b, {0, 25}, 60.0);
+  ASSERT_EQ(a.trajectory().size(), b.trajectory().size());
+  for (size_t i = 0; i < a.trajectory().size(); ++i)
+    EXPECT_EQ(a.trajectory()[i], b.trajectory()[i]) << i;
+}
+
+TEST(Simulation, ObeysExternalVelocityCommandsAndStopsWhenTheyCease) {
+  SimulationConfig config = fastConfig();
+  config.external_control = true;
+  Simulation sim(field(), config);
+  for (int k = 0; k < 40; ++k) {  // 2 s at 0.5 m/s, heading north (start yaw 90 deg)
+    sim.setCommand({0.5, 0.0});
+    sim.step();
+  }
+  EXPECT_NEAR(sim.pose().y, 0.9, 0.15);  // acceleration-limited start
+  for (int k = 0; k < 40; ++k) sim.step();  // no more commands: it must stop
+  EXPECT_NEAR(sim.command().v, 0.0, 1e-12);
+  EXPECT_LT(sim.pose().y, 1.6);
+}

@@ -129,6 +129,12 @@ void Simulation::setLocalGoal(const Vec2& goal) {
   local_goal_ = goal;
 }
 
+void Simulation::setCommand(const VelocityCommand& cmd) {
+  if (!std::isfinite(cmd.v) || !std::isfinite(cmd.omega)) return;
+  external_command_ = cmd;
+  external_command_time_ = time_;
+}
+
 void Simulation::replan() {
   last_plan_time_ = time_;
   goal_changed_ = false;
@@ -171,11 +177,16 @@ Simulation::Due Simulation::step() {
   // Replan on a new goal, periodically, and soon after a path was driven to its end.
   const double since_plan = time_ - last_plan_time_;
   const bool path_ended = !local_path_.empty() && follower_.done() && since_plan >= 0.25;
-  if (local_goal_ && have_map &&
-      (goal_changed_ || since_plan >= config_.replan_period || path_ended))
-    replan();
   VelocityCommand cmd;
-  if (follower_.hasPath() && !follower_.done()) cmd = follower_.compute(robot_.pose());
+  if (config_.external_control) {
+    if (time_ - external_command_time_ <= config_.command_timeout) cmd = external_command_;
+  } else {
+    if (local_goal_ && have_map &&
+        (goal_changed_ || since_plan >= config_.replan_period || path_ended))
+      replan();
+    if (follower_.hasPath() && !follower_.done()) cmd = follower_.compute(robot_.pose());
+  }
+  command_ = cmd;
   robot_.step(cmd.v, cmd.omega, config_.dt);
   time_ += config_.dt;
   ++step_;

@@ -25,6 +25,8 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
+#include <geometry_msgs/Twist.h>
+#include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -105,6 +107,7 @@ class SimNode {
     pnh_.param("lidar", config.lidar, config.lidar);
     pnh_.param("dt", config.dt, config.dt);
     pnh_.param("stuck_timeout", config.stuck_timeout, config.stuck_timeout);
+    pnh_.param("external_control", config.external_control, config.external_control);
     config.local_planner.seed = static_cast<uint32_t>(seed) * 7919u + 17u;
 
     World world;
@@ -140,6 +143,13 @@ class SimNode {
     g0_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("prior_goal", 1, true);
     path_pub_ = nh_.advertise<nav_msgs::Path>("sim/local_path", 1);
     outcome_pub_ = nh_.advertise<std_msgs::String>("sim/outcome", 1, true);
+    // With external_control the robot obeys cmd_vel; else it reports the command
+    // its built-in local planner executes.
+    if (config.external_control)
+      cmd_sub_ = nh_.subscribe("cmd_vel", 1, &SimNode::onCommand, this);
+    else
+      cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+    update_time_sub_ = nh_.subscribe("navgraph/update_time", 100, &SimNode::onGraphUpdateTime, this);
     cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("lidar/points", 1);
     for (size_t i = 0; i < sim_->rig().size(); ++i) {
       const std::string cam = "camera_" + sim_->rig().mount(i).name;
@@ -186,6 +196,15 @@ class SimNode {
     pending_goal_ = Vec2(goal->pose.position.x, goal->pose.position.y);
     goal_stamp_ = std::max(goal_stamp_, goal->header.stamp.toSec());
   }
+  void onCommand(const geometry_msgs::Twist::ConstPtr& cmd) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_command_ = VelocityCommand{cmd->linear.x, cmd->angular.z};
+  }
+  void onGraphUpdateTime(const std_msgs::Float64::ConstPtr& ms) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++graph_updates_;
+    graph_update_ms_ += (ms->data - graph_update_ms_) / graph_updates_;
+  }
   void onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
     std::lock_guard<std::mutex> lock(mutex_);
     graph_ = graph;
@@ -209,7 +228,11 @@ class SimNode {
   std::string fixed_frame_;
   ros::Publisher clock_pub_, map_pub_, odom_pub_, g0_pub_, path_pub_, cloud_pub_, outcome_pub_;
   std::vector<CameraPubs> cameras_;
-  ros::Subscriber goal_sub_, graph_sub_;
+  ros::Subscriber goal_sub_, graph_sub_, cmd_sub_, update_time_sub_;
+  ros::Publisher cmd_pub_;
+  std::optional<VelocityCommand> pending_command_;
+  double graph_update_ms_ = 0.0;
+  int graph_updates_ = 0;
   bool wait_for_graph_ = true, wait_for_goal_ = true;
   double graph_stamp_ = -1.0, goal_stamp_ = -1.0;  // latest answers (sim seconds)
   bool warned_ack_ = false;
@@ -382,11 +405,19 @@ void SimNode::loop() {
       std::lock_guard<std::mutex> lock(mutex_);
       if (pending_goal_) sim_->setLocalGoal(*pending_goal_);
       pending_goal_.reset();
+      if (pending_command_) sim_->setCommand(*pending_command_);
+      pending_command_.reset();
     }
     const Simulation::Due due = sim_->step();
     const ros::Time stamp(sim_->time());
     publishClock();
     publishPose(stamp);
+    if (cmd_pub_) {
+      geometry_msgs::Twist twist;
+      twist.linear.x = sim_->command().v;
+      twist.angular.z = sim_->command().omega;
+      cmd_pub_.publish(twist);
+    }
     if (due.cameras) publishCameras(stamp);
     if (due.lidar) publishLidar(stamp);
     if (due.local_map) {
@@ -433,7 +464,8 @@ void SimNode::finish(const std::string& out_dir, const std::string& planner, int
        << "  \"stops\": " << r.stops << ",\n"
        << "  \"compute_ms\": {\"local_map\": " << r.times.local_map_ms
        << ", \"cameras\": " << r.times.cameras_ms << ", \"lidar\": " << r.times.lidar_ms
-       << ", \"local_planner\": " << r.times.local_planner_ms << "}\n"
+       << ", \"local_planner\": " << r.times.local_planner_ms
+       << ", \"navgraph_update\": " << graph_update_ms_ << "}\n"
        << "}\n";
   MissionDrawing drawing;
   drawing.trajectory = sim_->trajectory();

@@ -29,10 +29,14 @@ WorldRaster::WorldRaster(const World& world, double resolution)
 
   // Each region and obstacle touches only the cells of its bounding box.
   auto forCellsIn = [&](Vec2 lo, Vec2 hi, auto&& f) {
-    const int x0 = std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / resolution_)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((lo.y() - origin_.y()) / resolution_)));
-    const int x1 = std::min(width_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / resolution_)));
-    const int y1 = std::min(height_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / resolution_)));
+    // Clamp in floating point first: casting a far-away bound to int is undefined.
+    auto cell = [&](double v, double o, int n) {
+      return static_cast<int>(std::clamp(std::floor((v - o) / resolution_), -1.0, double(n)));
+    };
+    const int x0 = std::max(0, cell(lo.x(), origin_.x(), width_));
+    const int y0 = std::max(0, cell(lo.y(), origin_.y(), height_));
+    const int x1 = std::min(width_ - 1, cell(hi.x(), origin_.x(), width_));
+    const int y1 = std::min(height_ - 1, cell(hi.y(), origin_.y(), height_));
     for (int iy = y0; iy <= y1; ++iy)
       for (int ix = x0; ix <= x1; ++ix) f(ix, iy, cellCenter(ix, iy));
   };

@@ -52,6 +52,11 @@ struct SimulationConfig {
   Footprint footprint;
   LocalPlannerConfig local_planner;
   PathFollowerConfig follower;
+  // Drive from external velocity commands (a user's own local planner on
+  // cmd_vel) instead of the built-in OMPL planner; a command older than
+  // command_timeout stops the robot.
+  bool external_control = false;
+  double command_timeout = 0.5;         // [s]
 };
 
 // Wall-clock milliseconds spent per stage, averaged over the calls.
@@ -86,6 +91,10 @@ class Simulation {
 
   // The stack's command: the next local goal in the world frame.
   void setLocalGoal(const Vec2& goal);
+  // A velocity command, used when config.external_control is set.
+  void setCommand(const VelocityCommand& cmd);
+  // The command executed in the last step.
+  const VelocityCommand& command() const { return command_; }
 
   const wildos::LocalMap& senseLocalMap();           // fused like elevation mapping
   const std::vector<CameraFrame>& renderCameras();
@@ -128,6 +137,8 @@ class Simulation {
   long step_ = 0;
   MissionOutcome outcome_ = MissionOutcome::kRunning;
   std::optional<Vec2> local_goal_;
+  VelocityCommand command_, external_command_;
+  double external_command_time_ = -1e9;
   bool goal_changed_ = false;
   double last_plan_time_ = -1e9;
   std::optional<LocalPlanner::Status> plan_status_;
