@@ -5,7 +5,7 @@
   <arg name="world" default="open_field" doc="a name in wildos_sim/worlds, a path to a .yaml world, or procedural_off_road / procedural_urban (generated from seed)"/>
   <arg name="procedural_size" default="200.0" doc="[m] side of a procedural world"/>
   <arg name="procedural_goal_distance" default="100.0" doc="[m] start to goal in a procedural world"/>
-  <arg name="planner" default="straight_to_goal" doc="straight_to_goal (more with the planner stage)"/>
+  <arg name="planner" default="scored_graph" doc="scored_graph (WildOS) | vanilla_graphnav | straight_to_goal"/>
   <arg name="seed" default="0"/>
   <arg name="out_dir" default="" doc="where results.json and mission.png go (empty: nowhere)"/>
   <arg name="lockstep" default="true" doc="false: real time"/>
@@ -23,6 +23,7 @@
   <include file="$(find wildos)/launch/wildos.launch">
     <arg name="loader_args" value="--no-bond"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="planner" value="$(eval 'none' if arg('planner') == 'straight_to_goal' else arg('planner'))"/>
   </include>
 
   <node pkg="wildos_sim" type="sim_node" name="wildos_sim" output="screen" required="$(arg exit_when_done)">
@@ -44,4 +45,5 @@
 
   <node if="$(eval planner == 'straight_to_goal')" pkg="wildos_sim" type="straight_to_goal_node"
         name="straight_to_goal" output="screen"/>
+
 </launch>

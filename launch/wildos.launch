@@ -1,4 +1,5 @@
-<!-- WildOS on a robot: a nodelet manager with the navigation-graph stage.
+<!-- WildOS on a robot: a nodelet manager with the navigation-graph stage and
+     the global planner (its local goal goes to the robot's local planner).
      Point local_map_topic at the robot's traversability OccupancyGrid
      (0 safe ... 100 lethal, -1 unknown), e.g. from elevation mapping. -->
 <launch>
@@ -12,6 +13,7 @@
   <arg name="graph_file" default=""         doc="where ~save_graph writes, and what load_graph reads"/>
   <arg name="load_graph" default="false"/>
   <arg name="navgraph_config" default="$(find wildos_navgraph)/config/navgraph.yaml"/>
+  <arg name="planner" default="scored_graph" doc="planner config in wildos_planner/config: scored_graph | vanilla_graphnav | none"/>
   <arg name="rviz" default="false"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
@@ -27,6 +29,13 @@
     <param name="graph_file" value="$(arg graph_file)"/>
     <param name="load_graph" value="$(arg load_graph)"/>
     <remap from="local_map" to="$(arg local_map_topic)"/>
+    <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
+  </node>
+
+  <node unless="$(eval planner == 'none')" pkg="nodelet" type="nodelet" name="planner" output="screen"
+        args="load wildos_planner/PlannerNodelet $(arg manager) $(arg loader_args)">
+    <rosparam command="load" file="$(find wildos_planner)/config/$(arg planner).yaml"/>
+    <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
   </node>
 

@@ -3,7 +3,7 @@ project(wildos_msgs)
 
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
 
-add_message_files(FILES NavGraphNode.msg NavGraphEdge.msg NavGraph.msg)
+add_message_files(FILES NavGraphNode.msg NavGraphEdge.msg NavGraph.msg PlannerStatus.msg)
 add_service_files(FILES SaveNavGraph.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 

@@ -26,23 +26,33 @@ void accumulate(double& mean_ms, int& count, double ms) {
   mean_ms += (ms - mean_ms) / count;
 }
 
-// The known free cell nearest to goal within radius (Nav2's goal tolerance): a
+// The cell nearest to goal within radius where the robot's body fits: known and
+// free with `clearance` of known free cells around it (Nav2's goal tolerance). A
 // goal on an object is approached at its surface; a goal deep in unknown or
 // blocked space has none and is refused.
-std::optional<Vec2> nearestFree(const wildos::LocalMap& map, const Vec2& goal, double radius) {
+std::optional<Vec2> nearestReachable(const wildos::LocalMap& map, const Vec2& goal, double radius,
+                                     double clearance) {
   int gx, gy;
   if (!map.worldToCell(goal, gx, gy)) return std::nullopt;
-  if (map.state(gx, gy) == wildos::CellState::kFree) return goal;
   const int reach = static_cast<int>(std::ceil(radius / map.resolution()));
+  const int pad = static_cast<int>(std::ceil(clearance / map.resolution()));
+  auto fits = [&](int x, int y) {
+    for (int dy = -pad; dy <= pad; ++dy)
+      for (int dx = -pad; dx <= pad; ++dx)
+        if (dx * dx + dy * dy <= pad * pad &&
+            (!map.inside(x + dx, y + dy) || map.state(x + dx, y + dy) != wildos::CellState::kFree))
+          return false;
+    return true;
+  };
+  if (fits(gx, gy)) return goal;
   double best = radius;
   std::optional<Vec2> found;
   for (int dy = -reach; dy <= reach; ++dy) {
     for (int dx = -reach; dx <= reach; ++dx) {
-      const int x = gx + dx, y = gy + dy;
       const double d = std::hypot(dx, dy) * map.resolution();
-      if (d <= best && map.inside(x, y) && map.state(x, y) == wildos::CellState::kFree) {
+      if (d <= best && fits(gx + dx, gy + dy)) {
         best = d;
-        found = map.cellCenter(x, y);
+        found = map.cellCenter(gx + dx, gy + dy);
       }
     }
   }
@@ -139,8 +149,9 @@ void Simulation::replan() {
   last_plan_time_ = time_;
   goal_changed_ = false;
   const auto t0 = Clock::now();
+  const double body = config_.footprint.inscribedRadius() + config_.local_planner.safety_margin;
   const std::optional<Vec2> target =
-      nearestFree(rolling_map_.map(), *local_goal_, config_.goal_search_radius);
+      nearestReachable(rolling_map_.map(), *local_goal_, config_.goal_search_radius, body);
   LocalPlanner::Plan plan;
   if (target) plan = local_planner_.plan(robot_.pose(), *target, rolling_map_.map());
   accumulate(times_.local_planner_ms, times_.local_plans, msSince(t0));

@@ -195,6 +195,7 @@ class SimNode {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_goal_ = Vec2(goal->pose.position.x, goal->pose.position.y);
     goal_stamp_ = std::max(goal_stamp_, goal->header.stamp.toSec());
+    goal_silent_ = false;
   }
   void onCommand(const geometry_msgs::Twist::ConstPtr& cmd) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -209,6 +210,7 @@ class SimNode {
     std::lock_guard<std::mutex> lock(mutex_);
     graph_ = graph;
     graph_stamp_ = std::max(graph_stamp_, graph->header.stamp.toSec());
+    graph_silent_ = false;
   }
 
   void publishStatic();
@@ -235,7 +237,7 @@ class SimNode {
   int graph_updates_ = 0;
   bool wait_for_graph_ = true, wait_for_goal_ = true;
   double graph_stamp_ = -1.0, goal_stamp_ = -1.0;  // latest answers (sim seconds)
-  bool warned_ack_ = false;
+  bool graph_silent_ = false, goal_silent_ = false;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   tf2_ros::TransformBroadcaster tf_;
   std::mutex mutex_;
@@ -374,16 +376,16 @@ void SimNode::waitForAcks(const ros::Time& stamp) {
   while (ros::ok()) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      const bool graph_ok = !wait_for_graph_ || graph_stamp_ >= t - 1e-6;
-      const bool goal_ok = !wait_for_goal_ || goal_stamp_ >= t - 1e-6;
+      const bool graph_ok = !wait_for_graph_ || graph_silent_ || graph_stamp_ >= t - 1e-6;
+      const bool goal_ok = !wait_for_goal_ || goal_silent_ || goal_stamp_ >= t - 1e-6;
       if (graph_ok && goal_ok) return;
       if (ros::WallTime::now() > deadline) {
-        if (!warned_ack_) {
-          ROS_WARN("wildos_sim: no answer to the local map at t = %.2f s within %.0f s "
-                   "(graph %s, local goal %s); time goes on without it",
-                   t, ack_timeout_, graph_ok ? "ok" : "missing", goal_ok ? "ok" : "missing");
-          warned_ack_ = true;
-        }
+        // A silent stage is not waited for again until it speaks.
+        ROS_WARN("wildos_sim: no %s answered the local map at t = %.2f s within %.0f s; "
+                 "time goes on without waiting for it until it publishes again",
+                 !graph_ok ? "navigation graph" : "local goal", t, ack_timeout_);
+        graph_silent_ = graph_silent_ || !graph_ok;
+        goal_silent_ = goal_silent_ || !goal_ok;
         return;
       }
     }
@@ -433,8 +435,11 @@ void SimNode::loop() {
     if (sim_->time() >= next_progress) {
       next_progress += progress_period_;
       const auto status = sim_->localPlanStatus();
-      ROS_INFO("[sim %6.1f s] driven %6.1f m, %6.1f m to the goal, local planner: %s",
-               sim_->time(), sim_->report().path_length_m, sim_->distanceToGoal(),
+      const auto goal = sim_->localGoal();
+      ROS_INFO("[sim %6.1f s] at (%.1f, %.1f), driven %6.1f m, %6.1f m to the goal, local goal "
+               "(%.1f, %.1f), local planner: %s",
+               sim_->time(), sim_->pose().x, sim_->pose().y, sim_->report().path_length_m,
+               sim_->distanceToGoal(), goal ? goal->x() : NAN, goal ? goal->y() : NAN,
                status ? statusName(*status) : "waiting for a local goal");
     }
   }

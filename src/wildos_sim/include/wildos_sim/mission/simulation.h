@@ -32,11 +32,12 @@ struct SimulationConfig {
   double camera_period = 1.0 / 1.4;     // [s] the paper's ExploRFM rate
   double lidar_period = 0.2;            // [s]
   double replan_period = 1.0;           // [s] the local planner replans at least this often
-  // Like Nav2's tolerances: a local goal that is not free is moved to the nearest
-  // known free cell within goal_search_radius; a plan that ends farther than
+  // Like Nav2's tolerances: a local goal where the robot does not fit is moved to
+  // the nearest known free cell within goal_search_radius where it does (its
+  // inscribed radius plus the planner's margin); a plan that ends farther than
   // goal_tolerance from it is refused and the robot stops (blocked goals are
   // reported, not skirted).
-  double goal_search_radius = 1.5;      // [m]
+  double goal_search_radius = 2.0;      // [m]
   double goal_tolerance = 0.5;          // [m]
   // The mission is aborted as stuck when the robot has not moved stuck_distance
   // within stuck_timeout of simulated time.
@@ -112,6 +113,7 @@ class Simulation {
   const std::vector<Vec2>& trajectory() const { return trajectory_; }
   const std::vector<wildos::Pose2D>& localPath() const { return local_path_; }
   std::optional<LocalPlanner::Status> localPlanStatus() const { return plan_status_; }
+  const std::optional<Vec2>& localGoal() const { return local_goal_; }
   MissionOutcome outcome() const { return outcome_; }
   double distanceToGoal() const;
   MissionReport report() const;

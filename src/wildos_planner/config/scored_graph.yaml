@@ -1,0 +1,19 @@
+# WildOS planner (paper Sec. IV-F, Algorithm 9; Table "WildOS System Parameters", E).
+planner_plugin: wildos_planner/ScoredGraphPlanner
+alpha: 20.0             # alpha: z(s) = 1 - alpha log(s + epsilon)
+epsilon: 0.001          # 0 = the authors' (a zero score is an infinite cost)
+N_bins: 16              # N_bins: heading bins of a frontier's score
+s_def: 0.3              # s_def: score of a frontier never seen by a camera
+d_local: 5.0            # d_local [m]: local goal along the path
+goal_radius: 3.0        # [m] nodes this close to the goal join it directly
+d_reach: 0.5            # d_reach [m]: goal reached
+max_start_distance: 10.0  # [m] the robot must be this close to some node
+coarse_cell_size: 1.0   # [m] cells of the unexplored grid for d~
+coarse_margin: 10.0     # [m] around the graph
+commitment: false       # hold the chosen frontier against oscillation (see README)
+commitment_cost_ratio: 1.2
+# Blacklisting (PlannerNodelet)
+progress_timeout: 30.0  # [s] without progress_distance toward the chosen frontier
+progress_distance: 1.0  # [m]
+blacklist_radius: 2.0   # [m] frontier nodes this close to a failed one go too
+max_planning_time: 0.5  # [s]

@@ -1,0 +1,78 @@
+// GlobalPlanner: the plugin interface every WildOS global planner implements
+// (pluginlib base class), shaped like OMPL's planners: a problem is set, solve()
+// runs until done or until the termination condition fires and returns a status,
+// and the solution path and the planner data are read back for execution and
+// visualisation. It does not subclass ompl::base::Planner: that class plans in a
+// sampled state space (SpaceInformation, StateValidityChecker), whereas these
+// planners search a graph that arrives as a message; a fake state space would add
+// machinery without meaning (README, "Planner plugins").
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ros/node_handle.h>
+
+#include "wildos_core/planning/planning_graph.h"
+
+namespace wildos_planner {
+
+// The problem (OMPL: ProblemDefinition): the current (scored) graph, the robot,
+// the goal (the triangulated estimate when there is one, else the prior g0).
+struct PlanningProblem {
+  wildos::PlanningGraph graph;
+  Eigen::Vector2d robot = Eigen::Vector2d::Zero();
+  Eigen::Vector2d goal = Eigen::Vector2d::Zero();
+  bool goal_is_estimate = false;
+  std::vector<wildos::NodeId> blacklist;  // frontier nodes the robot could not reach
+};
+
+// OMPL: PlannerStatus, plus what exploration adds.
+enum class PlannerStatus {
+  kExactSolution,        // a path to the goal through the graph
+  kApproximateSolution,  // a path to the most promising frontier
+  kNoSolution,           // frontiers exist but none is reachable (or all blacklisted)
+  kExhausted,            // nothing left to explore and the goal is not in the graph
+  kGoalReached,          // the robot is within d_reach of the goal
+  kInvalidProblem,       // no start node near the robot, a NaN goal, an empty graph
+  kTimeout               // the termination condition fired first
+};
+const char* statusName(PlannerStatus status);
+
+// OMPL: PlannerTerminationCondition — true when the planner must stop.
+using TerminationCondition = std::function<bool()>;
+
+// OMPL: PlannerData, for rviz: the auxiliary goal edges and the chosen frontier.
+struct PlannerData {
+  struct GoalEdge {
+    wildos::NodeId node;
+    Eigen::Vector2d position;
+    double cost;  // z(s) * d~ (+inf when unreachable)
+  };
+  std::vector<GoalEdge> goal_edges;
+  bool has_chosen_frontier = false;
+  wildos::NodeId chosen_frontier = 0;
+  Eigen::Vector2d chosen_frontier_position = Eigen::Vector2d::Zero();
+  double cost = 0.0;
+};
+
+class GlobalPlanner {
+ public:
+  virtual ~GlobalPlanner() = default;
+  // Reads the planner's parameters from its private namespace.
+  virtual void initialize(const std::string& name, const ros::NodeHandle& private_nh) = 0;
+  virtual void setProblem(const PlanningProblem& problem) = 0;
+  virtual PlannerStatus solve(const TerminationCondition& done) = 0;
+  // Robot position first; empty without a solution.
+  virtual const std::vector<Eigen::Vector2d>& solutionPath() const = 0;
+  // The point d_local along the solution path (the robot's position without one).
+  virtual Eigen::Vector2d localGoal() const = 0;
+  virtual PlannerData plannerData() const = 0;
+
+ protected:
+  GlobalPlanner() = default;
+};
+
+}  // namespace wildos_planner

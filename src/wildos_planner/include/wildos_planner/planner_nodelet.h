@@ -1,0 +1,61 @@
+// PlannerNodelet: stage 5 of WildOS. Plans over the navigation graph with the
+// GlobalPlanner plugin named by ~planner_plugin, toward the goal estimate when
+// there is one and the prior goal g0 otherwise, and publishes the global path,
+// the local goal (for any local planner: the move_base_simple/goal convention),
+// its status and rviz markers. Frontiers the robot makes no progress toward are
+// blacklisted after a timeout.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_loader.hpp>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <wildos_msgs/NavGraph.h>
+
+#include "wildos_planner/global_planner.h"
+
+namespace wildos_planner {
+
+class PlannerNodelet : public nodelet::Nodelet {
+ public:
+  PlannerNodelet();
+  ~PlannerNodelet() override;
+  void onInit() override;
+
+ private:
+  void onGraph(const wildos_msgs::NavGraph::ConstPtr& graph);
+  void onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& goal);
+  void onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& goal);
+  bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  void plan(const wildos_msgs::NavGraph& graph);
+  void updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot, const ros::Time& now);
+  void publishMarkers(const std_msgs::Header& header, const PlannerData& data);
+
+  pluginlib::ClassLoader<GlobalPlanner> loader_;
+  boost::shared_ptr<GlobalPlanner> planner_;
+  std::string planner_name_, fixed_frame_;
+  double max_planning_time_ = 0.5;
+  double progress_timeout_ = 30.0, progress_distance_ = 1.0, blacklist_radius_ = 2.0;
+
+  std::mutex mutex_;
+  std::optional<Eigen::Vector2d> prior_goal_, goal_estimate_;
+  // Progress toward the chosen frontier, for blacklisting.
+  std::optional<wildos::NodeId> tracked_frontier_;
+  Eigen::Vector2d tracked_position_ = Eigen::Vector2d::Zero();
+  double best_distance_ = 0.0;
+  ros::Time progress_time_;
+  std::set<wildos::NodeId> blacklist_;
+
+  ros::Subscriber graph_sub_, prior_sub_, estimate_sub_;
+  ros::Publisher path_pub_, local_goal_pub_, status_pub_, marker_pub_;
+  ros::ServiceServer reset_srv_;
+};
+
+}  // namespace wildos_planner

@@ -1,0 +1,259 @@
+#include "wildos_planner/planner_nodelet.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <nav_msgs/Path.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <visualization_msgs/MarkerArray.h>
+#include <wildos_msgs/PlannerStatus.h>
+
+namespace wildos_planner {
+namespace {
+
+constexpr double kThrottle = 5.0;  // [s] one line per kind of bad input per period
+
+bool finite(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+wildos::PlanningGraph toPlanningGraph(const wildos_msgs::NavGraph& msg) {
+  wildos::PlanningGraph graph;
+  graph.reserve(msg.nodes.size());
+  for (const auto& n : msg.nodes) {
+    std::vector<Eigen::Vector2f> points;
+    points.reserve(n.frontier_points.size());
+    for (const auto& p : n.frontier_points) points.emplace_back(p.x, p.y);
+    graph.addNode(n.id, {n.position.x, n.position.y}, n.explored_radius, n.is_frontier,
+                  std::move(points));
+  }
+  for (const auto& e : msg.edges)
+    if (graph.indexOf(e.source) && graph.indexOf(e.target)) graph.addEdge(e.source, e.target, e.cost);
+  return graph;
+}
+
+geometry_msgs::Point point(const Eigen::Vector2d& p, double z = 0.0) {
+  geometry_msgs::Point q;
+  q.x = p.x();
+  q.y = p.y();
+  q.z = z;
+  return q;
+}
+
+}  // namespace
+
+PlannerNodelet::PlannerNodelet() : loader_("wildos_planner", "wildos_planner::GlobalPlanner") {}
+
+PlannerNodelet::~PlannerNodelet() { planner_.reset(); }  // before the loader unloads it
+
+void PlannerNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  pnh.param<std::string>("planner_plugin", planner_name_, "wildos_planner/ScoredGraphPlanner");
+  pnh.param<std::string>("fixed_frame", fixed_frame_, "map");
+  pnh.param("max_planning_time", max_planning_time_, max_planning_time_);
+  pnh.param("progress_timeout", progress_timeout_, progress_timeout_);
+  pnh.param("progress_distance", progress_distance_, progress_distance_);
+  pnh.param("blacklist_radius", blacklist_radius_, blacklist_radius_);
+  try {
+    planner_ = loader_.createInstance(planner_name_);
+    planner_->initialize(planner_name_, pnh);
+  } catch (const pluginlib::PluginlibException& e) {
+    // Refuse to plan rather than take the whole manager down.
+    NODELET_FATAL("cannot load planner plugin '%s': %s; this nodelet will not plan",
+                  planner_name_.c_str(), e.what());
+    return;
+  }
+  NODELET_INFO("planner '%s' in frame '%s'; blacklist after %.0f s without %.1f m of progress",
+               planner_name_.c_str(), fixed_frame_.c_str(), progress_timeout_, progress_distance_);
+
+  path_pub_ = nh.advertise<nav_msgs::Path>("global_path", 1, true);
+  local_goal_pub_ = nh.advertise<geometry_msgs::PoseStamped>("local_goal", 1);
+  status_pub_ = nh.advertise<wildos_msgs::PlannerStatus>("planner_status", 1, true);
+  marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("planner_markers", 1, true);
+  reset_srv_ = pnh.advertiseService("reset", &PlannerNodelet::onReset, this);
+  prior_sub_ = nh.subscribe("prior_goal", 1, &PlannerNodelet::onPriorGoal, this);
+  estimate_sub_ = nh.subscribe("goal_estimate", 1, &PlannerNodelet::onGoalEstimate, this);
+  graph_sub_ = nh.subscribe("nav_graph", 1, &PlannerNodelet::onGraph, this);
+}
+
+void PlannerNodelet::onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& goal) {
+  const Eigen::Vector2d g(goal->pose.position.x, goal->pose.position.y);
+  if (!finite(g)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "prior goal g0 is not finite; ignoring it");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  prior_goal_ = g;
+}
+
+void PlannerNodelet::onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& goal) {
+  const Eigen::Vector2d g(goal->pose.position.x, goal->pose.position.y);
+  if (!finite(g)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "goal estimate is not finite; ignoring it");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  goal_estimate_ = g;
+}
+
+bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  blacklist_.clear();
+  tracked_frontier_.reset();
+  NODELET_INFO("planner reset: blacklist cleared");
+  return true;
+}
+
+void PlannerNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  plan(*graph);
+}
+
+void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Eigen::Vector2d robot(graph.robot_position.x, graph.robot_position.y);
+  wildos_msgs::PlannerStatus status;
+  status.header = graph.header;
+  status.planner = planner_name_;
+
+  // The answer is always stamped with the graph's stamp: a lockstep simulator
+  // waits for it, and a robot keeps its last goal when told to hold.
+  geometry_msgs::PoseStamped local_goal;
+  local_goal.header = graph.header;
+  local_goal.header.frame_id = fixed_frame_;
+  local_goal.pose.orientation.w = 1.0;
+  local_goal.pose.position = point(robot);
+
+  if (!goal_estimate_ && !prior_goal_) {
+    NODELET_WARN_THROTTLE(kThrottle, "no goal yet (neither a goal estimate nor g0 on prior_goal)");
+    status.status = "waiting_for_goal";
+    status_pub_.publish(status);
+    local_goal_pub_.publish(local_goal);
+    return;
+  }
+  PlanningProblem problem;
+  problem.goal_is_estimate = goal_estimate_.has_value();
+  problem.goal = goal_estimate_ ? *goal_estimate_ : *prior_goal_;
+  problem.robot = robot;
+  problem.graph = toPlanningGraph(graph);
+  problem.blacklist.assign(blacklist_.begin(), blacklist_.end());
+  status.goal_source = problem.goal_is_estimate ? "estimate" : "g0";
+  status.goal = point(problem.goal);
+
+  PlannerStatus result = PlannerStatus::kInvalidProblem;
+  if (!finite(robot)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "the graph's robot position is not finite; holding");
+  } else {
+    planner_->setProblem(problem);
+    const auto deadline = t0 + std::chrono::duration<double>(max_planning_time_);
+    result = planner_->solve([deadline] { return std::chrono::steady_clock::now() > deadline; });
+  }
+  const PlannerData data = planner_->plannerData();
+  status.status = statusName(result);
+  status.cost = data.cost;
+  status.has_chosen_frontier = data.has_chosen_frontier;
+  status.chosen_frontier = data.chosen_frontier;
+  status.frontier_nodes = static_cast<uint32_t>(problem.graph.numFrontierNodes());
+
+  nav_msgs::Path path;
+  path.header = local_goal.header;
+  const bool moving =
+      result == PlannerStatus::kExactSolution || result == PlannerStatus::kApproximateSolution;
+  if (moving) {
+    for (const Eigen::Vector2d& p : planner_->solutionPath()) {
+      geometry_msgs::PoseStamped ps;
+      ps.header = path.header;
+      ps.pose.position = point(p);
+      ps.pose.orientation.w = 1.0;
+      path.poses.push_back(ps);
+    }
+    local_goal.pose.position = point(planner_->localGoal());
+    updateBlacklist(data, robot, graph.header.stamp);
+  } else if (result == PlannerStatus::kGoalReached) {
+    local_goal.pose.position = point(problem.goal);
+  } else {
+    NODELET_WARN_THROTTLE(kThrottle, "planner '%s': %s (%u frontier nodes, %zu blacklisted); holding",
+                          planner_name_.c_str(), status.status.c_str(), status.frontier_nodes,
+                          blacklist_.size());
+  }
+  status.blacklisted.assign(blacklist_.begin(), blacklist_.end());
+  status.planning_time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  path_pub_.publish(path);
+  local_goal_pub_.publish(local_goal);
+  status_pub_.publish(status);
+  if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data);
+}
+
+// A frontier the robot gets no closer to within progress_timeout is blacklisted
+// with the frontier nodes around it: the local planner could not reach it.
+void PlannerNodelet::updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot,
+                                     const ros::Time& now) {
+  if (!data.has_chosen_frontier) {
+    tracked_frontier_.reset();
+    return;
+  }
+  const double distance = (data.chosen_frontier_position - robot).norm();
+  if (!tracked_frontier_ || *tracked_frontier_ != data.chosen_frontier) {
+    tracked_frontier_ = data.chosen_frontier;
+    tracked_position_ = data.chosen_frontier_position;
+    best_distance_ = distance;
+    progress_time_ = now;
+    return;
+  }
+  if (distance < best_distance_ - progress_distance_) {
+    best_distance_ = distance;
+    progress_time_ = now;
+    return;
+  }
+  if ((now - progress_time_).toSec() < progress_timeout_) return;
+  size_t added = 0;
+  for (const PlannerData::GoalEdge& e : data.goal_edges) {
+    if ((e.position - tracked_position_).norm() <= blacklist_radius_) added += blacklist_.insert(e.node).second;
+  }
+  added += blacklist_.insert(data.chosen_frontier).second;
+  NODELET_WARN("no progress toward frontier node %u for %.0f s: blacklisted it and %zu nodes around it",
+               data.chosen_frontier, progress_timeout_, added > 0 ? added - 1 : 0);
+  tracked_frontier_.reset();
+}
+
+void PlannerNodelet::publishMarkers(const std_msgs::Header& header, const PlannerData& data) {
+  using visualization_msgs::Marker;
+  visualization_msgs::MarkerArray out;
+  auto make = [&](const std::string& ns, int type, double scale, float r, float g, float b) {
+    Marker m;
+    m.header = header;
+    m.header.frame_id = fixed_frame_;
+    m.ns = ns;
+    m.type = type;
+    m.action = Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = m.scale.z = scale;
+    m.color.r = r;
+    m.color.g = g;
+    m.color.b = b;
+    m.color.a = 1.0f;
+    return m;
+  };
+  Marker path = make("global_path", Marker::LINE_STRIP, 0.25, 0.1f, 0.9f, 0.2f);
+  for (const Eigen::Vector2d& p : planner_->solutionPath()) path.points.push_back(point(p, 0.3));
+  Marker edges = make("goal_edges", Marker::LINE_LIST, 0.03, 0.8f, 0.5f, 0.9f);
+  const Eigen::Vector2d goal = goal_estimate_ ? *goal_estimate_ : prior_goal_.value_or(Eigen::Vector2d::Zero());
+  for (const auto& e : data.goal_edges) {
+    if (!std::isfinite(e.cost)) continue;
+    edges.points.push_back(point(e.position, 0.2));
+    edges.points.push_back(point(goal, 0.2));
+  }
+  Marker chosen = make("chosen_frontier", Marker::SPHERE, 1.0, 1.0f, 0.8f, 0.0f);
+  chosen.pose.position = point(data.chosen_frontier_position, 0.5);
+  for (Marker* m : {&path, &edges}) {
+    if (m->points.empty()) m->action = Marker::DELETE;
+    out.markers.push_back(*m);
+  }
+  if (!data.has_chosen_frontier) chosen.action = Marker::DELETE;
+  out.markers.push_back(chosen);
+  marker_pub_.publish(out);
+}
+
+}  // namespace wildos_planner
+
+PLUGINLIB_EXPORT_CLASS(wildos_planner::PlannerNodelet, nodelet::Nodelet)

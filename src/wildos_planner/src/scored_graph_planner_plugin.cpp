@@ -1,0 +1,68 @@
+#include "wildos_planner/scored_graph_planner_plugin.h"
+
+#include <pluginlib/class_list_macros.hpp>
+
+namespace wildos_planner {
+
+void ScoredGraphPlannerPlugin::initialize(const std::string&, const ros::NodeHandle& nh) {
+  wildos::ScoredGraphPlannerParams p;
+  nh.param("alpha", p.alpha, p.alpha);
+  nh.param("epsilon", p.epsilon, p.epsilon);
+  nh.param("N_bins", p.n_bins, p.n_bins);
+  nh.param("s_def", p.s_def, p.s_def);
+  nh.param("d_local", p.d_local, p.d_local);
+  nh.param("goal_radius", p.goal_radius, p.goal_radius);
+  nh.param("d_reach", p.d_reach, p.d_reach);
+  nh.param("max_start_distance", p.max_start_distance, p.max_start_distance);
+  nh.param("coarse_cell_size", p.coarse_grid.cell_size, p.coarse_grid.cell_size);
+  nh.param("coarse_margin", p.coarse_grid.margin, p.coarse_grid.margin);
+  double z = 0.0;
+  if (nh.getParam("constant_z", z) && z > 0.0) p.constant_z = z;
+  nh.param("commitment", p.commitment.enabled, p.commitment.enabled);
+  nh.param("commitment_cost_ratio", p.commitment.cost_ratio, p.commitment.cost_ratio);
+  configure(p);
+}
+
+void ScoredGraphPlannerPlugin::configure(const wildos::ScoredGraphPlannerParams& params) {
+  planner_.emplace(params);
+}
+
+void ScoredGraphPlannerPlugin::setProblem(const PlanningProblem& problem) { problem_ = problem; }
+
+PlannerStatus ScoredGraphPlannerPlugin::solve(const TerminationCondition& done) {
+  if (!planner_) configure({});
+  if (done && done()) return PlannerStatus::kTimeout;
+  planner_->setBlacklist(problem_.blacklist);
+  result_ = planner_->plan(problem_.graph, problem_.robot, problem_.goal);
+  switch (result_.status) {
+    case wildos::PlanStatus::kExactSolution: return PlannerStatus::kExactSolution;
+    case wildos::PlanStatus::kApproximateSolution: return PlannerStatus::kApproximateSolution;
+    case wildos::PlanStatus::kGoalReached: return PlannerStatus::kGoalReached;
+    case wildos::PlanStatus::kNoSolution: return PlannerStatus::kNoSolution;
+    case wildos::PlanStatus::kExhausted: return PlannerStatus::kExhausted;
+    case wildos::PlanStatus::kNoStart:
+    case wildos::PlanStatus::kInvalidGoal: return PlannerStatus::kInvalidProblem;
+  }
+  return PlannerStatus::kInvalidProblem;
+}
+
+PlannerData ScoredGraphPlannerPlugin::plannerData() const {
+  PlannerData data;
+  for (const wildos::FrontierEdge& e : result_.frontier_edges) {
+    const auto index = problem_.graph.indexOf(e.id);
+    if (!index) continue;
+    data.goal_edges.push_back({e.id, problem_.graph.node(*index).position, e.cost});
+  }
+  if (result_.chosen_frontier) {
+    data.has_chosen_frontier = true;
+    data.chosen_frontier = *result_.chosen_frontier;
+    if (const auto index = problem_.graph.indexOf(*result_.chosen_frontier))
+      data.chosen_frontier_position = problem_.graph.node(*index).position;
+  }
+  data.cost = result_.cost;
+  return data;
+}
+
+}  // namespace wildos_planner
+
+PLUGINLIB_EXPORT_CLASS(wildos_planner::ScoredGraphPlannerPlugin, wildos_planner::GlobalPlanner)

@@ -1,0 +1,82 @@
+// Loads every exported GlobalPlanner plugin through pluginlib and checks that it
+// plans: the frontier nearest the goal is chosen on a hand-built graph, a graph
+// with nothing left to explore is "exhausted", and a NaN goal is refused.
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+#include <pluginlib/class_loader.hpp>
+#include <ros/ros.h>
+
+#include "wildos_planner/global_planner.h"
+
+using namespace wildos_planner;
+
+namespace {
+
+// Three nodes on a line; frontier nodes at both ends, each owning one point.
+PlanningProblem corridor(bool frontiers) {
+  PlanningProblem p;
+  p.graph.addNode(1, {0, 0}, 3.0f, false);
+  p.graph.addNode(2, {-6, 0}, 3.0f, frontiers, {Eigen::Vector2f(-9.5f, 0.0f)});
+  p.graph.addNode(3, {6, 0}, 3.0f, frontiers, {Eigen::Vector2f(9.5f, 0.0f)});
+  p.graph.addEdge(1, 2, 6.0f);
+  p.graph.addEdge(1, 3, 6.0f);
+  p.robot = {0.2, 0.0};
+  p.goal = {60.0, 5.0};
+  return p;
+}
+
+std::string run(const char* command) {
+  FILE* pipe = popen(command, "r");
+  std::string out;
+  char buf[512];
+  while (pipe && fgets(buf, sizeof(buf), pipe)) out += buf;
+  if (pipe) pclose(pipe);
+  return out;
+}
+
+}  // namespace
+
+TEST(PlannerPlugins, RospackListsThem) {
+  const std::string out = run("rospack plugins --attrib=plugin wildos_planner 2>&1");
+  EXPECT_NE(out.find("planner_plugins.xml"), std::string::npos) << out;
+}
+
+TEST(PlannerPlugins, EachDeclaredPluginLoadsAndPlans) {
+  pluginlib::ClassLoader<GlobalPlanner> loader("wildos_planner", "wildos_planner::GlobalPlanner");
+  const auto classes = loader.getDeclaredClasses();
+  ASSERT_FALSE(classes.empty());
+  for (const std::string& name : classes) {
+    SCOPED_TRACE(name);
+    boost::shared_ptr<GlobalPlanner> planner = loader.createInstance(name);
+    planner->initialize(name, ros::NodeHandle("~"));
+
+    planner->setProblem(corridor(true));
+    EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kApproximateSolution);
+    const PlannerData data = planner->plannerData();
+    ASSERT_TRUE(data.has_chosen_frontier);
+    EXPECT_EQ(data.chosen_frontier, 3u);  // the one toward the goal
+    EXPECT_EQ(data.goal_edges.size(), 2u);
+    ASSERT_FALSE(planner->solutionPath().empty());
+    // d_local along robot (0.2) -> start node (0) -> node 3 (6): 0.2 back, 4.8 on.
+    EXPECT_NEAR(planner->localGoal().x(), 4.8, 1e-6);
+
+    planner->setProblem(corridor(false));
+    EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kExhausted);
+
+    PlanningProblem nan_goal = corridor(true);
+    nan_goal.goal = {NAN, 0.0};
+    planner->setProblem(nan_goal);
+    EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kInvalidProblem);
+
+    planner->setProblem(corridor(true));
+    EXPECT_EQ(planner->solve([] { return true; }), PlannerStatus::kTimeout);
+  }
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_planner_plugins");
+  return RUN_ALL_TESTS();
+}
