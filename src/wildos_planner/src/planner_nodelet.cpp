@@ -98,7 +98,7 @@ void PlannerNodelet::onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& 
 bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   std::lock_guard<std::mutex> lock(mutex_);
   blacklist_.clear();
-  tracked_frontier_.reset();
+  progress_time_ = ros::Time();
   NODELET_INFO("planner reset: blacklist cleared");
   return true;
 }
@@ -184,36 +184,27 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph) {
   if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data);
 }
 
-// A frontier the robot gets no closer to within progress_timeout is blacklisted
-// with the frontier nodes around it: the local planner could not reach it.
+// When the robot has not moved progress_distance within progress_timeout, the
+// frontier it is heading for is blacklisted with the frontier nodes around it:
+// the local planner could not reach it. Measured on the robot, not per frontier,
+// so that a planner switching between two unreachable frontiers is caught too.
 void PlannerNodelet::updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot,
                                      const ros::Time& now) {
-  if (!data.has_chosen_frontier) {
-    tracked_frontier_.reset();
-    return;
-  }
-  const double distance = (data.chosen_frontier_position - robot).norm();
-  if (!tracked_frontier_ || *tracked_frontier_ != data.chosen_frontier) {
-    tracked_frontier_ = data.chosen_frontier;
-    tracked_position_ = data.chosen_frontier_position;
-    best_distance_ = distance;
+  if (progress_time_.isZero() || (robot - progress_position_).norm() >= progress_distance_ ||
+      now < progress_time_) {
+    progress_position_ = robot;
     progress_time_ = now;
     return;
   }
-  if (distance < best_distance_ - progress_distance_) {
-    best_distance_ = distance;
-    progress_time_ = now;
-    return;
-  }
-  if ((now - progress_time_).toSec() < progress_timeout_) return;
-  size_t added = 0;
+  if ((now - progress_time_).toSec() < progress_timeout_ || !data.has_chosen_frontier) return;
+  size_t added = blacklist_.insert(data.chosen_frontier).second;
   for (const PlannerData::GoalEdge& e : data.goal_edges) {
-    if ((e.position - tracked_position_).norm() <= blacklist_radius_) added += blacklist_.insert(e.node).second;
+    if ((e.position - data.chosen_frontier_position).norm() <= blacklist_radius_)
+      added += blacklist_.insert(e.node).second;
   }
-  added += blacklist_.insert(data.chosen_frontier).second;
-  NODELET_WARN("no progress toward frontier node %u for %.0f s: blacklisted it and %zu nodes around it",
-               data.chosen_frontier, progress_timeout_, added > 0 ? added - 1 : 0);
-  tracked_frontier_.reset();
+  NODELET_WARN("no progress for %.0f s toward frontier node %u: blacklisted %zu frontier nodes "
+               "(%zu in all)", progress_timeout_, data.chosen_frontier, added, blacklist_.size());
+  progress_time_ = now;
 }
 
 void PlannerNodelet::publishMarkers(const std_msgs::Header& header, const PlannerData& data) {

@@ -46,10 +46,8 @@ class PlannerNodelet : public nodelet::Nodelet {
 
   std::mutex mutex_;
   std::optional<Eigen::Vector2d> prior_goal_, goal_estimate_;
-  // Progress toward the chosen frontier, for blacklisting.
-  std::optional<wildos::NodeId> tracked_frontier_;
-  Eigen::Vector2d tracked_position_ = Eigen::Vector2d::Zero();
-  double best_distance_ = 0.0;
+  // Where and when the robot last made progress, for blacklisting.
+  Eigen::Vector2d progress_position_ = Eigen::Vector2d::Zero();
   ros::Time progress_time_;
   std::set<wildos::NodeId> blacklist_;
 
