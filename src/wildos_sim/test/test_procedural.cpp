@@ -305,7 +305,7 @@ TEST(Reachability, ExemptsOnlyTheGoalObjectFromClearance) {
 }
 
 TEST(Reachability, SaysYesOnlyWhereTheFineReferenceAgrees) {
-  // Random fields of posts and wall stubs: whenever the coarse check finds a way, so does
+  // Random fields of posts and short wall pieces: whenever the coarse check finds a way, so does
   // the exact-clearance reference on a fine grid.
   std::mt19937 rng(3);
   auto u = [&](double lo, double hi) { return lo + (hi - lo) * (rng() / 4294967296.0); };
