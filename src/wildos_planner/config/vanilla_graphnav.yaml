@@ -13,8 +13,9 @@ coarse_margin: 10.0     # [m] around the graph
 commitment: false       # hold the chosen frontier against oscillation (see README)
 commitment_cost_ratio: 1.2
 # Blacklisting (PlannerNodelet)
-progress_timeout: 30.0  # [s] without progress_distance toward the chosen frontier
+progress_timeout: 20.0  # [s] without progress_distance of robot motion
 progress_distance: 1.0  # [m]
-blacklist_radius: 2.0   # [m] frontier nodes this close to a failed one go too
+blacklist_radius: 5.0   # [m] frontier nodes this close to a failed one go too
 max_planning_time: 0.5  # [s]
+max_goal_distance: 10000.0  # [m] a farther goal is refused (wrong frame or unit)
 constant_z: 2.0         # z(s) = 2 for every frontier: no vision

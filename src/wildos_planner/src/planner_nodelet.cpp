@@ -53,6 +53,7 @@ void PlannerNodelet::onInit() {
   pnh.param("progress_timeout", progress_timeout_, progress_timeout_);
   pnh.param("progress_distance", progress_distance_, progress_distance_);
   pnh.param("blacklist_radius", blacklist_radius_, blacklist_radius_);
+  pnh.param("max_goal_distance", max_goal_distance_, max_goal_distance_);
   try {
     planner_ = loader_.createInstance(planner_name_);
     planner_->initialize(planner_name_, pnh);
@@ -142,6 +143,11 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph) {
   PlannerStatus result = PlannerStatus::kInvalidProblem;
   if (!finite(robot)) {
     NODELET_ERROR_THROTTLE(kThrottle, "the graph's robot position is not finite; holding");
+  } else if ((problem.goal - robot).norm() > max_goal_distance_) {
+    NODELET_ERROR_THROTTLE(kThrottle, "goal (%.0f, %.0f) is %.1f km away, beyond ~max_goal_distance "
+                           "(%.1f km): a wrong frame or unit? holding",
+                           problem.goal.x(), problem.goal.y(), (problem.goal - robot).norm() / 1e3,
+                           max_goal_distance_ / 1e3);
   } else {
     planner_->setProblem(problem);
     const auto deadline = t0 + std::chrono::duration<double>(max_planning_time_);

@@ -33,7 +33,14 @@ PlannerStatus ScoredGraphPlannerPlugin::solve(const TerminationCondition& done) 
   if (!planner_) configure({});
   if (done && done()) return PlannerStatus::kTimeout;
   planner_->setBlacklist(problem_.blacklist);
-  result_ = planner_->plan(problem_.graph, problem_.robot, problem_.goal);
+  try {
+    result_ = planner_->plan(problem_.graph, problem_.robot, problem_.goal);
+  } catch (const std::exception& e) {  // e.g. a goal so far away the coarse grid would not fit
+    ROS_ERROR_THROTTLE(5.0, "ScoredGraphPlanner: cannot plan (%s)", e.what());
+    result_ = wildos::PlanResult();
+    result_.local_goal = problem_.robot;
+    return PlannerStatus::kInvalidProblem;
+  }
   switch (result_.status) {
     case wildos::PlanStatus::kExactSolution: return PlannerStatus::kExactSolution;
     case wildos::PlanStatus::kApproximateSolution: return PlannerStatus::kApproximateSolution;

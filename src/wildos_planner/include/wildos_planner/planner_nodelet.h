@@ -42,7 +42,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   boost::shared_ptr<GlobalPlanner> planner_;
   std::string planner_name_, fixed_frame_;
   double max_planning_time_ = 0.5;
-  double progress_timeout_ = 30.0, progress_distance_ = 1.0, blacklist_radius_ = 2.0;
+  double progress_timeout_ = 20.0, progress_distance_ = 1.0, blacklist_radius_ = 5.0;
+  double max_goal_distance_ = 10000.0;  // [m] farther goals are refused as a frame or unit error
 
   std::mutex mutex_;
   std::optional<Eigen::Vector2d> prior_goal_, goal_estimate_;
