@@ -76,6 +76,13 @@ Simulation::Simulation(World world, const SimulationConfig& config)
         c.footprint = config.footprint;
         return c;
       }()),
+      recovery_planner_([&] {
+        LocalPlannerConfig c = config.local_planner;
+        c.footprint = config.footprint;
+        c.max_iterations *= 8;
+        c.time_budget *= 4.0;
+        return c;
+      }()),
       follower_(config.limits, config.follower) {
   if (config_.lidar) lidar_ = std::make_unique<Lidar>(world_, raster_, obstacle_index_, config.lidar_config);
   wildos::Pose2D start;
@@ -153,7 +160,9 @@ void Simulation::replan() {
   const std::optional<Vec2> target =
       nearestReachable(rolling_map_.map(), *local_goal_, config_.goal_search_radius, body);
   LocalPlanner::Plan plan;
-  if (target) plan = local_planner_.plan(robot_.pose(), *target, rolling_map_.map());
+  if (target)
+    plan = (blocked_ ? recovery_planner_ : local_planner_).plan(robot_.pose(), *target,
+                                                               rolling_map_.map());
   accumulate(times_.local_planner_ms, times_.local_plans, msSince(t0));
   plan_status_ = plan.status;
   const bool acceptable =

@@ -133,6 +133,9 @@ class Simulation {
   std::unique_ptr<Lidar> lidar_;
   Unicycle robot_;
   LocalPlanner local_planner_;
+  // The same planner with a far larger search, tried once the robot stands still
+  // for lack of a plan (a tight corner needs a multi-point turn).
+  LocalPlanner recovery_planner_;
   PathFollower follower_;
 
   double time_ = 0.0;
