@@ -99,6 +99,7 @@ void PlannerNodelet::onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& 
 bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   std::lock_guard<std::mutex> lock(mutex_);
   blacklist_.clear();
+  blacklisted_regions_.clear();
   progress_time_ = ros::Time();
   NODELET_INFO("planner reset: blacklist cleared");
   return true;
@@ -137,6 +138,8 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph) {
   problem.robot = robot;
   problem.graph = toPlanningGraph(graph);
   problem.blacklist.assign(blacklist_.begin(), blacklist_.end());
+  problem.blacklisted_regions = blacklisted_regions_;
+  problem.blacklist_radius = blacklist_radius_;
   status.goal_source = problem.goal_is_estimate ? "estimate" : "g0";
   status.goal = point(problem.goal);
 
@@ -203,6 +206,7 @@ void PlannerNodelet::updateBlacklist(const PlannerData& data, const Eigen::Vecto
     return;
   }
   if ((now - progress_time_).toSec() < progress_timeout_ || !data.has_chosen_frontier) return;
+  blacklisted_regions_.push_back(data.chosen_frontier_position);
   size_t added = blacklist_.insert(data.chosen_frontier).second;
   for (const PlannerData::GoalEdge& e : data.goal_edges) {
     if ((e.position - data.chosen_frontier_position).norm() <= blacklist_radius_)

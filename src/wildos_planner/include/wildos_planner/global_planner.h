@@ -27,6 +27,11 @@ struct PlanningProblem {
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   bool goal_is_estimate = false;
   std::vector<wildos::NodeId> blacklist;  // frontier nodes the robot could not reach
+  // Where the robot could not get to (the chosen frontier's position each time the
+  // nodelet blacklisted): planners whose frontiers are not graph nodes avoid
+  // frontiers within blacklist_radius of these.
+  std::vector<Eigen::Vector2d> blacklisted_regions;
+  double blacklist_radius = 5.0;
 };
 
 // OMPL: PlannerStatus, plus what exploration adds.

@@ -51,6 +51,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   Eigen::Vector2d progress_position_ = Eigen::Vector2d::Zero();
   ros::Time progress_time_;
   std::set<wildos::NodeId> blacklist_;
+  std::vector<Eigen::Vector2d> blacklisted_regions_;
 
   ros::Subscriber graph_sub_, prior_sub_, estimate_sub_;
   ros::Publisher path_pub_, local_goal_pub_, status_pub_, marker_pub_;
