@@ -6,6 +6,7 @@
   <arg name="procedural_size" default="200.0" doc="[m] side of a procedural world"/>
   <arg name="procedural_goal_distance" default="100.0" doc="[m] start to goal in a procedural world"/>
   <arg name="planner" default="scored_graph" doc="scored_graph (WildOS) | vanilla_graphnav | straight_to_goal"/>
+  <arg name="planner_params" default="{}" doc="YAML overriding the planner config, e.g. '{commitment: true}'"/>
   <arg name="seed" default="0"/>
   <arg name="out_dir" default="" doc="where results.json and mission.png go (empty: nowhere)"/>
   <arg name="lockstep" default="true" doc="false: real time"/>
@@ -23,6 +24,7 @@
   <include file="$(find wildos)/launch/wildos.launch">
     <arg name="loader_args" value="--no-bond"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="planner_params" value="$(arg planner_params)"/>
     <arg name="planner" value="$(eval 'none' if arg('planner') == 'straight_to_goal' else arg('planner'))"/>
   </include>
 

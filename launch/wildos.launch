@@ -14,6 +14,7 @@
   <arg name="load_graph" default="false"/>
   <arg name="navgraph_config" default="$(find wildos_navgraph)/config/navgraph.yaml"/>
   <arg name="planner" default="scored_graph" doc="planner config in wildos_planner/config: scored_graph | vanilla_graphnav | none"/>
+  <arg name="planner_params" default="{}"  doc="YAML overriding the planner config, e.g. '{commitment: true}'"/>
   <arg name="rviz" default="false"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
@@ -35,6 +36,7 @@
   <node unless="$(eval planner == 'none')" pkg="nodelet" type="nodelet" name="planner" output="screen"
         args="load wildos_planner/PlannerNodelet $(arg manager) $(arg loader_args)">
     <rosparam command="load" file="$(find wildos_planner)/config/$(arg planner).yaml"/>
+    <rosparam subst_value="true">$(arg planner_params)</rosparam>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
   </node>

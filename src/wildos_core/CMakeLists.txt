@@ -19,7 +19,7 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
-include_directories(include ${EIGEN3_INCLUDE_DIRS})
+include_directories(include ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 add_library(wildos_core
   src/grid/local_map.cpp
@@ -32,7 +32,9 @@ add_library(wildos_core
   src/planning/planning_graph.cpp
   src/planning/coarse_grid.cpp
   src/planning/scored_graph_planner.cpp
+  src/lrn/lrn_heading_selector.cpp
 )
+target_link_libraries(wildos_core ${OpenCV_LIBS})
 
 # Offline tool: drive through a synthetic forest, build the graph, draw it.
 add_executable(navgraph_demo tools/navgraph_demo.cpp tools/graph_drawing.cpp)
@@ -54,7 +56,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map
-                planning_graph coarse_grid scored_graph_planner)
+                planning_graph coarse_grid scored_graph_planner lrn_heading_selector)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_include_directories(test_${name} PRIVATE test)
     target_link_libraries(test_${name} wildos_core gtest_main)

@@ -38,11 +38,13 @@ add_library(wildos_sim_core
   src/sensors/camera_renderer.cpp
   src/sensors/lidar.cpp
   src/sensors/local_map_sensor.cpp
+  src/sensors/oracle_vision.cpp
   src/robot/unicycle.cpp
   src/planning/local_planner.cpp
   src/planning/path_follower.cpp
   src/planning/geodesic.cpp
   src/mission/mission_metrics.cpp
+  src/mission/goal_reversals.cpp
   src/mission/mission_picture.cpp
   src/mission/simulation.cpp
 )
@@ -50,7 +52,7 @@ target_link_libraries(wildos_sim_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} yaml
 target_compile_definitions(wildos_sim_core PUBLIC
   WILDOS_SIM_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
 
-add_executable(sim_node src/ros/sim_node.cpp)
+add_executable(sim_node src/ros/sim_node.cpp src/ros/oracle_vision_publisher.cpp)
 target_link_libraries(sim_node wildos_sim_core ${catkin_LIBRARIES})
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 

@@ -2,6 +2,8 @@
 """Runs worlds x planners x seeds through `wildos mission` and prints mean +- 95 % CI.
 
 Usage: mission_batch.py --wildos PATH --out DIR --worlds a,b --planners p,q --seeds 1,2,3
+                        [--planner-params YAML --label NAME]
+A label names the rows of a planner variant (e.g. "vanilla_graphnav + commitment").
 """
 import argparse
 import json
@@ -40,6 +42,8 @@ def main():
     ap.add_argument('--worlds', required=True)
     ap.add_argument('--planners', required=True)
     ap.add_argument('--seeds', required=True)
+    ap.add_argument('--planner-params', default='{}')
+    ap.add_argument('--label', default='')
     args = ap.parse_args()
     worlds = args.worlds.split(',')
     planners = args.planners.split(',')
@@ -52,7 +56,8 @@ def main():
                 out = os.path.join(args.out, f"{world}_{planner}_{seed}")
                 print(f"== {world} / {planner} / seed {seed}", flush=True)
                 subprocess.run([args.wildos, 'mission', '--world', world, '--planner', planner,
-                                '--seed', str(seed), '--out', out], check=False,
+                                '--seed', str(seed), '--out', out,
+                                '--planner-params', args.planner_params], check=False,
                                env=dict(os.environ, WILDOS_SKIP_BUILD='1'))
                 path = os.path.join(out, 'results.json')
                 if os.path.exists(path):
@@ -60,15 +65,16 @@ def main():
                         results.append(json.load(f))
                 else:
                     print(f"   no results.json in {out}", file=sys.stderr)
-            rows.append((world, planner, results))
+            rows.append((world, args.label or planner, results))
     print()
-    print("| world | planner | runs | success | path length [m] | time [s] | SPL | stops |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|")
+    print("| world | planner | runs | success | path length [m] | time [s] | SPL | stops | reversals |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for world, planner, results in rows:
         ok = [r for r in results if r.get('success')]
         print(f"| {world} | {planner} | {len(results)} | {len(ok)}/{len(results)} | "
               f"{fmt([r['path_length_m'] for r in ok])} | {fmt([r['time_s'] for r in ok])} | "
-              f"{fmt([r['spl'] for r in results], 2)} | {fmt([r['stops'] for r in results])} |")
+              f"{fmt([r['spl'] for r in results], 2)} | {fmt([r['stops'] for r in results])} | "
+              f"{fmt([r.get('reversals', 0) for r in results])} |")
 
 
 if __name__ == '__main__':

@@ -142,7 +142,10 @@ bool Simulation::goalReached() const {
 
 void Simulation::setLocalGoal(const Vec2& goal) {
   if (!std::isfinite(goal.x()) || !std::isfinite(goal.y())) return;
-  if (!local_goal_ || (*local_goal_ - goal).norm() > 0.25) goal_changed_ = true;
+  if (!local_goal_ || (*local_goal_ - goal).norm() > 0.25) {
+    goal_changed_ = true;
+    reversals_.add(Vec2(pose().x, pose().y), goal);
+  }
   local_goal_ = goal;
 }
 
@@ -264,6 +267,7 @@ MissionReport Simulation::report() const {
                                     r.path_length_m);
   r.distance_to_goal_m = distanceToGoal();
   r.stops = stops_;
+  r.reversals = reversals_.reversals();
   r.times = times_;
   return r;
 }

@@ -37,6 +37,8 @@
 #include "wildos_sim/mission/simulation.h"
 #include "wildos_sim/world/procedural.h"
 #include "wildos_sim/world/world_loader.h"
+#include "oracle_vision_publisher.h"
+#include "ros_images.h"
 
 using namespace wildos_sim;
 
@@ -64,20 +66,6 @@ Eigen::Isometry3d planar(const wildos::Pose2D& p) {
   t.translation() = Eigen::Vector3d(p.x, p.y, 0.0);
   t.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return t;
-}
-
-template <class T>
-sensor_msgs::ImagePtr image(const std_msgs::Header& header, int w, int h, const std::string& enc,
-                            const std::vector<T>& data, int channels) {
-  sensor_msgs::ImagePtr img(new sensor_msgs::Image);
-  img->header = header;
-  img->width = w;
-  img->height = h;
-  img->encoding = enc;
-  img->step = static_cast<uint32_t>(w * channels * sizeof(T));
-  img->data.resize(img->step * h);
-  std::memcpy(img->data.data(), data.data(), img->data.size());
-  return img;
 }
 
 }  // namespace
@@ -109,6 +97,10 @@ class SimNode {
     pnh_.param("stuck_timeout", config.stuck_timeout, config.stuck_timeout);
     pnh_.param("external_control", config.external_control, config.external_control);
     config.local_planner.seed = static_cast<uint32_t>(seed) * 7919u + 17u;
+    // Lockstep missions are reproducible only if the local planner stops at its
+    // iteration bound, not at a wall-clock budget that depends on the machine's load.
+    pnh_.param("local_planner_time_budget", config.local_planner.time_budget,
+               lockstep_ ? 30.0 : config.local_planner.time_budget);
 
     World world;
     try {
@@ -165,6 +157,22 @@ class SimNode {
         pubs.object = nh_.advertise<sensor_msgs::Image>(cam + "/ground_truth/object_mask", 1);
       }
       cameras_.push_back(pubs);
+    }
+    // Oracle vision: the vision maps from the ground truth, degraded by a preset
+    // (none | mild | strong), or off when a vision model publishes them.
+    std::string oracle_level;
+    pnh_.param<std::string>("oracle_vision", oracle_level, "none");
+    if (config.cameras && oracle_level != "off") {
+      std::vector<std::string> optical_frames;
+      for (const CameraPubs& pubs : cameras_) optical_frames.push_back(pubs.frame);
+      try {
+        oracle_ = std::make_unique<OracleVisionPublisher>(
+            nh_, OracleVisionParams::preset(oracle_level, static_cast<uint32_t>(seed)), fixed_frame_,
+            optical_frames);
+      } catch (const std::invalid_argument& e) {
+        ROS_FATAL("wildos_sim: %s", e.what());
+        return 1;
+      }
     }
     // Lockstep: each local map must be answered by a graph and by a local goal
     // stamped with the map's stamp (or later) before time moves on.
@@ -226,6 +234,7 @@ class SimNode {
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<Simulation> sim_;
   bool lockstep_ = true, ground_truth_ = true;
+  std::unique_ptr<OracleVisionPublisher> oracle_;
   double ack_timeout_ = 30.0, realtime_factor_ = 1.0, progress_period_ = 10.0;
   std::string fixed_frame_;
   ros::Publisher clock_pub_, map_pub_, odom_pub_, g0_pub_, path_pub_, cloud_pub_, outcome_pub_;
@@ -325,25 +334,16 @@ void SimNode::publishCameras(const ros::Time& stamp) {
     std_msgs::Header header;
     header.stamp = stamp;
     header.frame_id = pubs.frame;
-    pubs.image.publish(image(header, f.width, f.height, "rgb8", f.rgb, 3));
-    sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
-    info->header = header;
-    info->width = f.width;
-    info->height = f.height;
-    info->distortion_model = "plumb_bob";
-    info->D.assign(5, 0.0);
-    const auto K = sim_->rig().camera(i).K();
-    std::copy(K.begin(), K.end(), info->K.begin());
-    info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    info->P = {K[0], 0, K[2], 0, 0, K[4], K[5], 0, 0, 0, 1, 0};
-    pubs.info.publish(info);
+    pubs.image.publish(toImage(header, f.width, f.height, "rgb8", f.rgb, 3));
+    pubs.info.publish(cameraInfo(header, sim_->rig().camera(i)));
     if (!ground_truth_) continue;
-    pubs.depth.publish(image(header, f.width, f.height, "32FC1", f.depth, 1));
-    pubs.label.publish(image(header, f.width, f.height, "mono8", f.label, 1));
-    pubs.traversability.publish(image(header, f.width, f.height, "32FC1", f.traversability, 1));
-    pubs.frontier.publish(image(header, f.width, f.height, "mono8", f.frontier, 1));
-    pubs.object.publish(image(header, f.width, f.height, "mono8", f.object_mask, 1));
+    pubs.depth.publish(toImage(header, f.width, f.height, "32FC1", f.depth, 1));
+    pubs.label.publish(toImage(header, f.width, f.height, "mono8", f.label, 1));
+    pubs.traversability.publish(toImage(header, f.width, f.height, "32FC1", f.traversability, 1));
+    pubs.frontier.publish(toImage(header, f.width, f.height, "mono8", f.frontier, 1));
+    pubs.object.publish(toImage(header, f.width, f.height, "mono8", f.object_mask, 1));
   }
+  if (oracle_) oracle_->publish(stamp, frames, sim_->rig(), sim_->pose(), sim_->world().mission.goal_object);
 }
 
 void SimNode::publishLidar(const ros::Time& stamp) {
@@ -467,6 +467,7 @@ void SimNode::finish(const std::string& out_dir, const std::string& planner, int
        << "  \"spl\": " << r.spl << ",\n"
        << "  \"distance_to_goal_m\": " << r.distance_to_goal_m << ",\n"
        << "  \"stops\": " << r.stops << ",\n"
+       << "  \"reversals\": " << r.reversals << ",\n"
        << "  \"compute_ms\": {\"local_map\": " << r.times.local_map_ms
        << ", \"cameras\": " << r.times.cameras_ms << ", \"lidar\": " << r.times.lidar_ms
        << ", \"local_planner\": " << r.times.local_planner_ms

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "wildos_core/synthetic/rolling_map.h"
+#include "wildos_sim/mission/goal_reversals.h"
 #include "wildos_sim/mission/mission_metrics.h"
 #include "wildos_sim/planning/local_planner.h"
 #include "wildos_sim/planning/path_follower.h"
@@ -74,6 +75,7 @@ struct MissionReport {
   double spl = 0.0;
   double distance_to_goal_m = 0.0;
   int stops = 0;                 // times the robot stopped for lack of a plan
+  int reversals = 0;             // local goals sent back the way the robot was heading
   StageTimes times;
 };
 
@@ -151,6 +153,7 @@ class Simulation {
   Vec2 progress_position_ = Vec2::Zero();
   double progress_time_ = 0.0;
   int stops_ = 0;
+  GoalReversalCounter reversals_;
   std::vector<wildos::Pose2D> local_path_;
   std::vector<Vec2> trajectory_;
   std::vector<CameraFrame> frames_;

@@ -1,0 +1,55 @@
+// OracleVision: the vision maps of Sec. IV-C (T_vis, F_vis, S_vis) made from the
+// simulator's ground truth, optionally degraded the way a learned model errs, so
+// that navigation can be judged apart from the model and its robustness to
+// perception quality measured. The degradations, in order: a Gaussian blur (a
+// model's coarse stride-16 features), additive Gaussian noise, missed frontiers
+// (whole connected frontier regions dropped) and false frontiers (blobs of
+// frontier confidence on random pixels).
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "wildos_sim/sensors/camera_renderer.h"
+
+namespace wildos_sim {
+
+struct OracleVisionParams {
+  double blur_sigma = 0.0;           // [px] at the image's resolution; 0: none
+  double noise_sigma = 0.0;          // std. dev. of the noise added to T_vis and F_vis
+  double missed_frontier_rate = 0.0; // probability that a frontier region is dropped
+  double false_frontiers = 0.0;      // mean number of false frontier blobs per image
+  double false_frontier_radius = 0.02;  // blob radius as a fraction of the image width
+  uint32_t seed = 0;
+
+  // "none", "mild" or "strong" (the levels of docs/RESULTS.md); throws
+  // std::invalid_argument for another name.
+  static OracleVisionParams preset(const std::string& level, uint32_t seed = 0);
+};
+
+// One camera's maps, row-major like CameraFrame.
+struct VisionMapsImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> traversability;  // T_vis in [0, 1]
+  std::vector<float> frontiers;       // F_vis in [0, 1]
+  std::vector<uint8_t> object_mask;   // S_vis: 255 on the target object
+};
+
+class OracleVision {
+ public:
+  // Throws std::invalid_argument for negative parameters or a rate outside [0, 1].
+  explicit OracleVision(const OracleVisionParams& params = OracleVisionParams());
+
+  // The maps of one rendered frame; each call draws new noise (deterministic from
+  // the seed and the call count).
+  void makeMaps(const CameraFrame& frame, VisionMapsImage& out);
+
+ private:
+  OracleVisionParams params_;
+  std::mt19937 rng_;
+};
+
+}  // namespace wildos_sim
