@@ -25,8 +25,9 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 add_library(wildos_planner_interface src/global_planner.cpp)
 target_link_libraries(wildos_planner_interface ${catkin_LIBRARIES})
 
-add_library(wildos_planner_plugins src/scored_graph_planner_plugin.cpp)
+add_library(wildos_planner_plugins src/scored_graph_planner_plugin.cpp src/lrn_planner_plugin.cpp)
 target_link_libraries(wildos_planner_plugins wildos_planner_interface ${catkin_LIBRARIES})
+add_dependencies(wildos_planner_plugins ${catkin_EXPORTED_TARGETS})
 
 add_library(wildos_planner_nodelet src/planner_nodelet.cpp)
 target_link_libraries(wildos_planner_nodelet wildos_planner_interface ${catkin_LIBRARIES})

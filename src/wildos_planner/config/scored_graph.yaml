@@ -1,5 +1,6 @@
 # WildOS planner (paper Sec. IV-F, Algorithm 9; Table "WildOS System Parameters", E).
 planner_plugin: wildos_planner/ScoredGraphPlanner
+scored_graph: true       # plan on scored_nav_graph (the ScoringNodelet's output)
 alpha: 20.0             # alpha: z(s) = 1 - alpha log(s + epsilon)
 epsilon: 0.001          # 0 = the authors' (a zero score is an infinite cost)
 N_bins: 16              # N_bins: heading bins of a frontier's score

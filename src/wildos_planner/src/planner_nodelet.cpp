@@ -15,8 +15,9 @@ constexpr double kThrottle = 5.0;  // [s] one line per kind of bad input per per
 
 bool finite(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
-wildos::PlanningGraph toPlanningGraph(const wildos_msgs::NavGraph& msg) {
-  wildos::PlanningGraph graph;
+// Throws std::invalid_argument on a malformed graph (duplicate ids, NaN positions).
+wildos::PlanningGraph toPlanningGraph(const wildos_msgs::NavGraph& msg, int n_bins) {
+  wildos::PlanningGraph graph(n_bins);
   graph.reserve(msg.nodes.size());
   for (const auto& n : msg.nodes) {
     std::vector<Eigen::Vector2f> points;
@@ -73,7 +74,13 @@ void PlannerNodelet::onInit() {
   reset_srv_ = pnh.advertiseService("reset", &PlannerNodelet::onReset, this);
   prior_sub_ = nh.subscribe("prior_goal", 1, &PlannerNodelet::onPriorGoal, this);
   estimate_sub_ = nh.subscribe("goal_estimate", 1, &PlannerNodelet::onGoalEstimate, this);
-  graph_sub_ = nh.subscribe("nav_graph", 1, &PlannerNodelet::onGraph, this);
+  // The scored graph (WildOS) or the bare navigation graph (geometric planners).
+  bool scored = false;
+  pnh.param("scored_graph", scored, scored);
+  if (scored)
+    graph_sub_ = nh.subscribe("scored_nav_graph", 1, &PlannerNodelet::onScoredGraph, this);
+  else
+    graph_sub_ = nh.subscribe("nav_graph", 1, &PlannerNodelet::onGraph, this);
 }
 
 void PlannerNodelet::onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& goal) {
@@ -107,10 +114,17 @@ bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Respons
 
 void PlannerNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
   std::lock_guard<std::mutex> lock(mutex_);
-  plan(*graph);
+  plan(*graph, {}, wildos::PlanningGraph::kDefaultNumBins);
 }
 
-void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph) {
+void PlannerNodelet::onScoredGraph(const wildos_msgs::ScoredNavGraph::ConstPtr& scored) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  plan(scored->graph, scored->scores, scored->n_bins > 0 ? static_cast<int>(scored->n_bins)
+                                                         : wildos::PlanningGraph::kDefaultNumBins);
+}
+
+void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
+                          const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins) {
   const auto t0 = std::chrono::steady_clock::now();
   const Eigen::Vector2d robot(graph.robot_position.x, graph.robot_position.y);
   wildos_msgs::PlannerStatus status;
@@ -136,7 +150,26 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph) {
   problem.goal_is_estimate = goal_estimate_.has_value();
   problem.goal = goal_estimate_ ? *goal_estimate_ : *prior_goal_;
   problem.robot = robot;
-  problem.graph = toPlanningGraph(graph);
+  try {
+    problem.graph = toPlanningGraph(graph, n_bins);
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR_THROTTLE(kThrottle, "malformed navigation graph (%s); holding", e.what());
+    status.status = "invalid_problem";
+    status_pub_.publish(status);
+    local_goal_pub_.publish(local_goal);
+    return;
+  }
+  size_t bad_scores = 0;
+  for (const wildos_msgs::FrontierNodeScores& s : scores) {
+    if (!problem.graph.indexOf(s.node_id) || static_cast<int>(s.scores.size()) != n_bins) {
+      ++bad_scores;
+      continue;
+    }
+    problem.graph.setScores(s.node_id, s.scores, s.distance);
+  }
+  if (bad_scores > 0)
+    NODELET_WARN_THROTTLE(kThrottle, "%zu frontier scores name no node of the graph or have not %d "
+                          "bins; those nodes plan with s_def", bad_scores, n_bins);
   problem.blacklist.assign(blacklist_.begin(), blacklist_.end());
   problem.blacklisted_regions = blacklisted_regions_;
   problem.blacklist_radius = blacklist_radius_;

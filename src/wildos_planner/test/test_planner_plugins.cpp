@@ -43,27 +43,15 @@ TEST(PlannerPlugins, RospackListsThem) {
   EXPECT_NE(out.find("planner_plugins.xml"), std::string::npos) << out;
 }
 
-TEST(PlannerPlugins, EachDeclaredPluginLoadsAndPlans) {
+// What every planner must do, whatever it plans on.
+TEST(PlannerPlugins, EachDeclaredPluginLoadsAndHonoursTheContract) {
   pluginlib::ClassLoader<GlobalPlanner> loader("wildos_planner", "wildos_planner::GlobalPlanner");
   const auto classes = loader.getDeclaredClasses();
-  ASSERT_FALSE(classes.empty());
+  ASSERT_GE(classes.size(), 2u);
   for (const std::string& name : classes) {
     SCOPED_TRACE(name);
     boost::shared_ptr<GlobalPlanner> planner = loader.createInstance(name);
     planner->initialize(name, ros::NodeHandle("~"));
-
-    planner->setProblem(corridor(true));
-    EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kApproximateSolution);
-    const PlannerData data = planner->plannerData();
-    ASSERT_TRUE(data.has_chosen_frontier);
-    EXPECT_EQ(data.chosen_frontier, 3u);  // the one toward the goal
-    EXPECT_EQ(data.goal_edges.size(), 2u);
-    ASSERT_FALSE(planner->solutionPath().empty());
-    // d_local along robot (0.2) -> start node (0) -> node 3 (6): 0.2 back, 4.8 on.
-    EXPECT_NEAR(planner->localGoal().x(), 4.8, 1e-6);
-
-    planner->setProblem(corridor(false));
-    EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kExhausted);
 
     PlanningProblem nan_goal = corridor(true);
     nan_goal.goal = {NAN, 0.0};
@@ -72,7 +60,54 @@ TEST(PlannerPlugins, EachDeclaredPluginLoadsAndPlans) {
 
     planner->setProblem(corridor(true));
     EXPECT_EQ(planner->solve([] { return true; }), PlannerStatus::kTimeout);
+
+    planner->setProblem(corridor(true));
+    const PlannerStatus status = planner->solve([] { return false; });
+    EXPECT_TRUE(status == PlannerStatus::kApproximateSolution || status == PlannerStatus::kExactSolution)
+        << statusName(status);
+    ASSERT_FALSE(planner->solutionPath().empty());
+    EXPECT_TRUE(planner->solutionPath().front().isApprox(corridor(true).robot));
+    // The local goal is at most d_local (5 m) from the robot and closer to the goal.
+    const PlanningProblem p = corridor(true);
+    EXPECT_LE((planner->localGoal() - p.robot).norm(), 5.0 + 1e-6);
+    EXPECT_LT((planner->localGoal() - p.goal).norm(), (p.robot - p.goal).norm());
   }
+}
+
+TEST(PlannerPlugins, ScoredGraphPlannerChoosesTheFrontierTowardTheGoal) {
+  pluginlib::ClassLoader<GlobalPlanner> loader("wildos_planner", "wildos_planner::GlobalPlanner");
+  boost::shared_ptr<GlobalPlanner> planner = loader.createInstance("wildos_planner/ScoredGraphPlanner");
+  planner->initialize("wildos_planner/ScoredGraphPlanner", ros::NodeHandle("~"));
+  planner->setProblem(corridor(true));
+  EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kApproximateSolution);
+  const PlannerData data = planner->plannerData();
+  ASSERT_TRUE(data.has_chosen_frontier);
+  EXPECT_EQ(data.chosen_frontier, 3u);  // the one toward the goal
+  EXPECT_EQ(data.goal_edges.size(), 2u);
+  // d_local along robot (0.2) -> start node (0) -> node 3 (6): 0.2 back, 4.8 on.
+  EXPECT_NEAR(planner->localGoal().x(), 4.8, 1e-6);
+
+  planner->setProblem(corridor(false));
+  EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kExhausted);
+}
+
+TEST(PlannerPlugins, LrnHeadsForTheGoalWithoutVisionAndSendsTheGoalWhenNear) {
+  pluginlib::ClassLoader<GlobalPlanner> loader("wildos_planner", "wildos_planner::GlobalPlanner");
+  boost::shared_ptr<GlobalPlanner> planner = loader.createInstance("wildos_planner/LrnPlanner");
+  planner->initialize("wildos_planner/LrnPlanner", ros::NodeHandle("~"));
+  PlanningProblem p = corridor(false);  // LRN ignores the graph
+  p.goal = {0.2, 40.0};
+  planner->setProblem(p);
+  EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kApproximateSolution);
+  EXPECT_NEAR(planner->localGoal().x(), 0.2, 1e-6);
+  EXPECT_NEAR(planner->localGoal().y(), 5.0, 1e-6);
+  p.goal = {3.0, 2.0};
+  planner->setProblem(p);
+  EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kExactSolution);
+  EXPECT_TRUE(planner->localGoal().isApprox(p.goal));
+  p.goal = p.robot;
+  planner->setProblem(p);
+  EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kGoalReached);
 }
 
 int main(int argc, char** argv) {

@@ -18,6 +18,7 @@
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <wildos_msgs/NavGraph.h>
+#include <wildos_msgs/ScoredNavGraph.h>
 
 #include "wildos_planner/global_planner.h"
 
@@ -31,10 +32,12 @@ class PlannerNodelet : public nodelet::Nodelet {
 
  private:
   void onGraph(const wildos_msgs::NavGraph::ConstPtr& graph);
+  void onScoredGraph(const wildos_msgs::ScoredNavGraph::ConstPtr& scored);
   void onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& goal);
   void onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& goal);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
-  void plan(const wildos_msgs::NavGraph& graph);
+  void plan(const wildos_msgs::NavGraph& graph,
+            const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins);
   void updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot, const ros::Time& now);
   void publishMarkers(const std_msgs::Header& header, const PlannerData& data);
 
