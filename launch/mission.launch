@@ -12,6 +12,7 @@
   <arg name="lockstep" default="true" doc="false: real time"/>
   <arg name="realtime_factor" default="1.0"/>
   <arg name="cameras" default="true"/>
+  <arg name="oracle_vision" default="none" doc="vision maps from the simulator's truth, degraded: none | mild | strong; off when a model publishes them"/>
   <arg name="camera_width" default="480"  doc="the paper's cameras are 960 x 540"/>
   <arg name="camera_height" default="270"/>
   <arg name="lidar" default="true"/>
@@ -39,6 +40,7 @@
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="realtime_factor" value="$(arg realtime_factor)"/>
     <param name="cameras" value="$(arg cameras)"/>
+    <param name="oracle_vision" value="$(arg oracle_vision)"/>
     <param name="camera_width" value="$(arg camera_width)"/>
     <param name="camera_height" value="$(arg camera_height)"/>
     <param name="lidar" value="$(arg lidar)"/>

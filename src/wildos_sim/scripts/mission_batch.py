@@ -44,6 +44,7 @@ def main():
     ap.add_argument('--seeds', required=True)
     ap.add_argument('--planner-params', default='{}')
     ap.add_argument('--label', default='')
+    ap.add_argument('--vision', default='none')
     args = ap.parse_args()
     worlds = args.worlds.split(',')
     planners = args.planners.split(',')
@@ -57,7 +58,8 @@ def main():
                 print(f"== {world} / {planner} / seed {seed}", flush=True)
                 subprocess.run([args.wildos, 'mission', '--world', world, '--planner', planner,
                                 '--seed', str(seed), '--out', out,
-                                '--planner-params', args.planner_params], check=False,
+                                '--planner-params', args.planner_params,
+                                '--vision', args.vision], check=False,
                                env=dict(os.environ, WILDOS_SKIP_BUILD='1'))
                 path = os.path.join(out, 'results.json')
                 if os.path.exists(path):
