@@ -32,6 +32,12 @@ add_library(wildos_core
   src/planning/planning_graph.cpp
   src/planning/coarse_grid.cpp
   src/planning/scored_graph_planner.cpp
+  src/triangulation/triangulation_params.cpp
+  src/triangulation/triangulation_view.cpp
+  src/triangulation/robust_ray_intersection.cpp
+  src/triangulation/lidar_localisation.cpp
+  src/triangulation/goal_triangulator.cpp
+  src/triangulation/reference_goal_triangulator.cpp
 )
 
 # Offline tool: drive through a synthetic forest, build the graph, draw it.
@@ -39,14 +45,22 @@ add_executable(navgraph_demo tools/navgraph_demo.cpp tools/graph_drawing.cpp)
 target_include_directories(navgraph_demo PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(navgraph_demo wildos_core ${OpenCV_LIBS})
 
+# Offline tool: triangulate the object from a JSON list of views and mask PNGs.
+add_executable(triangulate tools/triangulate.cpp)
+target_include_directories(triangulate PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(triangulate wildos_core ${OpenCV_LIBS})
+
 if(benchmark_FOUND)
   add_executable(navgraph_benchmark bench/navgraph_benchmark.cpp)
   target_link_libraries(navgraph_benchmark wildos_core benchmark::benchmark)
   add_executable(planner_benchmark bench/planner_benchmark.cpp)
   target_link_libraries(planner_benchmark wildos_core benchmark::benchmark)
+  add_executable(triangulation_benchmark bench/triangulation_benchmark.cpp)
+  target_include_directories(triangulation_benchmark PRIVATE test)  # the synthetic views
+  target_link_libraries(triangulation_benchmark wildos_core benchmark::benchmark)
 endif()
 
-install(TARGETS wildos_core navgraph_demo
+install(TARGETS wildos_core navgraph_demo triangulate
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -54,9 +68,17 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map
-                planning_graph coarse_grid scored_graph_planner)
+                planning_graph coarse_grid scored_graph_planner
+                triangulation_view robust_ray_intersection lidar_localisation goal_triangulator
+                reference_goal_triangulator)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_include_directories(test_${name} PRIVATE test)
     target_link_libraries(test_${name} wildos_core gtest_main)
   endforeach()
+  # Runs the built tool on a generated example (views, mask PNGs, JSON).
+  catkin_add_gtest(test_triangulate_tool test/test_triangulate_tool.cpp)
+  target_include_directories(test_triangulate_tool PRIVATE test ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(test_triangulate_tool wildos_core ${OpenCV_LIBS} gtest_main)
+  target_compile_definitions(test_triangulate_tool PRIVATE TRIANGULATE_TOOL="$<TARGET_FILE:triangulate>")
+  add_dependencies(test_triangulate_tool triangulate)
 endif()
