@@ -18,15 +18,15 @@ using namespace wildos::testing;
 
 namespace {
 
-struct Run {
+struct ToolRun {
   int status;
   std::string out;
 };
 
-Run runTool(const std::string& args) {
+ToolRun runTool(const std::string& args) {
   const std::string cmd = std::string(TRIANGULATE_TOOL) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
-  Run r{-1, ""};
+  ToolRun r{-1, ""};
   if (!pipe) return r;
   char buf[4096];
   while (size_t n = fread(buf, 1, sizeof buf, pipe)) r.out.append(buf, n);
@@ -74,7 +74,7 @@ TEST(TriangulateTool, EstimatesTheObjectFromMaskPngs) {
   const Scenario sc = makeScenario(p, rng);
   const std::string file = writeExample(sc, p.camera, tempDir());
 
-  const Run robust = runTool(file);
+  const ToolRun robust = runTool(file);
   ASSERT_EQ(robust.status, 0) << robust.out;
   const json out = json::parse(robust.out);
   EXPECT_EQ(out["estimator_used"], "robust_ray_intersection");
@@ -85,7 +85,7 @@ TEST(TriangulateTool, EstimatesTheObjectFromMaskPngs) {
   EXPECT_LT((est - sc.object).norm(), 0.1 * p.range) << robust.out;
   EXPECT_GT(double(out["covariance"][0][0]), 0.0);
 
-  const Run paper = runTool(file + " --estimator paper --seed 5");
+  const ToolRun paper = runTool(file + " --estimator paper --seed 5");
   ASSERT_EQ(paper.status, 0) << paper.out;
   const json out_paper = json::parse(paper.out);
   EXPECT_EQ(out_paper["estimator_used"], "ray_weighted_mean");
@@ -98,19 +98,19 @@ TEST(TriangulateTool, BadInputNamesTheFileAndFails) {
   std::ofstream(file) << R"([{"K": [[0,0,0],[0,0,0],[0,0,1]], "rotation": [0,0,0,1], "translation": [0,0,0],
                               "mask": "m.png"}])";
   cv::imwrite(dir + "/m.png", cv::Mat(4, 4, CV_8UC1, cv::Scalar(255)));
-  const Run zeroK = runTool(file);
+  const ToolRun zeroK = runTool(file);
   EXPECT_EQ(zeroK.status, 1);
   EXPECT_NE(zeroK.out.find(file), std::string::npos) << zeroK.out;
   EXPECT_NE(zeroK.out.find("views[0]"), std::string::npos) << zeroK.out;
 
   std::ofstream(file) << "[{\"K\": 3}";
-  const Run broken = runTool(file);
+  const ToolRun broken = runTool(file);
   EXPECT_EQ(broken.status, 1);
   EXPECT_NE(broken.out.find("not valid JSON"), std::string::npos) << broken.out;
 
   std::ofstream(file) << R"([{"K": [[500,0,2],[0,500,2],[0,0,1]], "rotation": [0,0,0,1], "translation": [0,0,0],
                               "mask": "missing.png"}])";
-  const Run missing = runTool(file);
+  const ToolRun missing = runTool(file);
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.out.find("missing.png"), std::string::npos) << missing.out;
 
