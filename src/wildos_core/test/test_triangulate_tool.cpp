@@ -2,6 +2,7 @@
 // object 50 m away written as mask PNGs and a JSON file.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
@@ -72,7 +73,8 @@ TEST(TriangulateTool, EstimatesTheObjectFromMaskPngs) {
   p.baseline = 20.0;
   p.false_positive = true;
   const Scenario sc = makeScenario(p, rng);
-  const std::string file = writeExample(sc, p.camera, tempDir());
+  const std::string dir = tempDir();
+  const std::string file = writeExample(sc, p.camera, dir);
 
   const ToolRun robust = runTool(file);
   ASSERT_EQ(robust.status, 0) << robust.out;
@@ -90,6 +92,7 @@ TEST(TriangulateTool, EstimatesTheObjectFromMaskPngs) {
   const json out_paper = json::parse(paper.out);
   EXPECT_EQ(out_paper["estimator_used"], "ray_weighted_mean");
   EXPECT_EQ(out_paper["seed"], 5);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TriangulateTool, BadInputNamesTheFileAndFails) {
@@ -115,4 +118,5 @@ TEST(TriangulateTool, BadInputNamesTheFileAndFails) {
   EXPECT_NE(missing.out.find("missing.png"), std::string::npos) << missing.out;
 
   EXPECT_EQ(runTool("").status, 2);
+  std::filesystem::remove_all(dir);
 }
