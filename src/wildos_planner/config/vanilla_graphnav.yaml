@@ -10,7 +10,7 @@ d_reach: 0.5            # d_reach [m]: goal reached
 max_start_distance: 10.0  # [m] the robot must be this close to some node
 coarse_cell_size: 1.0   # [m] cells of the unexplored grid for d~
 coarse_margin: 10.0     # [m] around the graph
-commitment: false       # hold the chosen frontier against oscillation (see README)
+commitment: true        # hold the chosen frontier against oscillation (measured: docs/RESULTS.md)
 commitment_cost_ratio: 1.2
 # Blacklisting (PlannerNodelet)
 progress_timeout: 20.0  # [s] without progress_distance of robot motion

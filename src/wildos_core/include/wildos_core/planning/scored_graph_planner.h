@@ -19,8 +19,9 @@ namespace wildos {
 
 // Hysteresis against the oscillation of the paper's limitation 1: the frontier
 // chosen last time is kept while it is still a selectable frontier and its total
-// cost stays within cost_ratio of the best one. Off by default: the authors switch
-// their own hold off in the field, and its benefit is still to be measured.
+// cost stays within cost_ratio of the best one. Off here (the literal Algorithm 9);
+// the shipped planner configs switch it on, as measured in docs/RESULTS.md (fewer
+// reversals, 10/10 instead of 9/10 successes on fence_corridor and dead_end).
 struct CommitmentParams {
   bool enabled = false;
   double cost_ratio = 1.2;  // >= 1; 1 keeps the frontier only on a tie
