@@ -158,7 +158,8 @@ TEST(Geodesic, PassesOnlyGapsWideEnoughForTheRobot) {
   }
 }
 
-TEST(Geodesic, RunsOnA500MetreWorldInUnderTwoSeconds) {
+// Its speed is measured by `./wildos bench sim`, not asserted here (a busy CI machine).
+TEST(Geodesic, GoesAroundAWallOnA500MetreWorld) {
   World world = openWorld(250.0);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> pos(-245.0, 245.0), radius(0.2, 0.8);
@@ -177,5 +178,7 @@ TEST(Geodesic, RunsOnA500MetreWorldInUnderTwoSeconds) {
               (goal - start).norm());
   ASSERT_TRUE(path.reachable);
   EXPECT_GT(path.length, (goal - start).norm());
-  EXPECT_LT(seconds, 2.0);
+  // The wall ends at x = 200: the path must pass its end, at least as long as via its tip.
+  const Vec2 tip(200.0, 20.0);
+  EXPECT_GE(path.length, (tip - start).norm() + (goal - tip).norm() - 1.0);
 }
