@@ -32,21 +32,38 @@ add_library(wildos_core
   src/planning/planning_graph.cpp
   src/planning/coarse_grid.cpp
   src/planning/scored_graph_planner.cpp
+  src/scoring/pinhole_camera.cpp
+  src/scoring/scoring_types.cpp
+  src/scoring/min_cost_image_path.cpp
+  src/scoring/frontier_scorer.cpp
+  src/scoring/reference_frontier_scorer.cpp
+  src/scoring/frontier_score_memory.cpp
 )
+target_include_directories(wildos_core PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(wildos_core ${OpenCV_LIBS})
 
 # Offline tool: drive through a synthetic forest, build the graph, draw it.
 add_executable(navgraph_demo tools/navgraph_demo.cpp tools/graph_drawing.cpp)
 target_include_directories(navgraph_demo PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(navgraph_demo wildos_core ${OpenCV_LIBS})
 
+# Offline tool: score the frontier nodes of one camera frame (16-bit PNG maps + JSON).
+find_package(nlohmann_json REQUIRED)
+add_executable(score_frame tools/score_frame.cpp)
+target_include_directories(score_frame PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(score_frame wildos_core ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+
 if(benchmark_FOUND)
   add_executable(navgraph_benchmark bench/navgraph_benchmark.cpp)
   target_link_libraries(navgraph_benchmark wildos_core benchmark::benchmark)
   add_executable(planner_benchmark bench/planner_benchmark.cpp)
   target_link_libraries(planner_benchmark wildos_core benchmark::benchmark)
+  add_executable(scoring_benchmark bench/scoring_benchmark.cpp)
+  target_include_directories(scoring_benchmark PRIVATE ${OpenCV_INCLUDE_DIRS} test)
+  target_link_libraries(scoring_benchmark wildos_core ${OpenCV_LIBS} benchmark::benchmark)
 endif()
 
-install(TARGETS wildos_core navgraph_demo
+install(TARGETS wildos_core navgraph_demo score_frame
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -54,9 +71,11 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map
-                planning_graph coarse_grid scored_graph_planner)
+                planning_graph coarse_grid scored_graph_planner
+                pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer
+                frontier_score_memory)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
-    target_include_directories(test_${name} PRIVATE test)
-    target_link_libraries(test_${name} wildos_core gtest_main)
+    target_include_directories(test_${name} PRIVATE test ${OpenCV_INCLUDE_DIRS})
+    target_link_libraries(test_${name} wildos_core gtest_main ${OpenCV_LIBS})
   endforeach()
 endif()

@@ -1,0 +1,77 @@
+// FrontierScoreMemory: S_t and D_t of the scored navigation graph, per frontier node
+// id — Algorithm 8's bookkeeping around the scorer:
+//  - pi(v) invalid and v new (not in F^geo_{t-1}): S = s_def, D = +inf;
+//  - pi(v) valid and (v new or d(x_T, v) < D_{t-1}(v)): S = the fresh scores, D = d;
+//  - otherwise S, D are kept (also while v is not visible).
+// A node that leaves F^geo_t is forgotten; if it becomes a frontier again it is new.
+// Distances are on the ground plane (xy), as the scorer's d^score_max.
+#pragma once
+
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "wildos_core/scoring/scoring_types.h"
+
+namespace wildos {
+
+struct FrontierScoreMemoryParams {
+  int n_bins = 16;     // N_bins
+  float s_def = 0.3f;  // s_def: default score of a never-scored frontier
+  // Authors' refinement: the default is s_def * exp(-dtheta^2 / (2 sigma^2)), dtheta
+  // the angle between bin k and the node's frontier heading — unseen frontiers rank
+  // by where they open to rather than all alike. 0 = flat s_def (the paper); a node
+  // without a frontier heading gets the flat default either way.
+  double s_def_sigma_deg = 80.0;
+  // Authors' refinement: frontier nodes within r_removed [m] of a removed frontier
+  // (one the caller gave up on, e.g. blacklisted by the planner) score 0, for good.
+  double r_removed = 0.75;
+};
+
+class FrontierScoreMemory {
+ public:
+  enum class Source { kDefault, kScored, kRemoved };
+  struct Entry {
+    std::vector<float> scores;  // S(v): N_bins values
+    float D = 0.0f;             // D(v): robot distance when scored; +inf for a default
+    Source source = Source::kDefault;
+  };
+
+  // Throws std::invalid_argument for invalid parameters.
+  explicit FrontierScoreMemory(const FrontierScoreMemoryParams& params = {});
+
+  // Whether Algorithm 8 takes fresh scores for this node now: it is new, or the robot
+  // is closer to it than at its last scoring. Lets the caller skip the others.
+  bool wantsScore(const FrontierNode& node, const Eigen::Vector3d& robot) const;
+
+  // One frame of Algorithm 8 over F^geo_t = frontiers; fresh[i] is the scorer's
+  // answer for frontiers[i] (valid = false when not visible or not asked). Throws
+  // std::invalid_argument when the sizes differ, an id repeats, a valid answer has
+  // the wrong number of bins or a position is not finite; nothing changes then.
+  void update(const std::vector<FrontierNode>& frontiers, const std::vector<NodeScore>& fresh,
+              const Eigen::Vector3d& robot);
+
+  // Frontier nodes within r_removed of `position` score 0 from the next update on.
+  // Throws std::invalid_argument for a non-finite position.
+  void addRemovedFrontier(const Eigen::Vector2d& position);
+
+  // The entry of a node in the last update's F^geo_t, or nullptr.
+  const Entry* find(NodeId id) const;
+  const std::unordered_map<NodeId, Entry>& entries() const { return entries_; }
+  size_t size() const { return entries_.size(); }
+
+  // s_def per bin for a node with this frontier heading (zero = unknown).
+  std::vector<float> defaultScores(const Eigen::Vector2d& frontier_heading) const;
+
+  const FrontierScoreMemoryParams& params() const { return params_; }
+
+ private:
+  bool nearRemoved(const Eigen::Vector3d& position) const;
+
+  FrontierScoreMemoryParams params_;
+  std::unordered_map<NodeId, Entry> entries_;
+  std::vector<Eigen::Vector2d> removed_;
+};
+
+}  // namespace wildos

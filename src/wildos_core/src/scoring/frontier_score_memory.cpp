@@ -1,0 +1,102 @@
+#include "wildos_core/scoring/frontier_score_memory.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <unordered_set>
+
+namespace wildos {
+
+FrontierScoreMemory::FrontierScoreMemory(const FrontierScoreMemoryParams& params)
+    : params_(params) {
+  if (params.n_bins < 1) throw std::invalid_argument("FrontierScoreMemory: N_bins must be >= 1");
+  if (!(params.s_def >= 0.0f && params.s_def <= 1.0f))
+    throw std::invalid_argument("FrontierScoreMemory: s_def must be in [0, 1]");
+  if (!(std::isfinite(params.s_def_sigma_deg) && params.s_def_sigma_deg >= 0.0))
+    throw std::invalid_argument("FrontierScoreMemory: s_def_sigma_deg must be >= 0");
+  if (!(std::isfinite(params.r_removed) && params.r_removed >= 0.0))
+    throw std::invalid_argument("FrontierScoreMemory: r_removed must be >= 0");
+}
+
+bool FrontierScoreMemory::wantsScore(const FrontierNode& node, const Eigen::Vector3d& robot) const {
+  const Entry* e = find(node.id);
+  return e == nullptr || groundDistance(robot, node.position) < e->D;
+}
+
+void FrontierScoreMemory::update(const std::vector<FrontierNode>& frontiers,
+                                 const std::vector<NodeScore>& fresh,
+                                 const Eigen::Vector3d& robot) {
+  if (fresh.size() != frontiers.size())
+    throw std::invalid_argument("FrontierScoreMemory: " + std::to_string(fresh.size()) +
+                                " answers for " + std::to_string(frontiers.size()) + " frontiers");
+  if (!robot.allFinite())
+    throw std::invalid_argument("FrontierScoreMemory: the robot position is not finite");
+  std::unordered_set<NodeId> ids;
+  for (size_t i = 0; i < frontiers.size(); ++i) {
+    const NodeId id = frontiers[i].id;
+    if (!ids.insert(id).second)
+      throw std::invalid_argument("FrontierScoreMemory: frontier node " + std::to_string(id) +
+                                  " appears twice");
+    if (!frontiers[i].position.allFinite() || !frontiers[i].frontier_heading.allFinite())
+      throw std::invalid_argument("FrontierScoreMemory: frontier node " + std::to_string(id) +
+                                  " has a non-finite position or heading");
+    if (fresh[i].valid && fresh[i].scores.size() != size_t(params_.n_bins))
+      throw std::invalid_argument("FrontierScoreMemory: node " + std::to_string(id) + " has " +
+                                  std::to_string(fresh[i].scores.size()) + " scores, N_bins is " +
+                                  std::to_string(params_.n_bins));
+  }
+
+  std::unordered_map<NodeId, Entry> next;
+  next.reserve(frontiers.size());
+  for (size_t i = 0; i < frontiers.size(); ++i) {
+    const FrontierNode& v = frontiers[i];
+    const auto previous = entries_.find(v.id);
+    const bool is_new = previous == entries_.end();
+    const double d = groundDistance(robot, v.position);
+    Entry e;
+    if (fresh[i].valid && (is_new || d < previous->second.D))
+      e = {fresh[i].scores, float(d), Source::kScored};
+    else if (is_new)
+      e = {defaultScores(v.frontier_heading), std::numeric_limits<float>::infinity(),
+           Source::kDefault};
+    else
+      e = previous->second;
+    // D = 0 can never be undercut: a removed neighbourhood is never re-scored.
+    if (e.source != Source::kRemoved && nearRemoved(v.position))
+      e = {std::vector<float>(params_.n_bins, 0.0f), 0.0f, Source::kRemoved};
+    next.emplace(v.id, std::move(e));
+  }
+  entries_ = std::move(next);
+}
+
+void FrontierScoreMemory::addRemovedFrontier(const Eigen::Vector2d& position) {
+  if (!position.allFinite())
+    throw std::invalid_argument("FrontierScoreMemory: the removed frontier is not finite");
+  removed_.push_back(position);
+}
+
+const FrontierScoreMemory::Entry* FrontierScoreMemory::find(NodeId id) const {
+  const auto it = entries_.find(id);
+  return it == entries_.end() ? nullptr : &it->second;
+}
+
+std::vector<float> FrontierScoreMemory::defaultScores(const Eigen::Vector2d& frontier_heading) const {
+  std::vector<float> s(params_.n_bins, params_.s_def);
+  if (params_.s_def_sigma_deg <= 0.0 || frontier_heading.norm() < 1e-9) return s;
+  const double heading = std::atan2(frontier_heading.y(), frontier_heading.x());
+  const double sigma = params_.s_def_sigma_deg * M_PI / 180.0;
+  for (int k = 0; k < params_.n_bins; ++k) {
+    const double diff = std::remainder(2.0 * M_PI * k / params_.n_bins - heading, 2.0 * M_PI);
+    s[k] = float(params_.s_def * std::exp(-diff * diff / (2.0 * sigma * sigma)));
+  }
+  return s;
+}
+
+bool FrontierScoreMemory::nearRemoved(const Eigen::Vector3d& position) const {
+  for (const Eigen::Vector2d& r : removed_)
+    if ((r - position.head<2>()).norm() <= params_.r_removed) return true;
+  return false;
+}
+
+}  // namespace wildos
