@@ -131,4 +131,30 @@ inline std::vector<FrontierNode> nodesInView(const PinholeCamera& cam, int n, in
   return nodes;
 }
 
+// Hand-built frames at 270 x 480 for behaviour tests: a camera 1 m up looking along
+// world yaw `yaw`, sky above the horizon, T = 1 ground below it, F = 0.9 in a band
+// of 30 rows just below the horizon between columns band_from and band_to.
+struct Scripted {
+  PinholeCamera camera;
+  Maps maps;
+  int horizon;
+  CameraFrame view() const { return {camera, &maps.T, &maps.F}; }
+  // A frontier node on the ground seen at pixel (row, col).
+  FrontierNode nodeAt(NodeId id, double row, double col) const {
+    FrontierNode v;
+    v.id = id;
+    v.position = groundPoint(camera, col, row);
+    return v;
+  }
+};
+
+inline Scripted scriptedFrame(double yaw = 0.0, int band_from = 0, int band_to = 480) {
+  const PinholeCamera cam = forwardCamera(270, 480, {0, 0, 1.0}, yaw, 0.1);
+  const int horizon = horizonRow(cam);
+  Maps m{cv::Mat(270, 480, CV_32FC1, cv::Scalar(0.0f)), cv::Mat(270, 480, CV_32FC1, cv::Scalar(0.0f))};
+  m.T.rowRange(horizon, 270).setTo(1.0f);
+  m.F(cv::Range(horizon, horizon + 30), cv::Range(band_from, band_to)).setTo(0.9f);
+  return {cam, m, horizon};
+}
+
 }  // namespace wildos::scenes
