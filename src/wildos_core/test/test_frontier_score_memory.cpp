@@ -1,1 +1,173 @@
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
 #include <gtest/gtest.h>
+
+#include "scoring_scenes.h"
+#include "wildos_core/scoring/frontier_score_memory.h"
+#include "wildos_core/scoring/frontier_scorer.h"
+
+using namespace wildos;
+
+namespace {
+
+FrontierNode node(NodeId id, double x, double y, Eigen::Vector2d heading = Eigen::Vector2d::Zero()) {
+  FrontierNode v;
+  v.id = id;
+  v.position = {x, y, 0.0};
+  v.frontier_heading = heading;
+  return v;
+}
+
+NodeScore fresh(float value) { return {true, std::vector<float>(16, value)}; }
+const NodeScore kInvalid{};
+
+FrontierScoreMemoryParams flat() {
+  FrontierScoreMemoryParams p;
+  p.s_def_sigma_deg = 0.0;
+  return p;
+}
+
+}  // namespace
+
+TEST(FrontierScoreMemory, ANewNodeNotSeenGetsSDefAndInfiniteD) {
+  FrontierScoreMemory memory(flat());
+  const FrontierNode v = node(7, 3, 0);
+  EXPECT_TRUE(memory.wantsScore(v, Eigen::Vector3d::Zero()));
+  memory.update({v}, {kInvalid}, Eigen::Vector3d::Zero());
+  const auto* e = memory.find(7);
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->scores, std::vector<float>(16, 0.3f));
+  EXPECT_TRUE(std::isinf(e->D));
+  EXPECT_EQ(e->source, FrontierScoreMemory::Source::kDefault);
+  // D = inf: scored at the first valid projection, wherever the robot is.
+  EXPECT_TRUE(memory.wantsScore(v, Eigen::Vector3d(100, 0, 0)));
+  memory.update({v}, {fresh(0.6f)}, Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(memory.find(7)->scores, std::vector<float>(16, 0.6f));
+  EXPECT_FLOAT_EQ(memory.find(7)->D, 2.0f);
+}
+
+TEST(FrontierScoreMemory, TheAuthorsDefaultIsAGaussianAroundTheFrontierHeading) {
+  FrontierScoreMemory memory;  // sigma 80 deg
+  const FrontierNode v = node(1, 0, 0, {0.0, -2.0});  // opens to -y: bin 12
+  memory.update({v}, {kInvalid}, Eigen::Vector3d::Zero());
+  const auto& s = memory.find(1)->scores;
+  EXPECT_FLOAT_EQ(s[12], 0.3f);
+  for (int d = 1; d <= 8; ++d) {
+    const double angle = d * 22.5 * M_PI / 180.0, sigma = 80.0 * M_PI / 180.0;
+    const float expected = float(0.3 * std::exp(-angle * angle / (2 * sigma * sigma)));
+    EXPECT_NEAR(s[(12 + d) % 16], expected, 1e-6);
+    EXPECT_NEAR(s[(12 - d + 16) % 16], expected, 1e-6);
+  }
+  // Without a frontier heading the default is flat.
+  memory.update({node(2, 0, 0)}, {kInvalid}, Eigen::Vector3d::Zero());
+  EXPECT_EQ(memory.find(2)->scores, std::vector<float>(16, 0.3f));
+}
+
+TEST(FrontierScoreMemory, AnInvalidProjectionKeepsThePreviousScore) {
+  FrontierScoreMemory memory(flat());
+  const FrontierNode v = node(1, 5, 0);
+  memory.update({v}, {fresh(0.8f)}, Eigen::Vector3d::Zero());
+  // Closer now but not visible (or not scored): previous S and D stay.
+  memory.update({v}, {kInvalid}, Eigen::Vector3d(3, 0, 0));
+  EXPECT_EQ(memory.find(1)->scores, std::vector<float>(16, 0.8f));
+  EXPECT_FLOAT_EQ(memory.find(1)->D, 5.0f);
+  EXPECT_EQ(memory.find(1)->source, FrontierScoreMemory::Source::kScored);
+}
+
+TEST(FrontierScoreMemory, ScoresAreReplacedOnlyWhenTheRobotIsCloserThanD) {
+  FrontierScoreMemory memory(flat());
+  const FrontierNode v = node(1, 6, 0);
+  memory.update({v}, {fresh(0.5f)}, Eigen::Vector3d::Zero());  // D = 6
+  // Farther (7 m) or as far (6 m): kept, and not wanted.
+  for (double x : {-1.0, 0.0}) {
+    EXPECT_FALSE(memory.wantsScore(v, Eigen::Vector3d(x, 0, 0)));
+    memory.update({v}, {fresh(0.9f)}, Eigen::Vector3d(x, 0, 0));
+    EXPECT_EQ(memory.find(1)->scores[0], 0.5f);
+    EXPECT_FLOAT_EQ(memory.find(1)->D, 6.0f);
+  }
+  // Closer (4 m): replaced, D = 4 — even by a lower score.
+  EXPECT_TRUE(memory.wantsScore(v, Eigen::Vector3d(2, 0, 0)));
+  memory.update({v}, {fresh(0.2f)}, Eigen::Vector3d(2, 0, 0));
+  EXPECT_EQ(memory.find(1)->scores[0], 0.2f);
+  EXPECT_FLOAT_EQ(memory.find(1)->D, 4.0f);
+  // Ground distance: height does not count.
+  EXPECT_FALSE(memory.wantsScore(v, Eigen::Vector3d(2, 0, 30)));
+}
+
+TEST(FrontierScoreMemory, ANodeThatStopsBeingAFrontierIsForgotten) {
+  FrontierScoreMemory memory(flat());
+  memory.update({node(1, 2, 0), node(2, 3, 0)}, {fresh(0.7f), fresh(0.7f)}, Eigen::Vector3d::Zero());
+  memory.update({node(2, 3, 0)}, {kInvalid}, Eigen::Vector3d::Zero());
+  EXPECT_EQ(memory.find(1), nullptr);
+  EXPECT_EQ(memory.size(), 1u);
+  // Back as a frontier and not visible: new again, so s_def.
+  memory.update({node(1, 2, 0), node(2, 3, 0)}, {kInvalid, kInvalid}, Eigen::Vector3d::Zero());
+  EXPECT_EQ(memory.find(1)->scores[0], 0.3f);
+  EXPECT_EQ(memory.find(2)->scores[0], 0.7f);
+}
+
+TEST(FrontierScoreMemory, FrontiersNearARemovedFrontierScoreZeroForGood) {
+  FrontierScoreMemory memory(flat());
+  memory.addRemovedFrontier({5.0, 0.0});
+  const FrontierNode near = node(1, 5.5, 0.5), far = node(2, 6.0, 0.0);  // 0.71 m, 1 m
+  memory.update({near, far}, {fresh(0.9f), fresh(0.9f)}, Eigen::Vector3d::Zero());
+  EXPECT_EQ(memory.find(1)->scores, std::vector<float>(16, 0.0f));
+  EXPECT_EQ(memory.find(1)->source, FrontierScoreMemory::Source::kRemoved);
+  EXPECT_EQ(memory.find(2)->scores[0], 0.9f);
+  EXPECT_FALSE(memory.wantsScore(near, Eigen::Vector3d(5.5, 0.5, 0)));  // D = 0
+  memory.update({near, far}, {fresh(0.9f), kInvalid}, Eigen::Vector3d(5.5, 0.4, 0));
+  EXPECT_EQ(memory.find(1)->scores[0], 0.0f);
+  EXPECT_THROW(memory.addRemovedFrontier({NAN, 0.0}), std::invalid_argument);
+}
+
+TEST(FrontierScoreMemory, RejectsInconsistentFrames) {
+  FrontierScoreMemory memory(flat());
+  memory.update({node(1, 1, 0)}, {fresh(0.4f)}, Eigen::Vector3d::Zero());
+  EXPECT_THROW(memory.update({node(1, 1, 0)}, {}, Eigen::Vector3d::Zero()), std::invalid_argument);
+  EXPECT_THROW(memory.update({node(2, 1, 0), node(2, 2, 0)}, {kInvalid, kInvalid},
+                             Eigen::Vector3d::Zero()),
+               std::invalid_argument);
+  EXPECT_THROW(memory.update({node(3, 1, 0)}, {NodeScore{true, {0.5f}}}, Eigen::Vector3d::Zero()),
+               std::invalid_argument);
+  EXPECT_THROW(memory.update({node(3, NAN, 0)}, {kInvalid}, Eigen::Vector3d::Zero()),
+               std::invalid_argument);
+  EXPECT_THROW(memory.update({node(3, 1, 0)}, {kInvalid}, Eigen::Vector3d(NAN, 0, 0)),
+               std::invalid_argument);
+  EXPECT_EQ(memory.find(1)->scores[0], 0.4f);  // nothing changed
+  FrontierScoreMemoryParams p;
+  p.s_def = 2.0f;
+  EXPECT_THROW(FrontierScoreMemory{p}, std::invalid_argument);
+}
+
+// Algorithm 8 end to end: scorer + memory over three frames as a nodelet runs them.
+TEST(FrontierScoreMemory, RunsAlgorithm8WithTheScorer) {
+  FrontierScorer scorer;
+  FrontierScoreMemory memory(flat());
+  const scenes::Scripted f = scenes::scriptedFrame();
+  FrontierNode seen = f.nodeAt(1, 200, 240);
+  FrontierNode hidden = node(2, -4, 0);  // behind the camera
+  const std::vector<FrontierNode> frontiers{seen, hidden};
+  auto frame = [&](const Eigen::Vector3d& robot) {
+    std::vector<FrontierNode> ask;
+    std::vector<size_t> where;
+    for (size_t i = 0; i < frontiers.size(); ++i)
+      if (memory.wantsScore(frontiers[i], robot)) {
+        ask.push_back(frontiers[i]);
+        where.push_back(i);
+      }
+    const auto answers = scorer.score({f.view()}, ask, robot);
+    std::vector<NodeScore> fresh_scores(frontiers.size());
+    for (size_t j = 0; j < where.size(); ++j) fresh_scores[where[j]] = answers[j];
+    memory.update(frontiers, fresh_scores, robot);
+    return ask.size();
+  };
+  const Eigen::Vector3d robot = f.camera.position();
+  EXPECT_EQ(frame(robot), 2u);
+  const float first = memory.find(1)->scores[0];
+  EXPECT_GT(first, 0.3f);
+  EXPECT_EQ(memory.find(2)->scores[0], 0.3f);
+  EXPECT_EQ(frame(robot), 1u);  // only the never-scored node is asked again
+  EXPECT_EQ(memory.find(1)->scores[0], first);
+}

@@ -21,7 +21,8 @@ FrontierScoreMemory::FrontierScoreMemory(const FrontierScoreMemoryParams& params
 
 bool FrontierScoreMemory::wantsScore(const FrontierNode& node, const Eigen::Vector3d& robot) const {
   const Entry* e = find(node.id);
-  return e == nullptr || groundDistance(robot, node.position) < e->D;
+  // In float, as D is stored: the same position must not count as closer.
+  return e == nullptr || float(groundDistance(robot, node.position)) < e->D;
 }
 
 void FrontierScoreMemory::update(const std::vector<FrontierNode>& frontiers,
@@ -53,10 +54,10 @@ void FrontierScoreMemory::update(const std::vector<FrontierNode>& frontiers,
     const FrontierNode& v = frontiers[i];
     const auto previous = entries_.find(v.id);
     const bool is_new = previous == entries_.end();
-    const double d = groundDistance(robot, v.position);
+    const float d = float(groundDistance(robot, v.position));
     Entry e;
     if (fresh[i].valid && (is_new || d < previous->second.D))
-      e = {fresh[i].scores, float(d), Source::kScored};
+      e = {fresh[i].scores, d, Source::kScored};
     else if (is_new)
       e = {defaultScores(v.frontier_heading), std::numeric_limits<float>::infinity(),
            Source::kDefault};
