@@ -134,10 +134,10 @@ TEST(FrontierScorer, IsExactAtFullResolution) {
 
 TEST(FrontierScorer, ANarrowGapIsSettledAtFullResolution) {
   scenes::Scripted f = scenes::scriptedFrame();
-  // A wall across the ground; a 3 px gap in it far from the node. Block pooling
+  // A wall across the ground; a 1 px gap in it far from the node. Block pooling
   // closes the gap (a long detour does not exist: no path at all).
   f.maps.T(cv::Range(170, 173), cv::Range(0, 480)).setTo(0.0f);
-  f.maps.T(cv::Range(170, 173), cv::Range(301, 304)).setTo(1.0f);
+  f.maps.T(cv::Range(170, 173), cv::Range(301, 302)).setTo(1.0f);
   const std::vector<FrontierNode> nodes{f.nodeAt(1, 200, 240)};
   const auto reference = ReferenceFrontierScorer().score({f.view()}, nodes, f.camera.position());
   ASSERT_GT(maxScore(reference[0]), 0.5f);  // through the gap

@@ -51,7 +51,7 @@ struct FrontierScorer::Buffers {
   std::vector<float> frontier_gf;     // per frontier pixel: N_bins x G_conf * F_conf
   Level scored, optimistic, full;
   bool full_ready = false;
-  std::vector<float> best, best_optimistic;
+  std::vector<float> best, best_optimistic, threshold;
   std::vector<int> tile_left;   // per tile: slots not visited yet (one run)
   std::vector<float> tile_R;    // per tile: R_conf of the cheapest conceivable path to it
   std::vector<size_t> todo;  // nodes valid in the current camera
@@ -61,7 +61,10 @@ struct FrontierScorer::Buffers {
   void buildLevel(Level& level, int block, Pooling pooling, const ScoringParams& p,
                   int height, int width);
   // Eqs. 9-13 for one node on one level: per-bin max into best.
-  size_t scoreOnLevel(Level& level, const Pixel& px, std::vector<float>& best);
+  // With `above` set, it only asks whether some bin exceeds above[k]: it stops as
+  // soon as one does (returning true) or none still can.
+  size_t scoreOnLevel(Level& level, const Pixel& px, std::vector<float>& best,
+                      const std::vector<float>* above = nullptr, bool* exceeded = nullptr);
   // No passable pixel among the 8 neighbours of px.
   bool enclosed(const Pixel& px, float tau_trav, int H, int W) const {
     for (int r = std::max(0, px.row - 1); r <= std::min(H - 1, px.row + 1); ++r)
@@ -126,9 +129,10 @@ std::vector<NodeScore> FrontierScorer::score(const std::vector<CameraFrame>& cam
         if (p.gap_tolerance < 1.0f) {
           // A gap or thin barrier that pooling decides changes the answer: the
           // two poolings disagree, and only full resolution can settle it.
-          stats_.cells_visited += b.scoreOnLevel(b.optimistic, px, b.best_optimistic);
-          for (int k = 0; k < n_bins && !exact; ++k)
-            exact = b.best_optimistic[k] - b.best[k] > p.gap_tolerance;
+          b.threshold.resize(n_bins);
+          for (int k = 0; k < n_bins; ++k) b.threshold[k] = b.best[k] + p.gap_tolerance;
+          stats_.cells_visited +=
+              b.scoreOnLevel(b.optimistic, px, b.best_optimistic, &b.threshold, &exact);
         }
       }
       if (exact) {
@@ -261,9 +265,13 @@ void FrontierScorer::Buffers::buildLevel(Level& level, int block, Pooling poolin
 }
 
 size_t FrontierScorer::Buffers::scoreOnLevel(Level& level, const Pixel& px,
-                                             std::vector<float>& best) {
+                                             std::vector<float>& best,
+                                             const std::vector<float>* above, bool* exceeded) {
   const int n_bins = int(bins.size());
   best.assign(n_bins, 0.0f);
+  if (exceeded) *exceeded = false;
+  // Bins only matter once they pass `floor` (the question asked, or nothing).
+  const std::vector<float>& floor = above ? *above : best;
   const size_t n_slots = level.numSlots();
   if (n_slots == 0) return 0;  // no frontier pixel: every bin scores 0
   const double norm = level.norm;
@@ -289,7 +297,7 @@ size_t FrontierScorer::Buffers::scoreOnLevel(Level& level, const Pixel& px,
     const float R = std::min(R_bound, tile_R[t]);
     const float* g = &level.tile_gf[t * n_bins];
     for (int k = 0; k < n_bins; ++k)
-      if (R * g[k] > best[k]) return true;
+      if (R * g[k] > std::max(best[k], floor[k])) return true;
     return false;
   };
   auto on_frontier = [&](int cell, float cost) {
@@ -298,6 +306,13 @@ size_t FrontierScorer::Buffers::scoreOnLevel(Level& level, const Pixel& px,
     const float* gf = &level.gf[size_t(s) * n_bins];
     for (int k = 0; k < n_bins; ++k) best[k] = std::max(best[k], R * gf[k]);
     --tile_left[level.slot_tile[s]];
+    if (above) {
+      for (int k = 0; k < n_bins; ++k)
+        if (best[k] > floor[k]) {
+          *exceeded = true;
+          return false;
+        }
+    }
     return ++seen < n_slots;
   };
   // R_conf falls with the cost: stop once no tile can raise any bin (checked per

@@ -30,8 +30,10 @@ struct ScoringParams {
   float tau_front_trav = 0.9f;
   int frontier_opening = 20;
   // FrontierScorer only: the MCIP runs on T_vis downscaled by this factor (1 / an
-  // integer block size; 1 = full resolution, exact). See FrontierScorer.
-  double downscale = 0.25;
+  // integer block size; 1 = full resolution, exact). See FrontierScorer. The authors
+  // use 0.25; measured here it misses the reference by up to 0.18 where passages of
+  // a few pixels decide (docs/BENCHMARKS.md), 0.5 stays within 0.003.
+  double downscale = 0.5;
   // FrontierScorer only: a node is also scored on blocks pooled the other way (a block
   // passable if any pixel is); where the two differ by more than gap_tolerance in a
   // bin, a gap or barrier narrower than a block decides, and the node is re-scored at
