@@ -38,6 +38,7 @@ add_library(wildos_core
   src/scoring/frontier_scorer.cpp
   src/scoring/reference_frontier_scorer.cpp
   src/scoring/frontier_score_memory.cpp
+  src/scoring/score_frame.cpp
 )
 target_include_directories(wildos_core PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(wildos_core ${OpenCV_LIBS})

@@ -7,6 +7,7 @@
 #include "scoring_scenes.h"
 #include "wildos_core/scoring/frontier_score_memory.h"
 #include "wildos_core/scoring/frontier_scorer.h"
+#include "wildos_core/scoring/score_frame.h"
 
 using namespace wildos;
 
@@ -141,33 +142,28 @@ TEST(FrontierScoreMemory, RejectsInconsistentFrames) {
   EXPECT_THROW(FrontierScoreMemory{p}, std::invalid_argument);
 }
 
-// Algorithm 8 end to end: scorer + memory over three frames as a nodelet runs them.
+// Algorithm 8 end to end: scorer + memory over frames as a nodelet runs them.
 TEST(FrontierScoreMemory, RunsAlgorithm8WithTheScorer) {
   FrontierScorer scorer;
   FrontierScoreMemory memory(flat());
   const scenes::Scripted f = scenes::scriptedFrame();
-  FrontierNode seen = f.nodeAt(1, 200, 240);
-  FrontierNode hidden = node(2, -4, 0);  // behind the camera
+  const FrontierNode seen = f.nodeAt(1, 200, 240);
+  const FrontierNode hidden = node(2, -4, 0);  // behind the camera
   const std::vector<FrontierNode> frontiers{seen, hidden};
-  auto frame = [&](const Eigen::Vector3d& robot) {
-    std::vector<FrontierNode> ask;
-    std::vector<size_t> where;
-    for (size_t i = 0; i < frontiers.size(); ++i)
-      if (memory.wantsScore(frontiers[i], robot)) {
-        ask.push_back(frontiers[i]);
-        where.push_back(i);
-      }
-    const auto answers = scorer.score({f.view()}, ask, robot);
-    std::vector<NodeScore> fresh_scores(frontiers.size());
-    for (size_t j = 0; j < where.size(); ++j) fresh_scores[where[j]] = answers[j];
-    memory.update(frontiers, fresh_scores, robot);
-    return ask.size();
-  };
   const Eigen::Vector3d robot = f.camera.position();
-  EXPECT_EQ(frame(robot), 2u);
+  EXPECT_EQ(scoreFrame(scorer, memory, {f.view()}, frontiers, robot), 2u);
   const float first = memory.find(1)->scores[0];
   EXPECT_GT(first, 0.3f);
+  EXPECT_EQ(memory.find(1)->source, FrontierScoreMemory::Source::kScored);
   EXPECT_EQ(memory.find(2)->scores[0], 0.3f);
-  EXPECT_EQ(frame(robot), 1u);  // only the never-scored node is asked again
+  // Same place: only the never-scored node is asked again, the other keeps its score.
+  EXPECT_EQ(scoreFrame(scorer, memory, {f.view()}, frontiers, robot), 1u);
   EXPECT_EQ(memory.find(1)->scores[0], first);
+  // A frame without cameras: nothing is visible, everything is kept.
+  EXPECT_EQ(scoreFrame(scorer, memory, {}, frontiers, robot - Eigen::Vector3d(0.5, 0, 0)), 1u);
+  EXPECT_EQ(memory.find(1)->scores[0], first);
+  FrontierScoreMemoryParams eight = flat();
+  eight.n_bins = 8;
+  FrontierScoreMemory other(eight);
+  EXPECT_THROW(scoreFrame(scorer, other, {f.view()}, frontiers, robot), std::invalid_argument);
 }

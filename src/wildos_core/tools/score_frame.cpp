@@ -123,12 +123,13 @@ int run(const std::string& t_path, const std::string& f_path, const std::string&
   const std::vector<NodeScore> scores =
       reference ? ReferenceFrontierScorer(p).score(cameras, nodes, robot)
                 : FrontierScorer(p).score(cameras, nodes, robot);
-  json out;
+  nlohmann::ordered_json out;  // keys in the documented order
   out["n_bins"] = p.n_bins;
   out["scorer"] = reference ? "reference" : "fast";
-  out["nodes"] = json::array();
+  out["nodes"] = nlohmann::ordered_json::array();
   for (size_t i = 0; i < nodes.size(); ++i)
-    out["nodes"].push_back({{"id", nodes[i].id}, {"valid", scores[i].valid}, {"scores", scores[i].scores}});
+    out["nodes"].push_back(
+        {{"id", nodes[i].id}, {"valid", scores[i].valid}, {"scores", scores[i].scores}});
   std::cout << out.dump(2) << "\n";
   return 0;
 }
