@@ -109,6 +109,12 @@ std::vector<NodeScore> FrontierScorer::score(const std::vector<CameraFrame>& cam
     const int H = frame.camera.height(), W = frame.camera.width();
     b.prepareCamera(frame, p);
     b.full_ready = false;
+    if (b.frontier_pixel.empty()) {  // no frontier pixel: every bin of every node is 0
+      for (size_t i : b.todo)
+        if (!out[i].valid) out[i] = {true, std::vector<float>(n_bins, 0.0f)};
+      stats_.evaluations += b.todo.size();
+      continue;
+    }
     if (block > 1) {
       b.buildLevel(b.scored, block, Pooling::kMin, p, H, W);
       if (p.gap_tolerance < 1.0f) b.buildLevel(b.optimistic, block, Pooling::kMax, p, H, W);
