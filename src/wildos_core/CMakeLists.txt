@@ -39,7 +39,15 @@ add_library(wildos_core
   src/triangulation/lidar_localisation.cpp
   src/triangulation/goal_triangulator.cpp
   src/triangulation/reference_goal_triangulator.cpp
+  src/scoring/pinhole_camera.cpp
+  src/scoring/scoring_types.cpp
+  src/scoring/min_cost_image_path.cpp
+  src/scoring/frontier_scorer.cpp
+  src/scoring/reference_frontier_scorer.cpp
+  src/scoring/frontier_score_memory.cpp
+  src/scoring/score_frame.cpp
 )
+target_include_directories(wildos_core PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(wildos_core ${OpenCV_LIBS})
 
 # Offline tool: drive through a synthetic forest, build the graph, draw it.
@@ -52,6 +60,12 @@ add_executable(triangulate tools/triangulate.cpp)
 target_include_directories(triangulate PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(triangulate wildos_core ${OpenCV_LIBS})
 
+# Offline tool: score the frontier nodes of one camera frame (16-bit PNG maps + JSON).
+find_package(nlohmann_json REQUIRED)
+add_executable(score_frame tools/score_frame.cpp)
+target_include_directories(score_frame PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(score_frame wildos_core ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+
 if(benchmark_FOUND)
   add_executable(navgraph_benchmark bench/navgraph_benchmark.cpp)
   target_link_libraries(navgraph_benchmark wildos_core benchmark::benchmark)
@@ -60,9 +74,12 @@ if(benchmark_FOUND)
   add_executable(triangulation_benchmark bench/triangulation_benchmark.cpp)
   target_include_directories(triangulation_benchmark PRIVATE test)  # the synthetic views
   target_link_libraries(triangulation_benchmark wildos_core benchmark::benchmark)
+  add_executable(scoring_benchmark bench/scoring_benchmark.cpp)
+  target_include_directories(scoring_benchmark PRIVATE ${OpenCV_INCLUDE_DIRS} test)
+  target_link_libraries(scoring_benchmark wildos_core ${OpenCV_LIBS} benchmark::benchmark)
 endif()
 
-install(TARGETS wildos_core navgraph_demo triangulate
+install(TARGETS wildos_core navgraph_demo triangulate score_frame
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -72,10 +89,12 @@ if(CATKIN_ENABLE_TESTING)
   foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map
                 planning_graph coarse_grid scored_graph_planner lrn_heading_selector
                 triangulation_view robust_ray_intersection lidar_localisation goal_triangulator
-                reference_goal_triangulator)
+                reference_goal_triangulator
+                pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer
+                frontier_score_memory)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
-    target_include_directories(test_${name} PRIVATE test)
-    target_link_libraries(test_${name} wildos_core gtest_main)
+    target_include_directories(test_${name} PRIVATE test ${OpenCV_INCLUDE_DIRS})
+    target_link_libraries(test_${name} wildos_core gtest_main ${OpenCV_LIBS})
   endforeach()
   # Runs the built tool on a generated example (views, mask PNGs, JSON).
   catkin_add_gtest(test_triangulate_tool test/test_triangulate_tool.cpp)
@@ -83,4 +102,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_triangulate_tool wildos_core ${OpenCV_LIBS} gtest_main)
   target_compile_definitions(test_triangulate_tool PRIVATE TRIANGULATE_TOOL="$<TARGET_FILE:triangulate>")
   add_dependencies(test_triangulate_tool triangulate)
+  # The offline tool, run as a program on a generated frame.
+  catkin_add_gtest(test_score_frame test/test_score_frame.cpp)
+  target_include_directories(test_score_frame PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(test_score_frame PRIVATE SCORE_FRAME_TOOL="$<TARGET_FILE:score_frame>")
+  target_link_libraries(test_score_frame gtest_main ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+  add_dependencies(test_score_frame score_frame)
 endif()
