@@ -14,6 +14,8 @@
   <arg name="load_graph" default="false"/>
   <arg name="navgraph_config" default="$(find wildos_navgraph)/config/navgraph.yaml"/>
   <arg name="planner" default="scored_graph" doc="planner config in wildos_planner/config: scored_graph | vanilla_graphnav | lrn | none"/>
+  <arg name="vision_maps_topic" default="vision_maps" doc="wildos_msgs/VisionMaps from ExploRFM or the simulator's oracle"/>
+  <arg name="scoring_config" default="$(find wildos_scoring)/config/scoring.yaml"/>
   <arg name="planner_params" default="{}"  doc="YAML overriding the planner config, e.g. '{commitment: true}'"/>
   <arg name="rviz" default="false"/>
 
@@ -33,12 +35,21 @@
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
   </node>
 
+  <!-- Stage 4: frontier scoring, for the planners that plan on the scored graph. -->
+  <node if="$(eval planner == 'scored_graph')" pkg="nodelet" type="nodelet" name="scoring" output="screen"
+        args="load wildos_scoring/ScoringNodelet $(arg manager) $(arg loader_args)">
+    <rosparam command="load" file="$(arg scoring_config)"/>
+    <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
+    <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
+  </node>
+
   <node unless="$(eval planner == 'none')" pkg="nodelet" type="nodelet" name="planner" output="screen"
         args="load wildos_planner/PlannerNodelet $(arg manager) $(arg loader_args)">
     <rosparam command="load" file="$(find wildos_planner)/config/$(arg planner).yaml"/>
     <rosparam subst_value="true">$(arg planner_params)</rosparam>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
+    <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wildos)/rviz/wildos.rviz"/>

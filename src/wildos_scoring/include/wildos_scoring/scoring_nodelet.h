@@ -1,0 +1,58 @@
+// ScoringNodelet: stage 4 of WildOS (paper Sec. IV-E, Algorithm 8). On each
+// navigation graph it scores the frontier nodes the robot now sees better than
+// before in N_bins goal headings from the latest vision maps (ExploRFM or the
+// simulator's oracle), keeps S_t and D_t per node (FrontierScoreMemory) and
+// publishes the scored graph — stamped like the graph, so that a lockstep
+// simulator and the planner see one answer per local map.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <wildos_msgs/NavGraph.h>
+#include <wildos_msgs/PlannerStatus.h>
+#include <wildos_msgs/VisionMaps.h>
+
+#include "wildos_core/scoring/frontier_score_memory.h"
+#include "wildos_core/scoring/frontier_scorer.h"
+
+namespace wildos_scoring {
+
+class ScoringNodelet : public nodelet::Nodelet {
+ public:
+  void onInit() override;
+
+ private:
+  void onGraph(const wildos_msgs::NavGraph::ConstPtr& graph);
+  void onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& maps);
+  void onPlannerStatus(const wildos_msgs::PlannerStatus::ConstPtr& status);
+  // Scores from the vision maps when they are new and fresh; empty answers otherwise.
+  std::vector<wildos::NodeScore> scoreFrontiers(const wildos_msgs::NavGraph& graph,
+                                                const std::vector<wildos::FrontierNode>& frontiers,
+                                                const Eigen::Vector3d& robot);
+  void publishVisualisation(const wildos_msgs::NavGraph& graph,
+                            const std::vector<wildos::FrontierNode>& frontiers);
+
+  wildos::ScoringParams scoring_params_;
+  double frontier_opening_fraction_ = 0.021;
+  std::unique_ptr<wildos::FrontierScorer> scorer_;  // for scorer_width_ wide images
+  int scorer_width_ = 0;
+  std::unique_ptr<wildos::FrontierScoreMemory> memory_;
+  double node_height_ = 0.0, max_vision_age_ = 2.0;
+
+  std::mutex mutex_;
+  wildos_msgs::VisionMaps::ConstPtr vision_;  // the latest vision maps
+  ros::Time vision_used_;                     // stamp of the vision maps last scored
+  std::set<uint32_t> removed_;                // blacklisted frontier nodes already removed
+  std::map<uint32_t, Eigen::Vector2d> frontier_positions_;  // of the last graph, for removals
+
+  ros::Subscriber graph_sub_, vision_sub_, status_sub_;
+  ros::Publisher scored_pub_, marker_pub_, time_pub_;
+  std::vector<ros::Publisher> overlay_pubs_;
+};
+
+}  // namespace wildos_scoring

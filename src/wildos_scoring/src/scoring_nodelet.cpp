@@ -1,0 +1,207 @@
+#include "wildos_scoring/scoring_nodelet.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/Float64.h>
+#include <visualization_msgs/MarkerArray.h>
+#include <wildos_msgs/ScoredNavGraph.h>
+
+#include "wildos_scoring/score_visualisation.h"
+#include "wildos_scoring/vision_maps_conversion.h"
+
+namespace wildos_scoring {
+namespace {
+
+constexpr double kThrottle = 5.0;  // [s] one line per kind of bad input per period
+constexpr int kMaxOverlays = 8;
+
+}  // namespace
+
+void ScoringNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  wildos::ScoringParams& p = scoring_params_;
+  double tau_trav = p.tau_trav, tau_front = p.tau_front, epsilon = p.epsilon,
+         tau_front_trav = p.tau_front_trav, gap_tolerance = p.gap_tolerance;
+  pnh.param("N_bins", p.n_bins, p.n_bins);
+  pnh.param("d_score_max", p.d_score_max, p.d_score_max);
+  pnh.param("tau_trav", tau_trav, tau_trav);
+  pnh.param("tau_front", tau_front, tau_front);
+  pnh.param("epsilon", epsilon, epsilon);
+  pnh.param("tau_front_trav", tau_front_trav, tau_front_trav);
+  pnh.param("gap_tolerance", gap_tolerance, gap_tolerance);
+  pnh.param("downscale", p.downscale, p.downscale);
+  pnh.param("frontier_opening", frontier_opening_fraction_, frontier_opening_fraction_);
+  p.tau_trav = static_cast<float>(tau_trav);
+  p.tau_front = static_cast<float>(tau_front);
+  p.epsilon = static_cast<float>(epsilon);
+  p.tau_front_trav = static_cast<float>(tau_front_trav);
+  p.gap_tolerance = static_cast<float>(gap_tolerance);
+  wildos::FrontierScoreMemoryParams m;
+  m.n_bins = p.n_bins;
+  double s_def = m.s_def;
+  pnh.param("s_def", s_def, s_def);
+  m.s_def = static_cast<float>(s_def);
+  pnh.param("s_def_sigma_deg", m.s_def_sigma_deg, m.s_def_sigma_deg);
+  pnh.param("r_removed", m.r_removed, m.r_removed);
+  pnh.param("node_height", node_height_, node_height_);
+  pnh.param("max_vision_age", max_vision_age_, max_vision_age_);
+  try {
+    wildos::validateScoringParams(p);
+    memory_ = std::make_unique<wildos::FrontierScoreMemory>(m);
+  } catch (const std::invalid_argument& e) {
+    NODELET_FATAL("scoring parameters refused (%s); this nodelet will not score", e.what());
+    return;
+  }
+  NODELET_INFO("scoring: N_bins %d, d_score_max %.1f m, tau_trav %.2f, tau_front %.2f, s_def %.2f, "
+               "MCIP downscale %.2f", p.n_bins, p.d_score_max, p.tau_trav, p.tau_front, m.s_def, p.downscale);
+
+  scored_pub_ = nh.advertise<wildos_msgs::ScoredNavGraph>("scored_nav_graph", 1);
+  marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("scoring/markers", 1);
+  time_pub_ = nh.advertise<std_msgs::Float64>("scoring/time_ms", 10);
+  for (int i = 0; i < kMaxOverlays; ++i)
+    overlay_pubs_.push_back(nh.advertise<sensor_msgs::Image>("scoring/overlay_" + std::to_string(i), 1));
+  vision_sub_ = nh.subscribe("vision_maps", 1, &ScoringNodelet::onVisionMaps, this);
+  status_sub_ = nh.subscribe("planner_status", 1, &ScoringNodelet::onPlannerStatus, this);
+  graph_sub_ = nh.subscribe("nav_graph", 1, &ScoringNodelet::onGraph, this);
+}
+
+void ScoringNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& maps) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  vision_ = maps;
+}
+
+// Frontier nodes the planner gave up on: the authors score frontiers near them 0.
+void ScoringNodelet::onPlannerStatus(const wildos_msgs::PlannerStatus::ConstPtr& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!memory_) return;
+  for (uint32_t id : status->blacklisted) {
+    const auto at = frontier_positions_.find(id);
+    if (at == frontier_positions_.end() || !removed_.insert(id).second) continue;
+    memory_->addRemovedFrontier(at->second);
+  }
+}
+
+std::vector<wildos::NodeScore> ScoringNodelet::scoreFrontiers(
+    const wildos_msgs::NavGraph& graph, const std::vector<wildos::FrontierNode>& frontiers,
+    const Eigen::Vector3d& robot) {
+  std::vector<wildos::NodeScore> fresh(frontiers.size());
+  if (!vision_ || vision_->header.stamp <= vision_used_) return fresh;  // nothing new seen
+  const double age = (graph.header.stamp - vision_->header.stamp).toSec();
+  if (age > max_vision_age_) {
+    NODELET_WARN_THROTTLE(kThrottle, "vision maps are %.1f s older than the graph (max_vision_age "
+                          "%.1f s); not scoring with them", age, max_vision_age_);
+    return fresh;
+  }
+  if (vision_->header.frame_id != graph.header.frame_id) {
+    NODELET_ERROR_THROTTLE(kThrottle, "vision maps in frame '%s', the graph in '%s'; not scoring",
+                           vision_->header.frame_id.c_str(), graph.header.frame_id.c_str());
+    return fresh;
+  }
+  vision_used_ = vision_->header.stamp;
+  std::vector<std::string> errors;
+  const std::vector<CameraMaps> maps = toCameraMaps(*vision_, errors);
+  for (const std::string& e : errors) NODELET_ERROR_THROTTLE(kThrottle, "vision maps: %s; skipping that camera", e.c_str());
+  if (maps.empty()) return fresh;
+  // The opening kernel is a fraction of the image width: build the scorer for it.
+  if (!scorer_ || scorer_width_ != maps.front().camera.width()) {
+    wildos::ScoringParams p = scoring_params_;
+    p.frontier_opening = static_cast<int>(std::lround(frontier_opening_fraction_ * maps.front().camera.width()));
+    scorer_ = std::make_unique<wildos::FrontierScorer>(p);
+    scorer_width_ = maps.front().camera.width();
+  }
+  // Only the nodes Algorithm 8 would update (new, or the robot is closer than when
+  // they were last scored) go to the scorer.
+  std::vector<wildos::FrontierNode> asked;
+  std::vector<size_t> where;
+  for (size_t i = 0; i < frontiers.size(); ++i) {
+    if (!memory_->wantsScore(frontiers[i], robot)) continue;
+    asked.push_back(frontiers[i]);
+    where.push_back(i);
+  }
+  if (asked.empty()) return fresh;
+  try {
+    std::vector<wildos::NodeScore> answers = scorer_->score(toCameraFrames(maps), asked, robot);
+    for (size_t j = 0; j < answers.size(); ++j) fresh[where[j]] = std::move(answers[j]);
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR_THROTTLE(kThrottle, "cannot score these vision maps (%s); keeping the scores", e.what());
+  }
+  return fresh;
+}
+
+void ScoringNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!memory_) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Eigen::Vector3d robot(graph->robot_position.x, graph->robot_position.y,
+                              graph->robot_position.z);
+  if (!robot.allFinite()) {
+    NODELET_ERROR_THROTTLE(kThrottle, "the graph's robot position is not finite; not scoring it");
+    return;
+  }
+  const std::vector<wildos::FrontierNode> frontiers = frontierNodes(*graph, robot.z() + node_height_);
+  const std::vector<wildos::NodeScore> fresh = scoreFrontiers(*graph, frontiers, robot);
+  try {
+    memory_->update(frontiers, fresh, robot);
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR_THROTTLE(kThrottle, "malformed graph for scoring (%s); keeping the scores", e.what());
+    return;
+  }
+  frontier_positions_.clear();
+  for (const wildos::FrontierNode& f : frontiers) frontier_positions_[f.id] = f.position.head<2>();
+  if (vision_ && vision_used_ == vision_->header.stamp) publishVisualisation(*graph, frontiers);
+
+  wildos_msgs::ScoredNavGraphPtr out(new wildos_msgs::ScoredNavGraph);
+  out->graph = *graph;
+  out->n_bins = static_cast<uint32_t>(scoring_params_.n_bins);
+  out->scores.reserve(frontiers.size());
+  for (const wildos::FrontierNode& f : frontiers) {
+    const wildos::FrontierScoreMemory::Entry* e = memory_->find(f.id);
+    if (!e) continue;
+    wildos_msgs::FrontierNodeScores s;
+    s.node_id = f.id;
+    s.scores = e->scores;
+    s.distance = e->D;
+    out->scores.push_back(std::move(s));
+  }
+  scored_pub_.publish(out);
+  std_msgs::Float64 ms;
+  ms.data = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  time_pub_.publish(ms);
+  if (marker_pub_.getNumSubscribers() > 0) {
+    std::vector<ScoredNode> rings;
+    for (const auto& s : out->scores) {
+      const auto at = frontier_positions_.find(s.node_id);
+      rings.push_back({Eigen::Vector3d(at->second.x(), at->second.y(), robot.z()), s.scores});
+    }
+    visualization_msgs::MarkerArray markers;
+    markers.markers.push_back(scoreRings(graph->header, rings));
+    marker_pub_.publish(markers);
+  }
+}
+
+void ScoringNodelet::publishVisualisation(const wildos_msgs::NavGraph& graph,
+                                          const std::vector<wildos::FrontierNode>& frontiers) {
+  bool wanted = false;
+  for (const ros::Publisher& p : overlay_pubs_) wanted = wanted || p.getNumSubscribers() > 0;
+  if (!wanted || !vision_) return;
+  std::vector<std::string> errors;
+  const std::vector<CameraMaps> maps = toCameraMaps(*vision_, errors);
+  std::vector<ScoredNode> nodes;
+  for (const wildos::FrontierNode& f : frontiers) {
+    const wildos::FrontierScoreMemory::Entry* e = memory_->find(f.id);
+    nodes.push_back({f.position, e ? e->scores : std::vector<float>()});
+  }
+  for (size_t i = 0; i < maps.size() && i < overlay_pubs_.size(); ++i) {
+    if (overlay_pubs_[i].getNumSubscribers() == 0) continue;
+    std_msgs::Header header = graph.header;
+    header.frame_id = maps[i].frame;
+    overlay_pubs_[i].publish(visionOverlay(header, maps[i], nodes, scoring_params_.tau_front));
+  }
+}
+
+}  // namespace wildos_scoring
+
+PLUGINLIB_EXPORT_CLASS(wildos_scoring::ScoringNodelet, nodelet::Nodelet)
