@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.16)
+project(wildos_octomap)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp pluginlib sensor_msgs std_msgs std_srvs visualization_msgs geometry_msgs tf2_ros
+  pcl_conversions wildos_core wildos_planner wildos_sim)
+find_package(Eigen3 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(PCL REQUIRED COMPONENTS common)
+find_package(benchmark QUIET)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES wildos_octomap_core
+  CATKIN_DEPENDS wildos_planner
+  DEPENDS EIGEN3 OCTOMAP
+)
+
+# OctoMap's and PCL's headers warn under -Wpedantic: system headers.
+include_directories(include ${EIGEN3_INCLUDE_DIRS})
+include_directories(SYSTEM ${OCTOMAP_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
+
+# The ROS-free core: OcTree, frontier voxels, clusters, 2D projection and planning.
+add_library(wildos_octomap_core
+  src/core/occupancy_octree.cpp
+  src/core/frontier_voxels.cpp
+  src/core/frontier_voxels_naive.cpp
+  src/core/frontier_clusters.cpp
+  src/core/frontier_clusters_naive.cpp
+  src/core/projected_grid_2d.cpp
+  src/core/projected_grid_2d_naive.cpp
+  src/core/grid_planner.cpp
+  src/core/frontier_cluster_selector.cpp
+)
+target_link_libraries(wildos_octomap_core ${OCTOMAP_LIBRARIES})
+
+# The GlobalPlanner plugin: loaded by pluginlib only, never linked.
+add_library(wildos_octomap_planner_plugin
+  src/ros/octomap_frontier_planner.cpp
+  src/ros/cloud_input.cpp
+  src/ros/octomap_markers.cpp
+)
+target_link_libraries(wildos_octomap_planner_plugin wildos_octomap_core ${catkin_LIBRARIES} ${PCL_LIBRARIES})
+add_dependencies(wildos_octomap_planner_plugin ${catkin_EXPORTED_TARGETS})
+
+if(benchmark_FOUND)
+  add_executable(octomap_benchmark bench/octomap_benchmark.cpp)
+  target_link_libraries(octomap_benchmark wildos_octomap_core ${catkin_LIBRARIES} benchmark::benchmark)
+endif()
+
+install(TARGETS wildos_octomap_core wildos_octomap_planner_plugin
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES octomap_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # One gtest per class of the core.
+  foreach(name occupancy_octree frontier_voxels frontier_clusters projected_grid_2d grid_planner
+               frontier_cluster_selector)
+    catkin_add_gtest(octomap_test_${name} test/test_${name}.cpp)
+    target_include_directories(octomap_test_${name} PRIVATE test)
+    target_link_libraries(octomap_test_${name} wildos_octomap_core gtest_main)
+  endforeach()
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(octomap_test_plugin test/octomap_plugin.test test/test_octomap_plugin.cpp)
+  target_link_libraries(octomap_test_plugin ${catkin_LIBRARIES})
+  add_dependencies(octomap_test_plugin wildos_octomap_planner_plugin)
+endif()

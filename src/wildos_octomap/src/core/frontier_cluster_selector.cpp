@@ -1,0 +1,33 @@
+#include "wildos_octomap/frontier_cluster_selector.h"
+
+#include <limits>
+
+namespace wildos_octomap {
+
+std::optional<FrontierChoice> FrontierClusterSelector::select(
+    const std::vector<FrontierCluster>& clusters, const ProjectedGrid2D& grid,
+    const DistanceField& field, const Eigen::Vector2d& goal,
+    const std::vector<Eigen::Vector2d>& blacklisted_regions, double blacklist_radius,
+    std::vector<double>* costs) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::optional<FrontierChoice> best;
+  if (costs) costs->assign(clusters.size(), kInf);
+  const double r2 = blacklist_radius * blacklist_radius;
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    for (const Eigen::Vector2d& p : clusters[c].points) {
+      bool blacklisted = false;
+      for (const Eigen::Vector2d& b : blacklisted_regions) blacklisted = blacklisted || (p - b).squaredNorm() <= r2;
+      int x, y;
+      if (blacklisted || !grid.cellOf(p, x, y)) continue;
+      const size_t cell = grid.index(x, y);
+      if (field.distance.size() != grid.size() || !field.reachable(cell)) continue;
+      const double travel = field.distance[cell];
+      const double cost = params_.w_travel * travel + params_.w_goal * (p - goal).norm();
+      if (costs && cost < (*costs)[c]) (*costs)[c] = cost;
+      if (!best || cost < best->cost) best = FrontierChoice{c, p, cell, cost, travel};
+    }
+  }
+  return best;
+}
+
+}  // namespace wildos_octomap

@@ -1,0 +1,96 @@
+// OccupancyOctree: a scan of a known wall gives occupied voxels at the wall, free
+// voxels before it, unknown behind it; bad points are skipped; max range
+// truncates beams; the .bt round trip keeps every voxel's state.
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "scan_fixture.h"
+#include "wildos_octomap/occupancy_octree.h"
+
+using namespace wildos_octomap;
+
+namespace {
+
+const Eigen::Vector3d kSensor(0.0, 0.0, 0.6);
+
+OccupancyOctree scannedWall() {
+  OccupancyOctree map;
+  test::ScanConfig c;
+  c.min_azimuth = -0.6;
+  c.max_azimuth = 0.6;  // a fan toward the wall
+  map.insertScan(test::scan(test::wallScene(), kSensor, c), kSensor);
+  return map;
+}
+
+}  // namespace
+
+TEST(OccupancyOctree, WallIsOccupiedAndTheSpaceBeforeItFree) {
+  const OccupancyOctree map = scannedWall();
+  EXPECT_DOUBLE_EQ(map.resolution(), 0.1);
+  for (double y : {-1.0, 0.0, 1.5})
+    for (double z : {0.35, 0.6, 1.0}) {
+      SCOPED_TRACE(testing::Message() << "y " << y << " z " << z);
+      EXPECT_EQ(map.state({5.05, y, z}), VoxelState::kOccupied);  // the wall's face
+      EXPECT_EQ(map.state({2.0, y * 0.4, z}), VoxelState::kFree);
+      EXPECT_EQ(map.state({4.75, y, z}), VoxelState::kFree);      // right before it
+      EXPECT_EQ(map.state({6.0, y, z}), VoxelState::kUnknown);    // behind it
+    }
+  EXPECT_EQ(map.state({-3.0, 0.0, 0.6}), VoxelState::kUnknown);  // no beam went back
+  EXPECT_GT(map.memoryBytes(), 0u);
+  std::vector<Eigen::Vector3d> centres;
+  std::vector<double> sizes;
+  map.occupiedLeaves(centres, sizes);
+  ASSERT_FALSE(centres.empty());
+  for (const Eigen::Vector3d& c : centres)  // the wall's face or the ground
+    EXPECT_TRUE((c.x() > 4.9 && c.x() < 5.2) || c.z() < 0.1) << c.transpose();
+}
+
+TEST(OccupancyOctree, NonFiniteAndHighPointsAreSkipped) {
+  OccupancyOctree map;
+  std::vector<Eigen::Vector3f> pts = {{3, 0, 0.5}, {NAN, 0, 0}, {1, INFINITY, 0}, {3, 1, 9.0}};
+  const InsertStats s = map.insertScan(pts, kSensor);
+  EXPECT_EQ(s.points, 4u);
+  EXPECT_EQ(s.non_finite, 2u);
+  EXPECT_EQ(s.inserted, 1u);  // z = 9 is over max_point_z
+  EXPECT_EQ(map.state({3.05, 0.05, 0.55}), VoxelState::kOccupied);
+
+  const size_t leaves = map.numLeaves();
+  EXPECT_EQ(map.insertScan({}, kSensor).inserted, 0u);  // empty: nothing changes
+  EXPECT_EQ(map.insertScan(pts, Eigen::Vector3d(NAN, 0, 0)).inserted, 0u);  // bad origin
+  EXPECT_EQ(map.numLeaves(), leaves);
+}
+
+TEST(OccupancyOctree, MaxRangeTruncatesBeams) {
+  OccupancyOctreeParams p;
+  p.max_range = 10.0;
+  OccupancyOctree map(p);
+  Box3 changed;
+  map.insertScan({{30.0f, 0.0f, 0.6f}}, kSensor, &changed);
+  EXPECT_EQ(map.state({5.0, 0.0, 0.6}), VoxelState::kFree);
+  EXPECT_EQ(map.state({30.05, 0.0, 0.65}), VoxelState::kUnknown);  // beyond max range: not a hit
+  EXPECT_EQ(map.state({15.0, 0.0, 0.6}), VoxelState::kUnknown);
+  ASSERT_FALSE(changed.empty);
+  EXPECT_NEAR(changed.max.x(), 10.2, 1e-6);  // where the beam stopped, plus a margin
+}
+
+TEST(OccupancyOctree, BinaryRoundTripKeepsEveryVoxel) {
+  const OccupancyOctree map = scannedWall();
+  const std::string path = testing::TempDir() + "/wall.bt";
+  ASSERT_TRUE(map.writeBinary(path));
+  OccupancyOctreeParams p;
+  p.resolution = 0.5;  // the file's resolution wins
+  OccupancyOctree loaded(p);
+  ASSERT_TRUE(loaded.readBinary(path));
+  EXPECT_DOUBLE_EQ(loaded.resolution(), 0.1);
+  size_t compared = 0;
+  for (auto it = map.tree().begin_leafs(), end = map.tree().end_leafs(); it != end; ++it, ++compared) {
+    const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
+    ASSERT_EQ(loaded.state(c), map.state(c)) << c.transpose();
+  }
+  EXPECT_GT(compared, 1000u);
+  EXPECT_EQ(loaded.state({6.0, 0.0, 0.5}), VoxelState::kUnknown);
+  EXPECT_FALSE(loaded.readBinary(testing::TempDir() + "/does_not_exist.bt"));
+  EXPECT_DOUBLE_EQ(loaded.resolution(), 0.1);  // unchanged after a failed read
+  std::remove(path.c_str());
+}
