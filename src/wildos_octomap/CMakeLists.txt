@@ -30,6 +30,7 @@ include_directories(SYSTEM ${OCTOMAP_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS} ${catkin_
 # The ROS-free core: OcTree, frontier voxels, clusters, 2D projection and planning.
 add_library(wildos_octomap_core
   src/core/occupancy_octree.cpp
+  src/core/column_state.cpp
   src/core/frontier_voxels.cpp
   src/core/frontier_voxels_naive.cpp
   src/core/frontier_clusters.cpp

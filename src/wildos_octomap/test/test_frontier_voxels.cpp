@@ -1,6 +1,6 @@
-// FrontierVoxels: frontier voxels are exactly the free slice voxels at the
-// free/unknown boundary (hand-built map), and the incremental, leaf-based update
-// agrees with the brute-force scan over every key after a drive of scans.
+// FrontierVoxels: frontier voxels are exactly the free ground-layer columns at
+// the free/unknown boundary (hand-built map), and the incremental, leaf-based
+// update agrees with the brute-force scan over every key after a drive of scans.
 #include <set>
 
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include "scan_fixture.h"
 #include "wildos_octomap/frontier_voxels.h"
 #include "wildos_octomap/frontier_voxels_naive.h"
+#include "wildos_octomap/column_state.h"
 
 using namespace wildos_octomap;
 
@@ -15,7 +16,8 @@ namespace {
 
 const GroundLayer kLayer;
 
-// Marks the slice voxel (and the band below the robot's height) at (x, y).
+// Marks the column at (x, y): free up to the robot's height, or free under an
+// occupied voxel above the free band.
 void setColumn(OccupancyOctree& map, double x, double y, bool occupied) {
   for (double z = kLayer.bandMinZ(); z < kLayer.bandMaxZ(); z += 0.1)
     map.tree().updateNode(octomap::point3d(x, y, z), occupied && z > 0.5);
@@ -69,14 +71,12 @@ TEST(FrontierVoxels, EachFrontierVoxelIsFreeWithAnUnknownNeighbour) {
   FrontierVoxels frontier(kLayer);
   frontier.recompute(map);
   ASSERT_GT(frontier.size(), 100u);
-  const double z = kLayer.sliceZ();
   for (const SliceKey& k : frontier.keys()) {
-    const Eigen::Vector3d c(keyCentre(k.x, 0.1), keyCentre(k.y, 0.1), z);
-    ASSERT_EQ(map.state(c), VoxelState::kFree);
+    ASSERT_EQ(columnState(map.tree(), kLayer, k.x, k.y), Cell::kFree);
     int unknown = 0;
-    for (const Eigen::Vector3d d : {Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(-0.1, 0, 0),
-                                    Eigen::Vector3d(0, 0.1, 0), Eigen::Vector3d(0, -0.1, 0)})
-      unknown += map.state(c + d) == VoxelState::kUnknown;
+    for (const auto& [dx, dy] : {std::pair<int, int>{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+      unknown += columnState(map.tree(), kLayer, static_cast<uint16_t>(k.x + dx),
+                             static_cast<uint16_t>(k.y + dy)) == Cell::kUnknown;
     EXPECT_GT(unknown, 0);
   }
 }

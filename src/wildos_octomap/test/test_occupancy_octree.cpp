@@ -18,7 +18,8 @@ OccupancyOctree scannedWall() {
   OccupancyOctree map;
   test::ScanConfig c;
   c.min_azimuth = -0.6;
-  c.max_azimuth = 0.6;  // a fan toward the wall
+  c.max_azimuth = 0.6;  // a fan toward the wall, dense enough to hit every voxel of its face
+  c.rings = 60;
   map.insertScan(test::scan(test::wallScene(), kSensor, c), kSensor);
   return map;
 }

@@ -1,15 +1,13 @@
-// FrontierVoxels: the known free voxels of the traversal slice (GroundLayer)
-// that have an unknown (never observed) 4-neighbour in the slice and whose
-// column has no occupied voxel in the obstacle band. Kept incrementally: after
-// a scan only the box it swept is scanned again (the scan cannot have changed a
-// voxel's state, or a neighbour's, outside it). frontierVoxelsNaive() is the
-// brute-force reference over every key of the map.
+// FrontierVoxels: the frontier of the ground layer. A frontier voxel is a known
+// free voxel of the free band whose column is traversable (GroundLayer) and
+// has a 4-neighbour column that is unknown; it is kept as its column's key.
+// Kept incrementally: after a scan only the box it swept (plus one cell) is
+// projected again with ProjectedGrid2D, because a scan changes no column
+// outside it. frontierVoxelsNaive() is the brute-force reference.
 #pragma once
 
 #include <unordered_set>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "wildos_octomap/ground_layer.h"
 #include "wildos_octomap/occupancy_octree.h"
@@ -21,7 +19,7 @@ class FrontierVoxels {
  public:
   explicit FrontierVoxels(const GroundLayer& layer = GroundLayer()) : layer_(layer) {}
 
-  // Re-examines the slice inside `region` (only x, y are used).
+  // Re-examines the columns inside `region` (only x, y are used).
   void update(const OccupancyOctree& map, const Box3& region);
   // Everything again (after loading a map).
   void recompute(const OccupancyOctree& map);
@@ -31,16 +29,10 @@ class FrontierVoxels {
   // Sorted, so that clustering and tests are deterministic.
   std::vector<SliceKey> keys() const;
   const GroundLayer& layer() const { return layer_; }
-  void setLayer(const GroundLayer& layer) { layer_ = layer; }
 
  private:
   GroundLayer layer_;
   std::unordered_set<uint32_t> keys_;  // SliceKey::packed()
 };
-
-// Shared by the fast and the naive scan: one slice voxel's frontier test.
-bool isFrontierVoxel(const octomap::OcTree& tree, const GroundLayer& layer, uint16_t kx, uint16_t ky);
-// True when some voxel of column (kx, ky) in the obstacle band is occupied.
-bool columnOccupied(const octomap::OcTree& tree, const GroundLayer& layer, uint16_t kx, uint16_t ky);
 
 }  // namespace wildos_octomap

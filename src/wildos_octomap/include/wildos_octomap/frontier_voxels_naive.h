@@ -1,5 +1,6 @@
-// The brute-force reference of FrontierVoxels: every key of the map's bounding
-// box in the slice is tested with search(), no leaf iteration, no incremental state.
+// The brute-force reference of FrontierVoxels: every column of the map's
+// bounding box and its four neighbours asked with columnState() (search() per
+// voxel); no leaf iteration, no incremental state.
 #pragma once
 
 #include <vector>

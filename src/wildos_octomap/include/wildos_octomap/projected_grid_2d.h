@@ -1,8 +1,6 @@
 // ProjectedGrid2D: the octree projected onto a 2D free / occupied / unknown grid
-// at the robot's ground layer, in a window, at the tree's resolution and aligned
-// with its keys. Occupied: some voxel of the obstacle band is occupied. Free:
-// otherwise, when the traversal-slice voxel is known free. Unknown: the rest
-// (unknown is not free). Built by iterating the tree's leaves in the window, so
+// at the robot's ground layer (GroundLayer's column states; unknown is not
+// free), in a window, at the tree's resolution and aligned with its keys. Built by iterating the tree's leaves in the window, so
 // pruned free regions are written a block at a time.
 #pragma once
 
@@ -11,12 +9,11 @@
 
 #include <Eigen/Core>
 
+#include "wildos_octomap/column_state.h"
 #include "wildos_octomap/ground_layer.h"
 #include "wildos_octomap/occupancy_octree.h"
 
 namespace wildos_octomap {
-
-enum class Cell : uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
 
 class ProjectedGrid2D {
  public:

@@ -10,6 +10,7 @@ std::optional<FrontierChoice> FrontierClusterSelector::select(
     const std::vector<Eigen::Vector2d>& blacklisted_regions, double blacklist_radius,
     std::vector<double>* costs) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kTie = 1e-3;  // [m]
   std::optional<FrontierChoice> best;
   if (costs) costs->assign(clusters.size(), kInf);
   const double r2 = blacklist_radius * blacklist_radius;
@@ -24,7 +25,10 @@ std::optional<FrontierChoice> FrontierClusterSelector::select(
       const double travel = field.distance[cell];
       const double cost = params_.w_travel * travel + params_.w_goal * (p - goal).norm();
       if (costs && cost < (*costs)[c]) (*costs)[c] = cost;
-      if (!best || cost < best->cost) best = FrontierChoice{c, p, cell, cost, travel};
+      // Ties (every voxel straight toward the goal costs the same with equal
+      // weights) go to the farther voxel: it ends more of the way.
+      const bool better = !best || cost < best->cost - kTie || (cost <= best->cost + kTie && travel > best->travel);
+      if (better) best = FrontierChoice{c, p, cell, cost, travel};
     }
   }
   return best;

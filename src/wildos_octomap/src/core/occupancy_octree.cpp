@@ -57,7 +57,7 @@ InsertStats OccupancyOctree::insertScan(const std::vector<Eigen::Vector3f>& poin
     swept.extend(q);
   }
   stats.inserted = cloud.size();
-  if (!cloud.empty()) {
+  if (cloud.size() > 0) {
     tree_->insertPointCloud(cloud, octomap::point3d(origin.x(), origin.y(), origin.z()), range,
                             false, params_.discretize);
     if (changed) {

@@ -56,9 +56,9 @@ ProjectedGrid2D ProjectedGrid2D::project(const OccupancyOctree& map, const Groun
       }
     }
   };
-  const uint16_t kz = clampedKey(layer.sliceZ(), res);
-  for (auto it = tree.begin_leafs_bbx(octomap::OcTreeKey(grid.kx0_, grid.ky0_, kz),
-                                      octomap::OcTreeKey(kx1, ky1, kz)),
+  const uint16_t f0 = clampedKey(layer.freeMinZ(), res), f1 = clampedKey(layer.freeMaxZ(), res);
+  for (auto it = tree.begin_leafs_bbx(octomap::OcTreeKey(grid.kx0_, grid.ky0_, f0),
+                                      octomap::OcTreeKey(kx1, ky1, f1)),
             end = tree.end_leafs_bbx();
        it != end; ++it)
     if (!tree.isNodeOccupied(*it)) paint(it.getIndexKey(), it.getDepth(), Cell::kFree);

@@ -1,0 +1,21 @@
+// CloudInput: a sensor_msgs/PointCloud2 (through PCL) to points in the fixed
+// frame, given the sensor's pose there. Non-finite points are counted and left
+// out, so the octree never sees them.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <sensor_msgs/PointCloud2.h>
+
+namespace wildos_octomap {
+
+struct CloudPoints {
+  std::vector<Eigen::Vector3f> points;  // fixed frame
+  size_t non_finite = 0;
+};
+
+// Throws std::runtime_error when the cloud has no x, y, z fields.
+CloudPoints cloudToFixedFrame(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& sensor_in_fixed);
+
+}  // namespace wildos_octomap
