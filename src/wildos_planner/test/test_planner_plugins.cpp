@@ -48,6 +48,9 @@ TEST(PlannerPlugins, EachDeclaredPluginLoadsAndPlans) {
   const auto classes = loader.getDeclaredClasses();
   ASSERT_FALSE(classes.empty());
   for (const std::string& name : classes) {
+    // Plugins of other packages (e.g. wildos_octomap's, which plan on their own
+    // map, not on this graph) are tested in their packages.
+    if (loader.getClassPackage(name) != "wildos_planner") continue;
     SCOPED_TRACE(name);
     boost::shared_ptr<GlobalPlanner> planner = loader.createInstance(name);
     planner->initialize(name, ros::NodeHandle("~"));

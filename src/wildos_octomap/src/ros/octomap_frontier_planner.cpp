@@ -120,18 +120,20 @@ void OctomapFrontierPlanner::onCloud(const sensor_msgs::PointCloud2::ConstPtr& c
 }
 
 void OctomapFrontierPlanner::insertPending() {
-  while (!pending_.empty()) {
-    Pending& next = pending_.front();
-    const sensor_msgs::PointCloud2& cloud = *next.cloud;
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    const sensor_msgs::PointCloud2& cloud = *it->cloud;
     geometry_msgs::TransformStamped t;
     try {
       t = tf_buffer_->lookupTransform(fixed_frame_, cloud.header.frame_id, cloud.header.stamp);
     } catch (const tf2::TransformException& e) {
       // Its transform may still be on its way: try again on the next cloud or solve().
-      if (++next.tries < max_cloud_retries_) return;
+      if (++it->tries < max_cloud_retries_) {
+        ++it;
+        continue;
+      }
       ROS_WARN_THROTTLE(kThrottle, "octomap: no transform %s -> %s at %.2f (%s); cloud skipped, the map is kept",
                         cloud.header.frame_id.c_str(), fixed_frame_.c_str(), cloud.header.stamp.toSec(), e.what());
-      pending_.pop_front();
+      it = pending_.erase(it);
       continue;
     }
     const Eigen::Isometry3d sensor = toEigen(t.transform);
@@ -146,7 +148,7 @@ void OctomapFrontierPlanner::insertPending() {
     } catch (const std::exception& e) {
       ROS_WARN_THROTTLE(kThrottle, "octomap: unusable cloud (%s); skipped, the map is kept", e.what());
     }
-    pending_.pop_front();
+    it = pending_.erase(it);
   }
 }
 
