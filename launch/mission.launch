@@ -5,7 +5,7 @@
   <arg name="world" default="open_field" doc="a name in wildos_sim/worlds, a path to a .yaml world, or procedural_off_road / procedural_urban (generated from seed)"/>
   <arg name="procedural_size" default="200.0" doc="[m] side of a procedural world"/>
   <arg name="procedural_goal_distance" default="100.0" doc="[m] start to goal in a procedural world"/>
-  <arg name="planner" default="scored_graph" doc="scored_graph (WildOS) | vanilla_graphnav | straight_to_goal"/>
+  <arg name="planner" default="scored_graph" doc="scored_graph (WildOS) | vanilla_graphnav | straight_to_goal | octomap_frontier (dense baseline)"/>
   <arg name="seed" default="0"/>
   <arg name="out_dir" default="" doc="where results.json and mission.png go (empty: nowhere)"/>
   <arg name="lockstep" default="true" doc="false: real time"/>

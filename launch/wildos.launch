@@ -13,7 +13,8 @@
   <arg name="graph_file" default=""         doc="where ~save_graph writes, and what load_graph reads"/>
   <arg name="load_graph" default="false"/>
   <arg name="navgraph_config" default="$(find wildos_navgraph)/config/navgraph.yaml"/>
-  <arg name="planner" default="scored_graph" doc="planner config in wildos_planner/config: scored_graph | vanilla_graphnav | none"/>
+  <arg name="planner" default="scored_graph" doc="planner config in wildos_planner/config: scored_graph | vanilla_graphnav | none; or octomap_frontier (wildos_octomap)"/>
+  <arg name="planner_config" default="$(eval find('wildos_octomap') + '/config/octomap_frontier.yaml' if arg('planner') == 'octomap_frontier' else find('wildos_planner') + '/config/' + arg('planner') + '.yaml')"/>
   <arg name="rviz" default="false"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
@@ -34,7 +35,7 @@
 
   <node unless="$(eval planner == 'none')" pkg="nodelet" type="nodelet" name="planner" output="screen"
         args="load wildos_planner/PlannerNodelet $(arg manager) $(arg loader_args)">
-    <rosparam command="load" file="$(find wildos_planner)/config/$(arg planner).yaml"/>
+    <rosparam command="load" file="$(arg planner_config)"/>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
   </node>

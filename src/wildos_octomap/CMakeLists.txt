@@ -14,6 +14,7 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(benchmark QUIET)
 
 catkin_package(
@@ -51,14 +52,23 @@ add_library(wildos_octomap_planner_plugin
 target_link_libraries(wildos_octomap_planner_plugin wildos_octomap_core ${catkin_LIBRARIES} ${PCL_LIBRARIES})
 add_dependencies(wildos_octomap_planner_plugin ${catkin_EXPORTED_TARGETS})
 
+# The comparison's plot: memory against distance driven.
+add_executable(memory_plot tools/memory_plot.cpp)
+target_include_directories(memory_plot SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(memory_plot ${OpenCV_LIBS})
+
 if(benchmark_FOUND)
   add_executable(octomap_benchmark bench/octomap_benchmark.cpp)
   target_link_libraries(octomap_benchmark wildos_octomap_core ${catkin_LIBRARIES} benchmark::benchmark)
 endif()
 
-install(TARGETS wildos_octomap_core wildos_octomap_planner_plugin
+install(TARGETS wildos_octomap_core wildos_octomap_planner_plugin memory_plot
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/mission_recorder.py scripts/dense_vs_sparse.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES octomap_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -75,4 +85,6 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(octomap_test_plugin PRIVATE test)
   target_link_libraries(octomap_test_plugin wildos_octomap_core ${catkin_LIBRARIES})
   add_dependencies(octomap_test_plugin wildos_octomap_planner_plugin)
+  # A short closed-loop mission through the simulator (the wildos package's test node).
+  add_rostest(test/octomap_mission_open_field.test DEPENDENCIES test_sim_mission wildos_octomap_planner_plugin)
 endif()

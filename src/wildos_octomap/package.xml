@@ -19,6 +19,10 @@
   <depend>wildos_planner</depend>
   <depend>octomap</depend>
   <depend>libpcl-all-dev</depend>
+  <depend>wildos_msgs</depend>
+  <depend>nav_msgs</depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>wildos</exec_depend>
   <test_depend>rostest</test_depend>
   <build_depend>wildos_sim</build_depend>
   <exec_depend>wildos_sim</exec_depend>

@@ -6,6 +6,7 @@
 
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/Float64.h>
+#include <std_msgs/UInt64.h>
 #include <visualization_msgs/MarkerArray.h>
 #include <wildos_msgs/NavGraph.h>
 
@@ -74,6 +75,7 @@ void NavGraphNodelet::onInit() {
   graph_pub_ = nh.advertise<wildos_msgs::NavGraph>("nav_graph", 1, true);
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("nav_graph_markers", 1, true);
   update_time_pub_ = pnh.advertise<std_msgs::Float64>("update_time", 10);
+  memory_pub_ = pnh.advertise<std_msgs::UInt64>("memory_bytes", 10);  // NavGraph::memoryBytes()
   save_srv_ = pnh.advertiseService("save_graph", &NavGraphNodelet::onSave, this);
   reset_srv_ = pnh.advertiseService("reset", &NavGraphNodelet::onReset, this);
   // Only the newest map matters: queue of one.
@@ -152,6 +154,11 @@ void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   std_msgs::Float64 t;
   t.data = stats.total_ms;
   update_time_pub_.publish(t);
+  if (memory_pub_.getNumSubscribers() > 0) {
+    std_msgs::UInt64 bytes;
+    bytes.data = graph_->memoryBytes();
+    memory_pub_.publish(bytes);
+  }
   std_msgs::Header header;
   header.stamp = msg->header.stamp;
   header.frame_id = fixed_frame_;

@@ -48,6 +48,11 @@ struct Box3 {
 class OccupancyOctree {
  public:
   explicit OccupancyOctree(const OccupancyOctreeParams& params = OccupancyOctreeParams());
+  // Deep copies (benchmarks time one step on a copy of a grown map).
+  OccupancyOctree(const OccupancyOctree& other);
+  OccupancyOctree& operator=(const OccupancyOctree& other);
+  OccupancyOctree(OccupancyOctree&&) = default;
+  OccupancyOctree& operator=(OccupancyOctree&&) = default;
 
   // Points and origin in the fixed frame. Returns what was inserted; `changed`
   // (if given) grows by the box the rays swept.

@@ -29,6 +29,17 @@ OccupancyOctree::OccupancyOctree(const OccupancyOctreeParams& params)
   tree_->setClampingThresMax(params_.clamp_max);
 }
 
+OccupancyOctree::OccupancyOctree(const OccupancyOctree& other)
+    : params_(other.params_), tree_(std::make_unique<octomap::OcTree>(*other.tree_)) {}
+
+OccupancyOctree& OccupancyOctree::operator=(const OccupancyOctree& other) {
+  if (this != &other) {
+    params_ = other.params_;
+    tree_ = std::make_unique<octomap::OcTree>(*other.tree_);
+  }
+  return *this;
+}
+
 InsertStats OccupancyOctree::insertScan(const std::vector<Eigen::Vector3f>& points,
                                         const Eigen::Vector3d& origin, Box3* changed) {
   const auto t0 = std::chrono::steady_clock::now();

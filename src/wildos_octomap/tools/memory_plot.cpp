@@ -1,0 +1,143 @@
+// memory_plot OUT.png LABEL=memory.csv [...]: map memory against distance driven
+// (log scale), from mission_recorder.py's CSVs: the navigation graph's bytes
+// (solid) and the OcTree's (dashed) of each mission.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace {
+
+struct Series {
+  std::string label;
+  std::vector<double> driven, graph, octree;
+};
+
+bool readCsv(const std::string& path, Series& s) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return false;
+  std::map<std::string, size_t> col;
+  {
+    std::stringstream ss(line);
+    std::string name;
+    for (size_t i = 0; std::getline(ss, name, ','); ++i) col[name] = i;
+  }
+  if (!col.count("driven_m") || !col.count("graph_bytes") || !col.count("octree_bytes")) return false;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
+    if (v.size() < col.size()) continue;
+    s.driven.push_back(v[col["driven_m"]]);
+    s.graph.push_back(v[col["graph_bytes"]]);
+    s.octree.push_back(v[col["octree_bytes"]]);
+  }
+  return !s.driven.empty();
+}
+
+void dashed(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& c, int& phase) {
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  for (double t = 0.0; t < len; t += 1.0, ++phase)
+    if ((phase / 6) % 2 == 0) {
+      const cv::Point p(a.x + static_cast<int>((b.x - a.x) * t / len), a.y + static_cast<int>((b.y - a.y) * t / len));
+      cv::circle(img, p, 1, c, -1);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::cerr << "usage: memory_plot OUT.png LABEL=memory.csv [...]\n";
+    return 2;
+  }
+  std::vector<Series> all;
+  double max_x = 1.0, min_y = 1e9, max_y = 1.0;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const size_t eq = arg.find('=');
+    Series s;
+    s.label = eq == std::string::npos ? arg : arg.substr(0, eq);
+    if (!readCsv(eq == std::string::npos ? arg : arg.substr(eq + 1), s)) {
+      std::cerr << "memory_plot: no rows in " << arg << "\n";
+      continue;
+    }
+    for (size_t k = 0; k < s.driven.size(); ++k) {
+      max_x = std::max(max_x, s.driven[k]);
+      for (double b : {s.graph[k], s.octree[k]})
+        if (b > 0) {
+          min_y = std::min(min_y, b);
+          max_y = std::max(max_y, b);
+        }
+    }
+    all.push_back(s);
+  }
+  if (all.empty()) return 1;
+  const int W = 1100, H = 700, L = 110, R = 330, T = 50, B = 70;
+  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
+  const double y0 = std::floor(std::log10(std::max(1.0, min_y))), y1 = std::ceil(std::log10(max_y));
+  const double step_x = std::pow(10.0, std::floor(std::log10(max_x))) / (max_x / std::pow(10.0, std::floor(std::log10(max_x))) < 3 ? 2 : 1);
+  const double x1 = std::ceil(max_x / step_x) * step_x;
+  auto px = [&](double x, double bytes) {
+    return cv::Point(L + static_cast<int>((W - L - R) * x / x1),
+                     H - B - static_cast<int>((H - T - B) * (std::log10(bytes) - y0) / std::max(1.0, y1 - y0)));
+  };
+  const cv::Scalar grey(200, 200, 200), black(0, 0, 0);
+  const char* units[] = {"1 B", "10 B", "100 B", "1 kB", "10 kB", "100 kB", "1 MB", "10 MB", "100 MB", "1 GB", "10 GB"};
+  for (double e = y0; e <= y1; e += 1.0) {
+    cv::line(img, px(0, std::pow(10, e)), px(x1, std::pow(10, e)), grey, 1);
+    const int u = static_cast<int>(e);
+    cv::putText(img, u >= 0 && u <= 10 ? units[u] : "?", px(0, std::pow(10, e)) + cv::Point(-95, 5),
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
+  }
+  for (double x = 0; x <= x1 + 1e-9; x += step_x) {
+    cv::line(img, px(x, std::pow(10, y0)), px(x, std::pow(10, y1)), grey, 1);
+    cv::putText(img, std::to_string(static_cast<int>(x)), px(x, std::pow(10, y0)) + cv::Point(-12, 22),
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
+  }
+  cv::putText(img, "distance driven [m]", cv::Point(L + (W - L - R) / 2 - 80, H - 20), cv::FONT_HERSHEY_SIMPLEX,
+              0.6, black, 1, cv::LINE_AA);
+  cv::putText(img, "map memory: navigation graph (solid) vs OcTree (dashed), log scale", cv::Point(L, 30),
+              cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1, cv::LINE_AA);
+  const cv::Scalar colours[] = {{200, 80, 20}, {30, 30, 220}, {40, 160, 40}, {160, 40, 160}, {0, 140, 200}, {90, 90, 90}};
+  int legend_y = T + 10;
+  for (size_t i = 0; i < all.size(); ++i) {
+    const Series& s = all[i];
+    const cv::Scalar c = colours[i % 6];
+    int phase = 0;
+    bool any_octree = false;
+    for (size_t k = 1; k < s.driven.size(); ++k) {
+      if (s.graph[k - 1] > 0 && s.graph[k] > 0)
+        cv::line(img, px(s.driven[k - 1], s.graph[k - 1]), px(s.driven[k], s.graph[k]), c, 2, cv::LINE_AA);
+      if (s.octree[k - 1] > 0 && s.octree[k] > 0) {
+        dashed(img, px(s.driven[k - 1], s.octree[k - 1]), px(s.driven[k], s.octree[k]), c, phase);
+        any_octree = true;
+      }
+    }
+    cv::line(img, cv::Point(W - R + 15, legend_y), cv::Point(W - R + 45, legend_y), c, 2, cv::LINE_AA);
+    cv::putText(img, s.label + " graph", cv::Point(W - R + 52, legend_y + 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                black, 1, cv::LINE_AA);
+    legend_y += 22;
+    if (any_octree) {
+      int ph = 0;
+      dashed(img, cv::Point(W - R + 15, legend_y), cv::Point(W - R + 45, legend_y), c, ph);
+      cv::putText(img, s.label + " OcTree", cv::Point(W - R + 52, legend_y + 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                  black, 1, cv::LINE_AA);
+      legend_y += 22;
+    }
+  }
+  cv::rectangle(img, px(0, std::pow(10, y1)), px(x1, std::pow(10, y0)), black, 1);
+  if (!cv::imwrite(argv[1], img)) {
+    std::cerr << "memory_plot: cannot write " << argv[1] << "\n";
+    return 1;
+  }
+  return 0;
+}
