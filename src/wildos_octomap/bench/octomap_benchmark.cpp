@@ -1,6 +1,6 @@
 // The dense map beside the sparse graph on the same simulator step: a robot
-// drives straight for the goal through a procedural off-road world (500 m x
-// 500 m), every LiDAR turn (64 x 1024 beams, the simulator's) goes into the
+// follows the true shortest path toward the goal of a procedural off-road world
+// (500 m x 500 m) for kDriveSteps local maps, every LiDAR turn (64 x 1024 beams, the simulator's) goes into the
 // OcTree and every local map into the navigation graph; then, at the step that
 // follows, one scan insertion, one frontier extraction (incremental, and the
 // brute-force reference), one frontier plan (projection + Dijkstra + choice),
@@ -17,14 +17,17 @@
 #include "wildos_octomap/grid_planner.h"
 #include "wildos_octomap/occupancy_octree.h"
 #include "wildos_octomap/projected_grid_2d.h"
+#include "wildos_core/planning/scored_graph_planner.h"  // pointAlongPath
 #include "wildos_sim/mission/simulation.h"
+#include "wildos_sim/planning/geodesic.h"
 #include "wildos_sim/world/procedural.h"
 
 using namespace wildos_octomap;
 
 namespace {
 
-constexpr int kDriveSteps = 300;  // local maps (5 Hz): 60 s of driving
+constexpr int kDriveSteps = 600;  // local maps (5 Hz): 120 s of driving
+constexpr double kLookahead = 5.0;  // [m] local goals along the geodesic, like d_local
 
 struct Scan {
   std::vector<Eigen::Vector3f> points;  // fixed frame
@@ -63,9 +66,18 @@ const Drive& drive() {
     auto out = std::make_unique<Drive>();
     out->map = std::make_unique<OccupancyOctree>();
     out->goal = sim.world().goalPosition();
+    wildos_sim::GeodesicConfig geodesic;
+    geodesic.clearance = 0.4;
+    const std::vector<Eigen::Vector2d> route =
+        wildos_sim::GeodesicPlanner(sim.raster(), geodesic).shortestPath(sim.world().mission.start, out->goal, 3.0).points;
+    size_t along = 0;  // the route segment the robot is on
     int maps = 0;
     while (maps <= kDriveSteps && sim.outcome() == wildos_sim::MissionOutcome::kRunning) {
-      sim.setLocalGoal(out->goal);
+      const Eigen::Vector2d robot(sim.pose().x, sim.pose().y);
+      while (along + 1 < route.size() && (route[along + 1] - robot).norm() < (route[along] - robot).norm()) ++along;
+      std::vector<Eigen::Vector2d> ahead{robot};
+      ahead.insert(ahead.end(), route.begin() + static_cast<long>(std::min(along + 1, route.size())), route.end());
+      sim.setLocalGoal(route.empty() ? out->goal : wildos::pointAlongPath(ahead, kLookahead));
       const auto due = sim.step();
       if (due.lidar) {
         Scan s = scanOf(sim);

@@ -5,7 +5,7 @@ each in its own ROS master, then a Markdown table and a memory-vs-distance plot.
 
 Usage: dense_vs_sparse.py --wildos ROOT/wildos --out DIR
          [--runs fence_corridor,dead_end,procedural_off_road] [--planners vanilla_graphnav,octomap_frontier]
-         [--seed 1] [--procedural-size 500] [--procedural-goal-distance 600] [--wall-limit 3600]
+         [--seed 1] [--procedural-size 500] [--procedural-goal-distance 450] [--wall-limit 3600]
 Writes DIR/<world>_<planner>/{results.json,memory.csv,mission.png}, DIR/table.md and
 DIR/memory_vs_distance.png (through the memory_plot tool of wildos_octomap).
 """
@@ -69,7 +69,7 @@ def main():
     ap.add_argument("--planners", default="vanilla_graphnav,octomap_frontier")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--procedural-size", type=float, default=500.0)
-    ap.add_argument("--procedural-goal-distance", type=float, default=600.0)
+    ap.add_argument("--procedural-goal-distance", type=float, default=450.0)
     ap.add_argument("--wall-limit", type=float, default=3600.0, help="[s] per mission")
     ap.add_argument("--table-only", action="store_true", help="re-read DIR, run nothing")
     args = ap.parse_args()
