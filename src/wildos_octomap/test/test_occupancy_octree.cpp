@@ -95,3 +95,13 @@ TEST(OccupancyOctree, BinaryRoundTripKeepsEveryVoxel) {
   EXPECT_DOUBLE_EQ(loaded.resolution(), 0.1);  // unchanged after a failed read
   std::remove(path.c_str());
 }
+
+TEST(OccupancyOctree, MarkOccupiedNeedsNoRay) {
+  OccupancyOctree map;
+  Box3 changed;
+  map.markOccupied({{2.05f, 1.05f, 0.25f}, {NAN, 0.0f, 0.0f}}, &changed);
+  EXPECT_EQ(map.state({2.05, 1.05, 0.25}), VoxelState::kOccupied);
+  EXPECT_EQ(map.state({1.0, 0.5, 0.25}), VoxelState::kUnknown);  // nothing cast on the way
+  ASSERT_FALSE(changed.empty);
+  EXPECT_NEAR(changed.min.x(), 1.85, 1e-6);
+}

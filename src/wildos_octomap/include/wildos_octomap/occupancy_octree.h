@@ -59,6 +59,10 @@ class OccupancyOctree {
   InsertStats insertScan(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& origin,
                          Box3* changed = nullptr);
 
+  // Marks the voxels at these points occupied, without ray casting: obstacles
+  // known by other means than a return there (untraversable ground).
+  void markOccupied(const std::vector<Eigen::Vector3f>& points, Box3* changed = nullptr);
+
   VoxelState state(const Eigen::Vector3d& p) const;
   // Centres of the occupied leaves (pruned leaves as one centre each) and their sizes.
   void occupiedLeaves(std::vector<Eigen::Vector3d>& centres, std::vector<double>& sizes) const;

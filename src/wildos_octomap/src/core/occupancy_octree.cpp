@@ -83,6 +83,18 @@ InsertStats OccupancyOctree::insertScan(const std::vector<Eigen::Vector3f>& poin
   return stats;
 }
 
+void OccupancyOctree::markOccupied(const std::vector<Eigen::Vector3f>& points, Box3* changed) {
+  const Eigen::Vector3d pad = Eigen::Vector3d::Constant(2.0 * params_.resolution);
+  for (const Eigen::Vector3f& p : points) {
+    if (!p.allFinite()) continue;
+    tree_->updateNode(octomap::point3d(p.x(), p.y(), p.z()), true);
+    if (changed) {
+      changed->extend(p.cast<double>() - pad);
+      changed->extend(p.cast<double>() + pad);
+    }
+  }
+}
+
 VoxelState OccupancyOctree::state(const Eigen::Vector3d& p) const {
   const octomap::OcTreeNode* node = tree_->search(p.x(), p.y(), p.z());
   if (!node) return VoxelState::kUnknown;

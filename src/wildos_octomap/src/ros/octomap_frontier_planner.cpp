@@ -80,6 +80,7 @@ void OctomapFrontierPlanner::initialize(const std::string& name, const ros::Node
   max_marker_voxels_ = static_cast<size_t>(std::max(1, max_voxels));
   std::string topic;
   nh.param<std::string>("cloud_topic", topic, "lidar/points");
+  nh.param("untraversable_labels", untraversable_labels_, untraversable_labels_);
 
   map_ = std::make_unique<OccupancyOctree>(p.octree);
   frontier_ = std::make_unique<FrontierVoxels>(p.layer);
@@ -138,11 +139,18 @@ void OctomapFrontierPlanner::insertPending() {
     }
     const Eigen::Isometry3d sensor = toEigen(t.transform);
     try {
-      const CloudPoints pts = cloudToFixedFrame(cloud, sensor);
+      CloudPoints pts = cloudToFixedFrame(cloud, sensor, untraversable_labels_);
       if (pts.non_finite > 0)
         ROS_WARN_THROTTLE(kThrottle, "octomap: %zu non-finite points of %zu skipped",
                           pts.non_finite, pts.non_finite + pts.points.size());
-      const InsertStats s = map_->insertScan(pts.points, sensor.translation(), &dirty_);
+      InsertStats s = map_->insertScan(pts.points, sensor.translation(), &dirty_);
+      // Untraversable ground (water, bush) is flat to the LiDAR: raised into the
+      // obstacle band, after the rays so that they do not clear it again.
+      const auto t_mark = Clock::now();
+      for (Eigen::Vector3f& p : pts.untraversable)
+        p.z() = static_cast<float>(params_.layer.bandMinZ() + 0.5 * map_->resolution());
+      map_->markOccupied(pts.untraversable, &dirty_);
+      s.ms += msSince(t_mark);
       insert_ms_ += s.ms;
       ++scans_;
     } catch (const std::exception& e) {

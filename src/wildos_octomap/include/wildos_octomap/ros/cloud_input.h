@@ -12,10 +12,14 @@ namespace wildos_octomap {
 
 struct CloudPoints {
   std::vector<Eigen::Vector3f> points;  // fixed frame
+  // Returns whose `label` field is one of the untraversable labels (fixed frame).
+  std::vector<Eigen::Vector3f> untraversable;
   size_t non_finite = 0;
 };
 
-// Throws std::runtime_error when the cloud has no x, y, z fields.
-CloudPoints cloudToFixedFrame(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& sensor_in_fixed);
+// Throws std::runtime_error when the cloud has no x, y, z fields. `untraversable`
+// labels are read from a float field "label" when the cloud has one.
+CloudPoints cloudToFixedFrame(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& sensor_in_fixed,
+                              const std::vector<int>& untraversable = {});
 
 }  // namespace wildos_octomap

@@ -69,7 +69,8 @@ class OctomapFrontierPlanner : public wildos_planner::GlobalPlanner {
   double goal_radius_ = 3.0;  // [m] reachable cells this close to the goal count as reaching it
   double marker_period_ = 1.0;  // [s] wall clock between marker updates
   size_t max_marker_voxels_ = 200000;
-  int max_cloud_retries_ = 20;  // solve()/callback rounds a cloud waits for its transform
+  int max_cloud_retries_ = 20;
+  std::vector<int> untraversable_labels_;  // cloud labels raised into the obstacle band  // solve()/callback rounds a cloud waits for its transform
 
   std::mutex map_mutex_;  // the tree, the frontier set, the queue, the dirty box
   std::unique_ptr<OccupancyOctree> map_;
