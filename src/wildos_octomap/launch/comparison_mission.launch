@@ -7,6 +7,7 @@
   <arg name="out_dir"/>
   <arg name="procedural_size" default="500.0"/>
   <arg name="procedural_goal_distance" default="300.0"/>
+  <arg name="procedural_time_limit" default="1500.0" doc="[s] enough for a 1 km drive at 1 m/s"/>
   <arg name="stuck_timeout" default="120.0"/>
   <include file="$(find wildos)/launch/mission.launch">
     <arg name="world" value="$(arg world)"/>
@@ -15,6 +16,7 @@
     <arg name="out_dir" value="$(arg out_dir)"/>
     <arg name="procedural_size" value="$(arg procedural_size)"/>
     <arg name="procedural_goal_distance" value="$(arg procedural_goal_distance)"/>
+    <arg name="procedural_time_limit" value="$(arg procedural_time_limit)"/>
     <arg name="stuck_timeout" value="$(arg stuck_timeout)"/>
     <arg name="cameras" value="false" doc="neither planner reads images"/>
   </include>

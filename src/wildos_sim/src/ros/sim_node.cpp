@@ -123,6 +123,7 @@ class SimNode {
         spec.size = Vec2(side, side);
         pnh_.param("procedural_goal_distance", spec.goal_distance, spec.goal_distance);
         pnh_.param("procedural_prior_goal_error", spec.prior_goal_error, 10.0);
+        pnh_.param("procedural_time_limit", spec.time_limit, spec.time_limit);  // [s] long drives
         world = generateWorld(spec);
       } else {
         world = loadWorld(world_file);
