@@ -13,7 +13,8 @@
   <arg name="graph_file" default=""         doc="where ~save_graph writes, and what load_graph reads"/>
   <arg name="load_graph" default="false"/>
   <arg name="navgraph_config" default="$(find wildos_navgraph)/config/navgraph.yaml"/>
-  <arg name="planner" default="scored_graph" doc="planner config in wildos_planner/config: scored_graph | vanilla_graphnav | lrn | none"/>
+  <arg name="planner" default="scored_graph" doc="planner config in wildos_planner/config: scored_graph | vanilla_graphnav | lrn | none; or octomap_frontier (wildos_octomap)"/>
+  <arg name="planner_config" default="$(eval find('wildos_octomap') + '/config/octomap_frontier.yaml' if arg('planner') == 'octomap_frontier' else find('wildos_planner') + '/config/' + arg('planner') + '.yaml')"/>
   <arg name="vision_maps_topic" default="vision_maps" doc="wildos_msgs/VisionMaps from ExploRFM or the simulator's oracle"/>
   <arg name="scoring_config" default="$(find wildos_scoring)/config/scoring.yaml"/>
   <arg name="planner_params" default="{}"  doc="YAML overriding the planner config, e.g. '{commitment: true}'"/>
@@ -45,7 +46,7 @@
 
   <node unless="$(eval planner == 'none')" pkg="nodelet" type="nodelet" name="planner" output="screen"
         args="load wildos_planner/PlannerNodelet $(arg manager) $(arg loader_args)">
-    <rosparam command="load" file="$(find wildos_planner)/config/$(arg planner).yaml"/>
+    <rosparam command="load" file="$(arg planner_config)"/>
     <rosparam subst_value="true">$(arg planner_params)</rosparam>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>

@@ -49,6 +49,9 @@ TEST(PlannerPlugins, EachDeclaredPluginLoadsAndHonoursTheContract) {
   const auto classes = loader.getDeclaredClasses();
   ASSERT_GE(classes.size(), 2u);
   for (const std::string& name : classes) {
+    // Plugins of other packages (e.g. wildos_octomap's, which plan on their own
+    // map, not on this graph) are tested in their packages.
+    if (loader.getClassPackage(name) != "wildos_planner") continue;
     SCOPED_TRACE(name);
     boost::shared_ptr<GlobalPlanner> planner = loader.createInstance(name);
     planner->initialize(name, ros::NodeHandle("~"));
