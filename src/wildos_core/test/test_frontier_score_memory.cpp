@@ -97,8 +97,22 @@ TEST(FrontierScoreMemory, ScoresAreReplacedOnlyWhenTheRobotIsCloserThanD) {
   EXPECT_FALSE(memory.wantsScore(v, Eigen::Vector3d(2, 0, 30)));
 }
 
-TEST(FrontierScoreMemory, ANodeThatStopsBeingAFrontierIsForgotten) {
+TEST(FrontierScoreMemory, ANodeWhoseFrontierFlagFlickersKeepsItsScores) {
   FrontierScoreMemory memory(flat());
+  memory.update({node(1, 2, 0), node(2, 3, 0)}, {fresh(0.7f), fresh(0.6f)}, Eigen::Vector3d::Zero());
+  memory.update({node(2, 3, 0)}, {kInvalid}, Eigen::Vector3d::Zero());  // 1 is no frontier now
+  // Back as a frontier and not visible: its scores and D are those it had.
+  memory.update({node(1, 2, 0), node(2, 3, 0)}, {kInvalid, kInvalid}, Eigen::Vector3d::Zero());
+  ASSERT_NE(memory.find(1), nullptr);
+  EXPECT_EQ(memory.find(1)->scores[0], 0.7f);
+  EXPECT_EQ(memory.find(1)->D, 2.0f);
+  EXPECT_EQ(memory.find(2)->scores[0], 0.6f);
+}
+
+TEST(FrontierScoreMemory, TheLiteralAlgorithmForgetsANodeThatStopsBeingAFrontier) {
+  FrontierScoreMemoryParams p = flat();
+  p.keep_left_frontiers = false;
+  FrontierScoreMemory memory(p);
   memory.update({node(1, 2, 0), node(2, 3, 0)}, {fresh(0.7f), fresh(0.7f)}, Eigen::Vector3d::Zero());
   memory.update({node(2, 3, 0)}, {kInvalid}, Eigen::Vector3d::Zero());
   EXPECT_EQ(memory.find(1), nullptr);

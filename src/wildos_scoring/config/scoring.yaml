@@ -11,6 +11,7 @@ tau_front_trav: 0.9        # F_conf = 0 where T_vis < this (0 disables)
 frontier_opening: 0.021    # opening of F_conf, fraction of the image width (20 px at 960; 0 disables)
 s_def_sigma_deg: 80.0      # default score as a Gaussian around the node's frontier heading (0: flat)
 r_removed: 0.75            # [m] frontier nodes this close to a blacklisted one score 0
+keep_left_frontiers: true  # keep scores per node id when its frontier flag flickers (false: literal Alg. 8)
 # Speed (FrontierScorer): MCIP on blocks of 1/downscale px, exact re-scoring where thin gaps decide
 downscale: 0.25
 gap_tolerance: 0.01

@@ -19,7 +19,7 @@ CameraFrame scene() {
   std::fill(f.frontier.begin(), f.frontier.end(), 0);
   std::fill(f.object_mask.begin(), f.object_mask.end(), 0);
   for (int v = 50; v < 100; ++v)
-    for (int u = 0; u < 160; ++u) f.traversability[f.index(u, v)] = 1.0f;
+    for (int u = 0; u < 160; ++u) f.traversability[f.index(u, v)] = u < 150 ? 0.9f : 0.2f;  // grass, bush
   for (int v = 48; v < 51; ++v)
     for (int u = 0; u < 160; ++u)
       if (u < 70 || u > 90) f.frontier[f.index(u, v)] = 1;
@@ -31,14 +31,14 @@ double sum(const std::vector<float>& v) { return std::accumulate(v.begin(), v.en
 
 }  // namespace
 
-TEST(OracleVision, WithoutDegradationTheMapsAreTheGroundTruth) {
+TEST(OracleVision, WithoutDegradationTheMapsAreTheGroundTruthsSafeLabels) {
   const CameraFrame f = scene();
   OracleVision oracle;
   VisionMapsImage maps;
   oracle.makeMaps(f, maps);
   ASSERT_EQ(maps.width, 160);
   for (size_t i = 0; i < f.frontier.size(); ++i) {
-    EXPECT_EQ(maps.traversability[i], f.traversability[i]);
+    EXPECT_EQ(maps.traversability[i], f.traversability[i] >= 0.5f ? 1.0f : 0.0f);
     EXPECT_EQ(maps.frontiers[i], f.frontier[i] ? 1.0f : 0.0f);
     EXPECT_EQ(maps.object_mask[i], f.object_mask[i] ? 255 : 0);
   }

@@ -48,7 +48,10 @@ void FrontierScoreMemory::update(const std::vector<FrontierNode>& frontiers,
                                   std::to_string(params_.n_bins));
   }
 
+  // The authors keep scores per node id; the literal Algorithm 8 forgets a node that
+  // leaves F^geo_t, so a frontier flag that flickers with the map resets it to s_def.
   std::unordered_map<NodeId, Entry> next;
+  if (params_.keep_left_frontiers) next = entries_;
   next.reserve(frontiers.size());
   for (size_t i = 0; i < frontiers.size(); ++i) {
     const FrontierNode& v = frontiers[i];
@@ -66,7 +69,7 @@ void FrontierScoreMemory::update(const std::vector<FrontierNode>& frontiers,
     // D = 0 can never be undercut: a removed neighbourhood is never re-scored.
     if (e.source != Source::kRemoved && nearRemoved(v.position))
       e = {std::vector<float>(params_.n_bins, 0.0f), 0.0f, Source::kRemoved};
-    next.emplace(v.id, std::move(e));
+    next[v.id] = std::move(e);
   }
   entries_ = std::move(next);
 }

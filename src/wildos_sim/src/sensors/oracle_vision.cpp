@@ -51,7 +51,10 @@ void OracleVision::makeMaps(const CameraFrame& frame, VisionMapsImage& out) {
   const int w = frame.width, h = frame.height;
   out.width = w;
   out.height = h;
-  out.traversability.assign(frame.traversability.begin(), frame.traversability.end());
+  out.traversability.resize(frame.traversability.size());
+  const float safe = params_.safe_threshold;
+  std::transform(frame.traversability.begin(), frame.traversability.end(), out.traversability.begin(),
+                 [safe](float t) { return t >= safe ? 1.0f : 0.0f; });
   out.frontiers.resize(frame.frontier.size());
   std::transform(frame.frontier.begin(), frame.frontier.end(), out.frontiers.begin(),
                  [](uint8_t f) { return f ? 1.0f : 0.0f; });

@@ -3,7 +3,9 @@
 //  - pi(v) invalid and v new (not in F^geo_{t-1}): S = s_def, D = +inf;
 //  - pi(v) valid and (v new or d(x_T, v) < D_{t-1}(v)): S = the fresh scores, D = d;
 //  - otherwise S, D are kept (also while v is not visible).
-// A node that leaves F^geo_t is forgotten; if it becomes a frontier again it is new.
+// A node that leaves F^geo_t keeps its entry (keep_left_frontiers, the authors' per-id
+// memory) and finds it again if it becomes a frontier again; without that option it is
+// forgotten and comes back new, as in the literal Algorithm 8.
 // Distances are on the ground plane (xy), as the scorer's d^score_max.
 #pragma once
 
@@ -27,6 +29,11 @@ struct FrontierScoreMemoryParams {
   // Authors' refinement: frontier nodes within r_removed [m] of a removed frontier
   // (one the caller gave up on, e.g. blacklisted by the planner) score 0, for good.
   double r_removed = 0.75;
+  // Keep the entries of nodes that leave F^geo_t. The navigation graph's frontier flag
+  // flickers as the rolling map changes at its edge; forgetting resets such a node to
+  // s_def, which made the planner switch between frontiers every few graphs
+  // (docs/RESULTS.md). false = the literal Algorithm 8.
+  bool keep_left_frontiers = true;
 };
 
 class FrontierScoreMemory {

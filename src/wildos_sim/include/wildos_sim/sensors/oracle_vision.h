@@ -17,6 +17,11 @@
 namespace wildos_sim {
 
 struct OracleVisionParams {
+  // T_vis is the paper's safe label (what ExploRFM is trained on): 1 where the ground
+  // truth's traversability reaches this (every drivable ground class), else 0. The
+  // raster's graded values (grass 0.9, sand 0.75) would sit at or below tau_trav = 0.9
+  // and make ordinary grass impassable for the scorer.
+  float safe_threshold = 0.5f;  // = RenderSettings::traversable_threshold
   double blur_sigma = 0.0;           // [px] at the image's resolution; 0: none
   double noise_sigma = 0.0;          // std. dev. of the noise added to T_vis and F_vis
   double missed_frontier_rate = 0.0; // probability that a frontier region is dropped
