@@ -33,7 +33,9 @@ double sum(const std::vector<float>& v) { return std::accumulate(v.begin(), v.en
 
 TEST(OracleVision, WithoutDegradationTheMapsAreTheGroundTruthsSafeLabels) {
   const CameraFrame f = scene();
-  OracleVision oracle;
+  OracleVisionParams raw;
+  raw.frontier_radius = 0.0;
+  OracleVision oracle(raw);
   VisionMapsImage maps;
   oracle.makeMaps(f, maps);
   ASSERT_EQ(maps.width, 160);
@@ -44,8 +46,17 @@ TEST(OracleVision, WithoutDegradationTheMapsAreTheGroundTruthsSafeLabels) {
   }
 }
 
+TEST(OracleVision, TheFrontierBandIsWidenedLikeAModelsOutput) {
+  OracleVision oracle;  // radius 3 % of 160 px = 5 px
+  VisionMapsImage maps;
+  oracle.makeMaps(scene(), maps);
+  EXPECT_EQ(maps.frontiers[54 * 160 + 20], 1.0f);  // 4 rows below the band
+  EXPECT_EQ(maps.frontiers[58 * 160 + 20], 0.0f);  // beyond the radius
+}
+
 TEST(OracleVision, BlurKeepsTheFrontierBandAboveTauFront) {
   OracleVisionParams p;
+  p.frontier_radius = 0.0;
   p.blur_sigma = 3.0;
   OracleVision oracle(p);
   VisionMapsImage maps;
@@ -59,6 +70,7 @@ TEST(OracleVision, BlurKeepsTheFrontierBandAboveTauFront) {
 
 TEST(OracleVision, MissedFrontiersDropWholeRegions) {
   OracleVisionParams p;
+  p.frontier_radius = 0.0;
   p.missed_frontier_rate = 1.0;
   OracleVision all_missed(p);
   VisionMapsImage maps;

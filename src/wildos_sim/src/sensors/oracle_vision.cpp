@@ -33,7 +33,7 @@ OracleVisionParams OracleVisionParams::preset(const std::string& level, uint32_t
 
 OracleVision::OracleVision(const OracleVisionParams& params) : params_(params), rng_(params.seed) {
   if (params.blur_sigma < 0.0 || params.noise_sigma < 0.0 || params.false_frontiers < 0.0 ||
-      params.false_frontier_radius < 0.0)
+      params.false_frontier_radius < 0.0 || params.frontier_radius < 0.0)
     throw std::invalid_argument("oracle vision: negative blur, noise, count or radius");
   if (params.missed_frontier_rate < 0.0 || params.missed_frontier_rate > 1.0)
     throw std::invalid_argument("oracle vision: missed_frontier_rate outside [0, 1]");
@@ -65,6 +65,9 @@ void OracleVision::makeMaps(const CameraFrame& frame, VisionMapsImage& out) {
 
   cv::Mat trav(h, w, CV_32FC1, out.traversability.data());
   cv::Mat front(h, w, CV_32FC1, out.frontiers.data());
+  const int r = static_cast<int>(std::lround(params_.frontier_radius * w));
+  if (r > 0)
+    cv::dilate(front, front, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
 
   if (params_.missed_frontier_rate > 0.0) {
     cv::Mat binary = front > 0.5f, labels;
@@ -90,7 +93,8 @@ void OracleVision::makeMaps(const CameraFrame& frame, VisionMapsImage& out) {
     // model's confidence stays high on the boundary, so restore the peak of a band
     // of the ground truth's width (the blur of a band of width b peaks at
     // erf(b / (2 sqrt(2) sigma))).
-    front *= 1.0 / std::erf(kFrontierBandWidth / (2.0 * std::sqrt(2.0) * params_.blur_sigma));
+    const double band = std::max(kFrontierBandWidth, 2.0 * r + 1.0);
+    front *= 1.0 / std::erf(band / (2.0 * std::sqrt(2.0) * params_.blur_sigma));
   }
   if (params_.noise_sigma > 0.0) {
     std::normal_distribution<float> noise(0.0f, static_cast<float>(params_.noise_sigma));

@@ -22,6 +22,11 @@ struct OracleVisionParams {
   // raster's graded values (grass 0.9, sand 0.75) would sit at or below tau_trav = 0.9
   // and make ordinary grass impassable for the scorer.
   float safe_threshold = 0.5f;  // = RenderSettings::traversable_threshold
+  // The truth's frontier band is 2-3 px wide; a model's (stride-16 features, upsampling
+  // heads) is a thick blob, and the scorer and LRN clean F_vis with an opening of 2 %
+  // of the image width that would erase a thin band. So the band is widened by a disc
+  // of this radius, a fraction of the image width (14 px at 480). 0: the raw truth.
+  double frontier_radius = 0.03;
   double blur_sigma = 0.0;           // [px] at the image's resolution; 0: none
   double noise_sigma = 0.0;          // std. dev. of the noise added to T_vis and F_vis
   double missed_frontier_rate = 0.0; // probability that a frontier region is dropped
