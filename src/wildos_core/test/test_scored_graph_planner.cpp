@@ -340,6 +340,23 @@ TEST(ScoredGraphPlanner, PointAlongPathWalksTheSegments) {
   EXPECT_TRUE(pointAlongPath({{1, 1}}, 2.0).isApprox(Eigen::Vector2d(1, 1)));
 }
 
+TEST(ScoredGraphPlanner, TheCarrotDoesNotFallBackOntoTheRobot) {
+  // The start node 2.5 m behind the robot, the path then passes the robot: walking
+  // 5 m from the robot would end on the robot itself.
+  const std::vector<Eigen::Vector2d> back = {{0, 0}, {-2.5, 0}, {8, 0}};
+  EXPECT_TRUE(pointAlongPath(back, 5.0).isApprox(Eigen::Vector2d(0, 0)));
+  EXPECT_TRUE(carrotAlongPath(back, 5.0).isApprox(Eigen::Vector2d(5, 0)));
+  // The start node ahead: the way to it is the way ahead.
+  const std::vector<Eigen::Vector2d> ahead = {{0, 0}, {2, 0}, {2, 10}};
+  EXPECT_TRUE(carrotAlongPath(ahead, 5.0).isApprox(Eigen::Vector2d(2, 3)));
+  // A path round a fence that comes back 1 m beside the robot 30 m later keeps its way.
+  const std::vector<Eigen::Vector2d> round = {{0, 0}, {-2, -1}, {15, -1}, {15, 1}, {0, 1}, {-5, 1}};
+  // (1 m off the path: 4 m on from the nearest point, so within 5 m of the robot.)
+  EXPECT_TRUE(carrotAlongPath(round, 5.0).isApprox(Eigen::Vector2d(4, -1)));
+  // Short paths.
+  EXPECT_TRUE(carrotAlongPath({{0, 0}, {3, 0}}, 5.0).isApprox(Eigen::Vector2d(3, 0)));
+}
+
 TEST(ScoredGraphPlanner, UnscoredAndNaNScoresUseTheDefaultScore) {
   TwoFrontiers t;
   std::vector<float> s(16, std::numeric_limits<float>::quiet_NaN());

@@ -174,13 +174,21 @@ void NavGraphNodelet::waitForTransform(const std::string& frame, const ros::Time
     ros::WallDuration(0.002).sleep();
 }
 
+// The robot's pose at the map's stamp may arrive after the map: wait for it as for
+// the map's frame. Without it, fall back to the map's centre — only roughly the robot
+// (a rolling map recentres in steps), so say so: planning from a wrong position once
+// sent the local goal back onto the robot 5 m short of the goal.
 Eigen::Vector2d NavGraphNodelet::robotPosition(const ros::Time& stamp,
                                                const Eigen::Vector2d& fallback) {
   try {
+    waitForTransform(robot_frame_, stamp);
     const auto t = tf_buffer_->lookupTransform(fixed_frame_, robot_frame_, stamp);
     return {t.transform.translation.x, t.transform.translation.y};
-  } catch (const tf2::TransformException&) {
-    return fallback;  // a robot-centric map is centred on the robot
+  } catch (const tf2::TransformException& e) {
+    NODELET_WARN_THROTTLE(kThrottle, "no transform from '%s' to '%s' at t = %.3f (%s); taking the "
+                          "local map's centre as the robot's position", robot_frame_.c_str(),
+                          fixed_frame_.c_str(), stamp.toSec(), e.what());
+    return fallback;
   }
 }
 

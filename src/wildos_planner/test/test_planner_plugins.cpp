@@ -87,8 +87,9 @@ TEST(PlannerPlugins, ScoredGraphPlannerChoosesTheFrontierTowardTheGoal) {
   ASSERT_TRUE(data.has_chosen_frontier);
   EXPECT_EQ(data.chosen_frontier, 3u);  // the one toward the goal
   EXPECT_EQ(data.goal_edges.size(), 2u);
-  // d_local along robot (0.2) -> start node (0) -> node 3 (6): 0.2 back, 4.8 on.
-  EXPECT_NEAR(planner->localGoal().x(), 4.8, 1e-6);
+  // The carrot: d_local beyond the robot's point on the path (the start node at 0
+  // lies 0.2 m behind it), not 0.2 m back and 4.8 m on.
+  EXPECT_NEAR(planner->localGoal().x(), 5.2, 1e-6);
 
   planner->setProblem(corridor(false));
   EXPECT_EQ(planner->solve([] { return false; }), PlannerStatus::kExhausted);

@@ -67,7 +67,10 @@ def main():
                         results.append(json.load(f))
                 else:
                     print(f"   no results.json in {out}", file=sys.stderr)
-            rows.append((world, args.label or planner, results))
+            name = args.label or planner
+            if args.vision != 'none':
+                name += f" (vision {args.vision})"
+            rows.append((world, name, results))
     print()
     print("| world | planner | runs | success | path length [m] | time [s] | SPL | stops | reversals |")
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|")

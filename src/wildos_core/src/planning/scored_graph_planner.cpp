@@ -55,6 +55,32 @@ Eigen::Vector2d pointAlongPath(const std::vector<Eigen::Vector2d>& path, double 
   return path.back();
 }
 
+Eigen::Vector2d carrotAlongPath(const std::vector<Eigen::Vector2d>& path, double distance) {
+  if (path.size() < 3) return pointAlongPath(path, distance);
+  const Eigen::Vector2d& robot = path[0];
+  const double to_start = (path[1] - robot).norm();
+  const double window = to_start + std::max(0.0, distance);
+  double best = std::numeric_limits<double>::infinity(), best_along = 0.0;
+  bool before_start = true;
+  double along = to_start;  // path length at path[k - 1]
+  for (size_t k = 2; k < path.size() && along - to_start <= window; ++k) {
+    const Eigen::Vector2d a = path[k - 1], step = path[k] - a;
+    const double length = step.norm();
+    const double t = length > 0.0 ? std::clamp((robot - a).dot(step) / (length * length), 0.0, 1.0) : 0.0;
+    const double d = (robot - (a + t * step)).norm();
+    if (d < best) {
+      best = d;
+      best_along = along + t * length;
+      before_start = k == 2 && t == 0.0;
+    }
+    along += length;
+  }
+  // The robot is before the start node: the way to it is the way ahead.
+  if (before_start) return pointAlongPath(path, distance);
+  // Less the robot's offset from the path: the carrot stays within `distance` of it.
+  return pointAlongPath(path, best_along + std::max(0.0, distance - best));
+}
+
 ScoredGraphPlanner::ScoredGraphPlanner(const ScoredGraphPlannerParams& params)
     : params_(params),
       blacklist_(params.blacklist.begin(), params.blacklist.end()),
@@ -242,7 +268,7 @@ void ScoredGraphPlanner::finishPath(const PlanningGraph& graph, const Eigen::Vec
     for (const Eigen::Vector2f& p : graph.node(exit).frontier_points) mean += p.cast<double>();
     result.path.push_back(mean / static_cast<double>(graph.node(exit).frontier_points.size()));
   }
-  result.local_goal = pointAlongPath(result.path, params_.d_local);
+  result.local_goal = carrotAlongPath(result.path, params_.d_local);
 }
 
 PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vector2d& robot,

@@ -171,4 +171,14 @@ class ScoredGraphPlanner {
 // The point `distance` metres along a polyline (its last point when shorter).
 Eigen::Vector2d pointAlongPath(const std::vector<Eigen::Vector2d>& path, double distance);
 
+// The local goal (carrot): `distance` along a plan's path (path[0] = the robot) beyond
+// the path's point nearest the robot. The path runs through the start node, which may
+// lie behind the robot; walking from the robot itself spends the first metres going
+// back and, where the path then passes the robot again, lands on the robot (a robot
+// 5 m short of the goal stood still). The nearest point is sought only within the
+// first |robot - start node| + distance of the path, so that a path that later comes
+// back near the robot (round a fence) is not cut short. A robot before the start
+// node walks from itself. The carrot is never farther than `distance` from the robot.
+Eigen::Vector2d carrotAlongPath(const std::vector<Eigen::Vector2d>& path, double distance);
+
 }  // namespace wildos
