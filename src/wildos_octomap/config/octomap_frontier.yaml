@@ -23,8 +23,10 @@ min_cluster_size: 8       # [voxels]
 cluster_split_size: 5.0   # [m] tiles that split long frontiers
 w_travel: 1.0
 w_goal: 1.0
+keep_radius: 1.5          # [m] commitment: the previous target is kept ...
+switch_margin: 5.0        # [m] ... unless another is cheaper by this much (no oscillation)
 # 2D planning on the projected grid
-clearance: 0.35           # [m] inscribed radius 0.25 + margin
+clearance: 0.45           # [m] half-width 0.25 + the local planner's safety margin 0.15 + 0.05
 start_radius: 0.8         # [m] unknown cells under the robot count as free
 window_radius: 30.0       # [m] planning window around the robot
 max_window_radius: 120.0  # [m] doubled up to this when no cluster is reachable

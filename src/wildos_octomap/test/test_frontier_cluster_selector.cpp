@@ -81,3 +81,28 @@ TEST(FrontierClusterSelector, TheBestVoxelOfAClusterIsTheTarget) {
   ASSERT_TRUE(c);
   EXPECT_TRUE(c->target.isApprox(Eigen::Vector2d(6, 3)));  // the one toward the goal
 }
+
+TEST(FrontierClusterSelector, CommitsToThePreviousTargetWithinTheMargin) {
+  Field f;
+  GridPlanner planner(f.grid, f.robot);
+  const DistanceField field = planner.distancesFrom();
+  const Eigen::Vector2d goal(-60, 0);
+  const FrontierClusterSelector selector;  // switch_margin 5
+  std::vector<double> costs;
+  ASSERT_EQ(selector.select(f.clusters, f.grid, field, goal, {}, 5.0, &costs)->cluster, 1u);
+  // The previous target was cluster 0 (J about 70): cluster 1 (about 60.6) is
+  // cheaper by more than the margin, so the choice switches ...
+  EXPECT_EQ(selector.select(f.clusters, f.grid, field, goal, {}, 5.0, nullptr, Eigen::Vector2d(5, 0))->cluster, 1u);
+  // ... but with a wider margin it stays.
+  FrontierSelectorParams sticky;
+  sticky.switch_margin = 20.0;
+  const auto kept = FrontierClusterSelector(sticky).select(f.clusters, f.grid, field, goal, {}, 5.0, nullptr,
+                                                           Eigen::Vector2d(5, 0));
+  ASSERT_TRUE(kept);
+  EXPECT_EQ(kept->cluster, 0u);
+  // A blacklisted previous target is not kept.
+  const auto moved = FrontierClusterSelector(sticky).select(f.clusters, f.grid, field, goal, {{5, 0}}, 5.0,
+                                                            nullptr, Eigen::Vector2d(5, 0));
+  ASSERT_TRUE(moved);
+  EXPECT_EQ(moved->cluster, 1u);
+}

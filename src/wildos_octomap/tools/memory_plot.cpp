@@ -81,12 +81,14 @@ int main(int argc, char** argv) {
     all.push_back(s);
   }
   if (all.empty()) return 1;
-  const int W = 1100, H = 700, L = 110, R = 330, T = 50, B = 70;
+  const int W = 1200, H = 700, L = 110, R = 400, T = 50, B = 70;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  const double y0 = std::floor(std::log10(std::max(1.0, min_y))), y1 = std::ceil(std::log10(max_y));
+  // From 1 kB: an empty tree's few hundred bytes at the start would only stretch the axis.
+  const double y0 = std::max(3.0, std::floor(std::log10(std::max(1.0, min_y)))), y1 = std::ceil(std::log10(max_y));
   const double step_x = std::pow(10.0, std::floor(std::log10(max_x))) / (max_x / std::pow(10.0, std::floor(std::log10(max_x))) < 3 ? 2 : 1);
   const double x1 = std::ceil(max_x / step_x) * step_x;
   auto px = [&](double x, double bytes) {
+    bytes = std::max(bytes, std::pow(10.0, y0));
     return cv::Point(L + static_cast<int>((W - L - R) * x / x1),
                      H - B - static_cast<int>((H - T - B) * (std::log10(bytes) - y0) / std::max(1.0, y1 - y0)));
   };

@@ -19,6 +19,12 @@ namespace wildos_octomap {
 struct FrontierSelectorParams {
   double w_travel = 1.0;  // weight of the travel distance
   double w_goal = 1.0;    // weight of the cluster-to-goal distance
+  // Commitment: a candidate within keep_radius of the previous target is kept
+  // unless another is cheaper by more than switch_margin. Without it the robot
+  // oscillates between two frontiers whose costs swap as it drives, and never
+  // stands still long enough to be blacklisted.
+  double keep_radius = 1.5;    // [m]
+  double switch_margin = 5.0;  // [m] of cost J
 };
 
 struct FrontierChoice {
@@ -34,12 +40,14 @@ class FrontierClusterSelector {
       : params_(params) {}
 
   // J per cluster (+inf without a candidate voxel) in `costs` when given.
+  // `previous`: the last target, for commitment (none: the cheapest wins).
   std::optional<FrontierChoice> select(const std::vector<FrontierCluster>& clusters,
                                        const ProjectedGrid2D& grid, const DistanceField& field,
                                        const Eigen::Vector2d& goal,
                                        const std::vector<Eigen::Vector2d>& blacklisted_regions,
                                        double blacklist_radius,
-                                       std::vector<double>* costs = nullptr) const;
+                                       std::vector<double>* costs = nullptr,
+                                       const std::optional<Eigen::Vector2d>& previous = std::nullopt) const;
 
  private:
   FrontierSelectorParams params_;

@@ -65,6 +65,8 @@ void OctomapFrontierPlanner::initialize(const std::string& name, const ros::Node
   nh.param("cluster_split_size", p.clusters.split_size, p.clusters.split_size);
   nh.param("w_travel", p.selector.w_travel, p.selector.w_travel);
   nh.param("w_goal", p.selector.w_goal, p.selector.w_goal);
+  nh.param("keep_radius", p.selector.keep_radius, p.selector.keep_radius);
+  nh.param("switch_margin", p.selector.switch_margin, p.selector.switch_margin);
   nh.param("clearance", p.grid.clearance, p.grid.clearance);
   nh.param("start_radius", p.grid.start_radius, p.grid.start_radius);
   nh.param("window_radius", p.window_radius, p.window_radius);
@@ -234,8 +236,9 @@ PlannerStatus OctomapFrontierPlanner::plan() {
 
     std::vector<double> costs;
     const auto choice = selector.select(clusters_, grid, field, goal, problem_.blacklisted_regions,
-                                        problem_.blacklist_radius, &costs);
+                                        problem_.blacklist_radius, &costs, previous_target_);
     if (choice) {
+      previous_target_ = choice->target;
       path_ = planner.pathTo(field, choice->target_cell);
       data_.has_chosen_frontier = true;
       data_.chosen_frontier = static_cast<wildos::NodeId>(choice->cluster);

@@ -96,6 +96,7 @@ class OctomapFrontierPlanner : public wildos_planner::GlobalPlanner {
   Eigen::Vector2d local_goal_ = Eigen::Vector2d::Zero();
   wildos_planner::PlannerData data_;
   std::vector<FrontierCluster> clusters_;
+  std::optional<Eigen::Vector2d> previous_target_;  // for the selector's commitment
 };
 
 }  // namespace wildos_octomap
