@@ -149,9 +149,14 @@ void OctomapFrontierPlanner::insertPending() {
       // Untraversable ground (water, bush) is flat to the LiDAR: raised into the
       // obstacle band, after the rays so that they do not clear it again.
       const auto t_mark = Clock::now();
-      for (Eigen::Vector3f& p : pts.untraversable)
-        p.z() = static_cast<float>(params_.layer.bandMinZ() + 0.5 * map_->resolution());
-      map_->markOccupied(pts.untraversable, &dirty_);
+      // Only within max_range, like the rays: farther marks would also widen the
+      // box the frontier update has to scan.
+      std::vector<Eigen::Vector3f> marks;
+      const double range = params_.octree.max_range;
+      for (const Eigen::Vector3f& p : pts.untraversable)
+        if (range <= 0.0 || (p.cast<double>() - sensor.translation()).norm() <= range)
+          marks.emplace_back(p.x(), p.y(), static_cast<float>(params_.layer.bandMinZ() + 0.5 * map_->resolution()));
+      map_->markOccupied(marks, &dirty_);
       s.ms += msSince(t_mark);
       insert_ms_ += s.ms;
       ++scans_;
