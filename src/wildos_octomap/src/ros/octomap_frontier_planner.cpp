@@ -268,13 +268,14 @@ void OctomapFrontierPlanner::publish(PlannerStatus status, double frontier_ms, d
   dim.stride = 9;
   stats.layout.dim.push_back(dim);
   stats.data = {static_cast<double>(map_->memoryBytes()), insert_ms_, frontier_ms, plan_ms,
-                static_cast<double>(map_->numLeaves()), static_cast<double>(frontier_->size()),
+                static_cast<double>(leaves_), static_cast<double>(frontier_->size()),
                 static_cast<double>(clusters_.size()), static_cast<double>(scans_),
                 static_cast<double>(static_cast<int>(status))};
   stats_pub_.publish(stats);
   insert_ms_ = 0.0;
   if (ros::WallTime::now() < next_markers_) return;
   next_markers_ = ros::WallTime::now() + ros::WallDuration(marker_period_);
+  leaves_ = map_->numLeaves();  // walks the whole tree: only this often
   const ros::Time stamp = ros::Time::now();
   if (occupied_pub_.getNumSubscribers() > 0)
     occupied_pub_.publish(occupiedVoxelMarkers(*map_, fixed_frame_, stamp, max_marker_voxels_));

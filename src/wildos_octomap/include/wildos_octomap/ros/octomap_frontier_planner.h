@@ -83,6 +83,7 @@ class OctomapFrontierPlanner : public wildos_planner::GlobalPlanner {
   std::deque<Pending> pending_;
   double insert_ms_ = 0.0;  // insertions since the last solve()
   size_t scans_ = 0;
+  size_t leaves_ = 0;  // the tree's leaf count, refreshed with the markers
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
