@@ -267,7 +267,14 @@ void OctomapFrontierPlanner::publish(PlannerStatus status, double frontier_ms, d
   dim.size = 9;
   dim.stride = 9;
   stats.layout.dim.push_back(dim);
-  stats.data = {static_cast<double>(map_->memoryBytes()), insert_ms_, frontier_ms, plan_ms,
+  // OcTree::memoryUsage() counts the leaves by walking the whole tree: about once
+  // a second of (simulated) time, not on every solve.
+  const ros::Time now = ros::Time::now();
+  if (memory_bytes_ == 0 || now >= next_memory_ || now + ros::Duration(1.0) < next_memory_) {  // due, or time jumped back
+    memory_bytes_ = map_->memoryBytes();
+    next_memory_ = now + ros::Duration(1.0);
+  }
+  stats.data = {static_cast<double>(memory_bytes_), insert_ms_, frontier_ms, plan_ms,
                 static_cast<double>(leaves_), static_cast<double>(frontier_->size()),
                 static_cast<double>(clusters_.size()), static_cast<double>(scans_),
                 static_cast<double>(static_cast<int>(status))};
@@ -275,7 +282,7 @@ void OctomapFrontierPlanner::publish(PlannerStatus status, double frontier_ms, d
   insert_ms_ = 0.0;
   if (ros::WallTime::now() < next_markers_) return;
   next_markers_ = ros::WallTime::now() + ros::WallDuration(marker_period_);
-  leaves_ = map_->numLeaves();  // walks the whole tree: only this often
+  leaves_ = map_->numLeaves();  // walks the whole tree too: only this often
   const ros::Time stamp = ros::Time::now();
   if (occupied_pub_.getNumSubscribers() > 0)
     occupied_pub_.publish(occupiedVoxelMarkers(*map_, fixed_frame_, stamp, max_marker_voxels_));

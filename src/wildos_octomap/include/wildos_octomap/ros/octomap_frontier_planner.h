@@ -84,6 +84,8 @@ class OctomapFrontierPlanner : public wildos_planner::GlobalPlanner {
   double insert_ms_ = 0.0;  // insertions since the last solve()
   size_t scans_ = 0;
   size_t leaves_ = 0;  // the tree's leaf count, refreshed with the markers
+  size_t memory_bytes_ = 0;  // OcTree::memoryUsage(), refreshed every second
+  ros::Time next_memory_;
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
