@@ -65,6 +65,8 @@ void OctomapFrontierPlanner::initialize(const std::string& name, const ros::Node
   nh.param("cluster_split_size", p.clusters.split_size, p.clusters.split_size);
   nh.param("w_travel", p.selector.w_travel, p.selector.w_travel);
   nh.param("w_goal", p.selector.w_goal, p.selector.w_goal);
+  nh.param("keep_radius", p.selector.keep_radius, p.selector.keep_radius);
+  nh.param("switch_margin", p.selector.switch_margin, p.selector.switch_margin);
   nh.param("clearance", p.grid.clearance, p.grid.clearance);
   nh.param("start_radius", p.grid.start_radius, p.grid.start_radius);
   nh.param("window_radius", p.window_radius, p.window_radius);
@@ -147,9 +149,14 @@ void OctomapFrontierPlanner::insertPending() {
       // Untraversable ground (water, bush) is flat to the LiDAR: raised into the
       // obstacle band, after the rays so that they do not clear it again.
       const auto t_mark = Clock::now();
-      for (Eigen::Vector3f& p : pts.untraversable)
-        p.z() = static_cast<float>(params_.layer.bandMinZ() + 0.5 * map_->resolution());
-      map_->markOccupied(pts.untraversable, &dirty_);
+      // Only within max_range, like the rays: farther marks would also widen the
+      // box the frontier update has to scan.
+      std::vector<Eigen::Vector3f> marks;
+      const double range = params_.octree.max_range;
+      for (const Eigen::Vector3f& p : pts.untraversable)
+        if (range <= 0.0 || (p.cast<double>() - sensor.translation()).norm() <= range)
+          marks.emplace_back(p.x(), p.y(), static_cast<float>(params_.layer.bandMinZ() + 0.5 * map_->resolution()));
+      map_->markOccupied(marks, &dirty_);
       s.ms += msSince(t_mark);
       insert_ms_ += s.ms;
       ++scans_;
@@ -234,8 +241,9 @@ PlannerStatus OctomapFrontierPlanner::plan() {
 
     std::vector<double> costs;
     const auto choice = selector.select(clusters_, grid, field, goal, problem_.blacklisted_regions,
-                                        problem_.blacklist_radius, &costs);
+                                        problem_.blacklist_radius, &costs, previous_target_);
     if (choice) {
+      previous_target_ = choice->target;
       path_ = planner.pathTo(field, choice->target_cell);
       data_.has_chosen_frontier = true;
       data_.chosen_frontier = static_cast<wildos::NodeId>(choice->cluster);
@@ -259,14 +267,22 @@ void OctomapFrontierPlanner::publish(PlannerStatus status, double frontier_ms, d
   dim.size = 9;
   dim.stride = 9;
   stats.layout.dim.push_back(dim);
-  stats.data = {static_cast<double>(map_->memoryBytes()), insert_ms_, frontier_ms, plan_ms,
-                static_cast<double>(map_->numLeaves()), static_cast<double>(frontier_->size()),
+  // OcTree::memoryUsage() counts the leaves by walking the whole tree: about once
+  // a second of (simulated) time, not on every solve.
+  const ros::Time now = ros::Time::now();
+  if (memory_bytes_ == 0 || now >= next_memory_ || now + ros::Duration(1.0) < next_memory_) {  // due, or time jumped back
+    memory_bytes_ = map_->memoryBytes();
+    next_memory_ = now + ros::Duration(1.0);
+  }
+  stats.data = {static_cast<double>(memory_bytes_), insert_ms_, frontier_ms, plan_ms,
+                static_cast<double>(leaves_), static_cast<double>(frontier_->size()),
                 static_cast<double>(clusters_.size()), static_cast<double>(scans_),
                 static_cast<double>(static_cast<int>(status))};
   stats_pub_.publish(stats);
   insert_ms_ = 0.0;
   if (ros::WallTime::now() < next_markers_) return;
   next_markers_ = ros::WallTime::now() + ros::WallDuration(marker_period_);
+  leaves_ = map_->numLeaves();  // walks the whole tree too: only this often
   const ros::Time stamp = ros::Time::now();
   if (occupied_pub_.getNumSubscribers() > 0)
     occupied_pub_.publish(occupiedVoxelMarkers(*map_, fixed_frame_, stamp, max_marker_voxels_));

@@ -83,6 +83,9 @@ class OctomapFrontierPlanner : public wildos_planner::GlobalPlanner {
   std::deque<Pending> pending_;
   double insert_ms_ = 0.0;  // insertions since the last solve()
   size_t scans_ = 0;
+  size_t leaves_ = 0;  // the tree's leaf count, refreshed with the markers
+  size_t memory_bytes_ = 0;  // OcTree::memoryUsage(), refreshed every second
+  ros::Time next_memory_;
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
@@ -96,6 +99,7 @@ class OctomapFrontierPlanner : public wildos_planner::GlobalPlanner {
   Eigen::Vector2d local_goal_ = Eigen::Vector2d::Zero();
   wildos_planner::PlannerData data_;
   std::vector<FrontierCluster> clusters_;
+  std::optional<Eigen::Vector2d> previous_target_;  // for the selector's commitment
 };
 
 }  // namespace wildos_octomap
