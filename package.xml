@@ -18,6 +18,7 @@
   <exec_depend>wildos_sim</exec_depend>
   <exec_depend>wildos_planner</exec_depend>
   <exec_depend>wildos_scoring</exec_depend>
+  <exec_depend>wildos_triangulation</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -1,5 +1,6 @@
-<!-- WildOS on a robot: a nodelet manager with the navigation-graph stage and
-     the global planner (its local goal goes to the robot's local planner).
+<!-- WildOS on a robot: a nodelet manager with the navigation-graph stage, frontier
+     scoring, goal triangulation and the global planner (its local goal goes to the
+     robot's local planner).
      Point local_map_topic at the robot's traversability OccupancyGrid
      (0 safe ... 100 lethal, -1 unknown), e.g. from elevation mapping. -->
 <launch>
@@ -17,6 +18,11 @@
   <arg name="planner_config" default="$(eval find('wildos_octomap') + '/config/octomap_frontier.yaml' if arg('planner') == 'octomap_frontier' else find('wildos_planner') + '/config/' + arg('planner') + '.yaml')"/>
   <arg name="vision_maps_topic" default="vision_maps" doc="wildos_msgs/VisionMaps from ExploRFM or the simulator's oracle"/>
   <arg name="scoring_config" default="$(find wildos_scoring)/config/scoring.yaml"/>
+  <arg name="triangulation" default="$(eval arg('planner') == 'scored_graph')"
+       doc="goal triangulation (goal_estimate for the planner); by default with WildOS's planner only, so the baselines plan on g0"/>
+  <arg name="triangulation_config" default="$(find wildos_triangulation)/config/triangulation.yaml"/>
+  <arg name="lidar_points_topic" default="lidar/points" doc="sensor_msgs/PointCloud2 with TF to fixed_frame at its stamp"/>
+  <arg name="goal_estimate_topic" default="goal_estimate" doc="the triangulated goal (PoseStamped) the planner uses instead of g0"/>
   <arg name="planner_params" default="{}"  doc="YAML overriding the planner config, e.g. '{commitment: true}'"/>
   <arg name="rviz" default="false"/>
 
@@ -44,6 +50,16 @@
     <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
   </node>
 
+  <!-- Goal triangulation (Algorithms 6-7): the object's position from its masks, or LiDAR in range. -->
+  <node if="$(arg triangulation)" pkg="nodelet" type="nodelet" name="triangulation" output="screen"
+        args="load wildos_triangulation/TriangulationNodelet $(arg manager) $(arg loader_args)">
+    <rosparam command="load" file="$(arg triangulation_config)"/>
+    <param name="fixed_frame" value="$(arg fixed_frame)"/>
+    <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
+    <remap from="lidar/points" to="$(arg lidar_points_topic)"/>
+    <remap from="goal_estimate" to="$(arg goal_estimate_topic)"/>
+  </node>
+
   <node unless="$(eval planner == 'none')" pkg="nodelet" type="nodelet" name="planner" output="screen"
         args="load wildos_planner/PlannerNodelet $(arg manager) $(arg loader_args)">
     <rosparam command="load" file="$(arg planner_config)"/>
@@ -51,6 +67,7 @@
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
     <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
+    <remap from="goal_estimate" to="$(arg goal_estimate_topic)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wildos)/rviz/wildos.rviz"/>

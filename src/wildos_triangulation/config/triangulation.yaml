@@ -1,0 +1,33 @@
+# Goal triangulation (paper Sec. IV-D, Algorithms 6-7; Table "WildOS System Parameters", C),
+# the authors' values; names as in the paper where it names them.
+N_p: 1000                # N_p: particles per view (Algorithm 6)
+d_min: 1.0               # d_min [m]: particle depth ~ U[d_min, d_max]
+d_max: 100.0             # d_max [m]
+epsilon: 0.001           # epsilon [m] of the weight 1 / (d_ik + epsilon) (Algorithm 7)
+min_view_distance: 1.0   # [m] a new view only after the camera moved this far (authors: 1 m)
+max_views: 350           # the oldest view is dropped beyond this (authors: 350)
+min_lidar_points: 150    # LiDAR points in the mask for a LiDAR fix (authors: 150)
+estimator: robust        # robust (ray intersection, Tukey on the angle) | paper (Algorithm 7's weighted mean)
+outlier_angle: 0.052     # [rad] robust only: a ray missing the estimate by more has no influence
+angular_noise: 0.0087    # [rad] robust only: bearing noise of a mask centroid, the covariance's floor
+max_hypotheses: 300      # robust only: ray pairs MSAC tries
+seed: 0                  # particle sampling
+
+# When a goal is published. The planner drives to the first goal it gets, so one false
+# mask must not be enough: with the robust estimator a stray ray is an outlier as soon
+# as two others agree, and 3 inlier views need at least two consistent rays besides any
+# one wrong view. At 1.4 Hz vision and a view per metre that is ~3 m of driving.
+min_inlier_views: 3      # robust: inlier rays; paper: kept views
+lidar_fix_window: 5      # inside LiDAR range: the latest fixes (one per vision map) ...
+min_lidar_fixes: 3       # ... of which this many must agree, for the same reason
+lidar_fix_agreement: 2.0 # [m] fixes this close agree (the object's facing surface moves with the robot)
+lidar_sigma_floor: 0.3   # [m] least standard deviation of the LiDAR goal's spread
+
+# Inputs
+fixed_frame: map         # the VisionMaps poses' frame; the LiDAR cloud is transformed into it
+mask_threshold: 128      # object mask pixels >= this are the object (255 = object)
+max_cloud_age: 0.5       # [s] a cloud further than this from the vision maps' stamp is not used
+
+# Display
+display_particles: 20000 # at most this many particles in goal_estimate/particles
+marker_diameter: 1.0     # [m] the cyan sphere

@@ -1,0 +1,64 @@
+// TriangulationNodelet: the goal triangulation stage of WildOS (paper Sec. IV-D,
+// Algorithms 6-7). Feeds the object masks of the vision maps to GoalTriangulator,
+// replaces the estimate by a LiDAR fix once the object is inside LiDAR range, and
+// publishes the goal the planner drives to (goal_estimate) with its spread and
+// the rviz views. Resets on a new query and on ~reset.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <wildos_msgs/VisionMaps.h>
+
+#include "wildos_core/triangulation/goal_triangulator.h"
+#include "wildos_triangulation/lidar_fix_consensus.h"
+#include "wildos_triangulation/view_conversion.h"
+
+namespace wildos_triangulation {
+
+class TriangulationNodelet : public nodelet::Nodelet {
+ public:
+  void onInit() override;
+
+ private:
+  void onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg);
+  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud);
+  bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  void resetLocked(const std::string& why);
+  // Adds the views; true when one was kept.
+  bool triangulate(const std::vector<MaskedView>& views, double stamp);
+  // One LiDAR fix from the view with the most points in its mask; true when one was made.
+  bool localiseWithLidar(const std::vector<MaskedView>& views, const ros::Time& stamp);
+  void publish(const std_msgs::Header& header);
+
+  std::unique_ptr<wildos::GoalTriangulator> triangulator_;
+  LidarFixConsensus lidar_;
+  std::string fixed_frame_ = "map";
+  int min_inlier_views_ = 3;
+  int mask_threshold_ = 128;
+  double max_cloud_age_ = 0.5;
+  int display_particles_ = 20000;
+  double marker_diameter_ = 1.0;
+
+  std::mutex mutex_;
+  std::optional<std::string> query_;           // of the last vision maps
+  sensor_msgs::PointCloud2::ConstPtr cloud_;   // the latest, transformed when needed
+  std::string source_;                         // what the published goal came from
+
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Subscriber vision_sub_, cloud_sub_;
+  ros::Publisher pose_pub_, point_pub_, spread_pub_, particles_pub_, marker_pub_, source_pub_,
+      time_pub_;
+  ros::ServiceServer reset_srv_;
+};
+
+}  // namespace wildos_triangulation

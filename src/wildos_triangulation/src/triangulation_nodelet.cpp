@@ -1,0 +1,228 @@
+#include "wildos_triangulation/triangulation_nodelet.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <boost/make_shared.hpp>
+#include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/Float64.h>
+#include <std_msgs/String.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include "wildos_triangulation/cloud_conversion.h"
+#include "wildos_triangulation/estimate_messages.h"
+
+namespace wildos_triangulation {
+namespace {
+
+constexpr double kThrottle = 5.0;  // [s] one line per kind of bad input per period
+
+// A non-negative integer parameter into a size_t; false (and a fatal line) when negative.
+bool sizeParam(ros::NodeHandle& pnh, const char* name, size_t& value) {
+  int v = static_cast<int>(value);
+  pnh.param(name, v, v);
+  if (v < 0) return false;
+  value = static_cast<size_t>(v);
+  return true;
+}
+
+}  // namespace
+
+void TriangulationNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  wildos::GoalTriangulatorParams p;
+  LidarConsensusParams lidar;
+  std::string estimator = "robust";
+  bool sizes_ok = sizeParam(pnh, "N_p", p.N_p) && sizeParam(pnh, "max_views", p.max_views) &&
+                  sizeParam(pnh, "min_lidar_points", p.min_lidar_points) &&
+                  sizeParam(pnh, "max_hypotheses", p.max_hypotheses) &&
+                  sizeParam(pnh, "lidar_fix_window", lidar.window) &&
+                  sizeParam(pnh, "min_lidar_fixes", lidar.min_fixes);
+  int seed = static_cast<int>(p.seed);
+  pnh.param("d_min", p.d_min, p.d_min);
+  pnh.param("d_max", p.d_max, p.d_max);
+  pnh.param("epsilon", p.epsilon, p.epsilon);
+  pnh.param("min_view_distance", p.min_view_distance, p.min_view_distance);
+  pnh.param("outlier_angle", p.outlier_angle, p.outlier_angle);
+  pnh.param("angular_noise", p.angular_noise, p.angular_noise);
+  pnh.param("seed", seed, seed);
+  pnh.param("estimator", estimator, estimator);
+  pnh.param("lidar_fix_agreement", lidar.agreement, lidar.agreement);
+  pnh.param("lidar_sigma_floor", lidar.sigma_floor, lidar.sigma_floor);
+  pnh.param("fixed_frame", fixed_frame_, fixed_frame_);
+  pnh.param("min_inlier_views", min_inlier_views_, min_inlier_views_);
+  pnh.param("mask_threshold", mask_threshold_, mask_threshold_);
+  pnh.param("max_cloud_age", max_cloud_age_, max_cloud_age_);
+  pnh.param("display_particles", display_particles_, display_particles_);
+  pnh.param("marker_diameter", marker_diameter_, marker_diameter_);
+  p.seed = static_cast<uint32_t>(seed);
+  try {
+    if (!sizes_ok) throw std::invalid_argument("a count (N_p, max_views, ...) is negative");
+    if (mask_threshold_ < 1 || mask_threshold_ > 255)
+      throw std::invalid_argument("mask_threshold is not in 1..255");
+    if (min_inlier_views_ < 1) throw std::invalid_argument("min_inlier_views is below 1");
+    if (lidar.min_fixes < 1 || lidar.min_fixes > lidar.window || !(lidar.agreement > 0.0))
+      throw std::invalid_argument("need 1 <= min_lidar_fixes <= lidar_fix_window, agreement > 0");
+    p.estimator = wildos::estimatorFromString(estimator.c_str());
+    triangulator_ = std::make_unique<wildos::GoalTriangulator>(p);  // validates p
+  } catch (const std::invalid_argument& e) {
+    NODELET_FATAL("triangulation parameters refused (%s); this nodelet will not triangulate", e.what());
+    return;
+  }
+  lidar_ = LidarFixConsensus(lidar);
+  NODELET_INFO("triangulation: estimator %s, N_p %zu, d %.1f..%.1f m, a view per %.1f m, at most "
+               "%zu views, %zu LiDAR points; a goal after %d inlier views or %zu agreeing LiDAR fixes",
+               wildos::toString(p.estimator), p.N_p, p.d_min, p.d_max, p.min_view_distance,
+               p.max_views, p.min_lidar_points, min_inlier_views_, lidar.min_fixes);
+
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+  // Latched: a planner or rviz that starts later still gets the current goal.
+  pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("goal_estimate", 1, true);
+  point_pub_ = nh.advertise<geometry_msgs::PointStamped>("goal_estimate/point", 1, true);
+  spread_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("goal_estimate/spread", 1, true);
+  source_pub_ = nh.advertise<std_msgs::String>("goal_estimate/source", 1, true);
+  particles_pub_ = nh.advertise<sensor_msgs::PointCloud2>("goal_estimate/particles", 1, true);
+  marker_pub_ = nh.advertise<visualization_msgs::Marker>("goal_estimate/marker", 1, true);
+  time_pub_ = nh.advertise<std_msgs::Float64>("triangulation/time_ms", 10);
+  reset_srv_ = pnh.advertiseService("reset", &TriangulationNodelet::onReset, this);
+  cloud_sub_ = nh.subscribe("lidar/points", 1, &TriangulationNodelet::onCloud, this);
+  vision_sub_ = nh.subscribe("vision_maps", 1, &TriangulationNodelet::onVisionMaps, this);
+}
+
+void TriangulationNodelet::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  cloud_ = cloud;  // transformed only when a view needs it, by then its TF has arrived
+}
+
+bool TriangulationNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  resetLocked("~reset called");
+  return true;
+}
+
+void TriangulationNodelet::resetLocked(const std::string& why) {
+  if (!triangulator_) return;
+  triangulator_->reset();
+  lidar_.clear();
+  source_.clear();
+  NODELET_INFO("triangulation reset (%s): every view and LiDAR fix forgotten", why.c_str());
+  auto none = boost::make_shared<std_msgs::String>();
+  none->data = "none";  // the planner keeps its last goal; rviz and tests see the reset
+  source_pub_.publish(none);
+  visualization_msgs::Marker gone;
+  gone.header.frame_id = fixed_frame_;
+  gone.ns = "goal_estimate";
+  gone.action = visualization_msgs::Marker::DELETE;
+  marker_pub_.publish(gone);
+}
+
+void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!triangulator_) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (query_ && *query_ != msg->query) resetLocked("new query '" + msg->query + "'");
+  query_ = msg->query;
+  if (msg->header.frame_id != fixed_frame_) {
+    NODELET_ERROR_THROTTLE(kThrottle, "vision maps with poses in frame '%s', not the fixed frame '%s'; "
+                           "not triangulating with them", msg->header.frame_id.c_str(), fixed_frame_.c_str());
+    return;
+  }
+  std::vector<std::string> errors;
+  const std::vector<MaskedView> views = maskedViews(*msg, static_cast<uint8_t>(mask_threshold_), errors);
+  for (const std::string& e : errors)
+    NODELET_ERROR_THROTTLE(kThrottle, "vision maps: %s; skipping that camera", e.c_str());
+  if (views.empty()) return;
+  const bool kept = triangulate(views, msg->header.stamp.toSec());
+  const bool fixed = localiseWithLidar(views, msg->header.stamp);
+  if (kept || fixed) publish(msg->header);
+  std_msgs::Float64 ms;
+  ms.data = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  time_pub_.publish(ms);
+}
+
+bool TriangulationNodelet::triangulate(const std::vector<MaskedView>& views, double stamp) {
+  bool kept = false;
+  for (const MaskedView& v : views) {
+    try {
+      kept = triangulator_->addView(v.K, v.T_world_optical, v.pixels, stamp) || kept;
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR_THROTTLE(kThrottle, "view of %s refused (%s)", v.name.c_str(), e.what());
+    }
+  }
+  return kept;
+}
+
+bool TriangulationNodelet::localiseWithLidar(const std::vector<MaskedView>& views, const ros::Time& stamp) {
+  if (!cloud_ || std::abs((cloud_->header.stamp - stamp).toSec()) > max_cloud_age_) return false;
+  Eigen::Isometry3d T_fixed_cloud;
+  try {  // at the cloud's stamp, without waiting: the simulated clock may be frozen
+    T_fixed_cloud = tf2::transformToEigen(
+        tf_buffer_->lookupTransform(fixed_frame_, cloud_->header.frame_id, cloud_->header.stamp));
+  } catch (const tf2::TransformException& e) {
+    NODELET_WARN_THROTTLE(kThrottle, "no transform of the LiDAR cloud into '%s' (%s); no LiDAR fix",
+                          fixed_frame_.c_str(), e.what());
+    return false;
+  }
+  std::string why;
+  const auto points = cloudPoints(*cloud_, T_fixed_cloud, why);
+  if (!points) {
+    NODELET_ERROR_THROTTLE(kThrottle, "LiDAR cloud refused (%s); no LiDAR fix", why.c_str());
+    cloud_.reset();
+    return false;
+  }
+  std::optional<wildos::LidarFix> best;
+  for (const MaskedView& v : views) {
+    try {
+      const auto fix = triangulator_->localiseWithLidar(*points, v.K, v.T_world_optical, v.pixels);
+      if (fix && fix->point.allFinite() && (!best || fix->num_points > best->num_points)) best = fix;
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR_THROTTLE(kThrottle, "LiDAR fix with %s refused (%s)", v.name.c_str(), e.what());
+    }
+  }
+  if (!best) return false;
+  lidar_.add(best->point);
+  return true;
+}
+
+void TriangulationNodelet::publish(const std_msgs::Header& stamp_header) {
+  std_msgs::Header header = stamp_header;
+  header.frame_id = fixed_frame_;
+  if (particles_pub_.getNumSubscribers() > 0)
+    particles_pub_.publish(particleCloud(header, triangulator_->particles(),
+                                         static_cast<size_t>(std::max(display_particles_, 0))));
+  std::optional<Eigen::Vector3d> goal;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  std::string source;
+  size_t support = 0;
+  if (const auto c = lidar_.consensus()) {  // inside LiDAR range: a measured depth wins
+    goal = c->point;
+    covariance = c->covariance;
+    source = "lidar";
+    support = c->support;
+  } else if ((support = supportingViews(*triangulator_)) >= static_cast<size_t>(min_inlier_views_)) {
+    goal = triangulator_->estimate();
+    covariance = triangulator_->spread().value_or(covariance);
+    source = "triangulation";
+  }
+  if (!goal || !goal->allFinite() || !covariance.allFinite()) return;
+  if (source != source_) {
+    NODELET_INFO("goal estimate from %s: (%.1f, %.1f, %.1f) on %zu %s", source.c_str(), goal->x(),
+                 goal->y(), goal->z(), support, source == "lidar" ? "agreeing LiDAR fixes" : "inlier views");
+    source_ = source;
+    auto s = boost::make_shared<std_msgs::String>();
+    s->data = source;
+    source_pub_.publish(s);
+  }
+  pose_pub_.publish(boost::make_shared<geometry_msgs::PoseStamped>(goalPose(header, *goal)));
+  point_pub_.publish(boost::make_shared<geometry_msgs::PointStamped>(goalPoint(header, *goal)));
+  spread_pub_.publish(boost::make_shared<geometry_msgs::PoseWithCovarianceStamped>(
+      goalSpread(header, *goal, covariance)));
+  marker_pub_.publish(boost::make_shared<visualization_msgs::Marker>(goalMarker(header, *goal, marker_diameter_)));
+}
+
+}  // namespace wildos_triangulation
+
+PLUGINLIB_EXPORT_CLASS(wildos_triangulation::TriangulationNodelet, nodelet::Nodelet)
