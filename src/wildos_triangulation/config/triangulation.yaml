@@ -18,6 +18,11 @@ seed: 0                  # particle sampling
 # as two others agree, and 3 inlier views need at least two consistent rays besides any
 # one wrong view. At 1.4 Hz vision and a view per metre that is ~3 m of driving.
 min_inlier_views: 3      # robust: inlier rays; paper: kept views
+# Nor is a goal whose depth the rays do not fix yet (a short baseline): the robust
+# estimator's largest standard deviation must be below this fraction of its range, else
+# the planner keeps g0. 0.5: on far_object.yaml the first goal is then ~10 % of the range
+# off instead of ~25 %, a few metres of driving later. 0 disables; not used by `paper`.
+max_spread_fraction: 0.5
 lidar_fix_window: 5      # inside LiDAR range: the latest fixes (one per vision map) ...
 min_lidar_fixes: 3       # ... of which this many must agree, for the same reason
 lidar_fix_agreement: 2.0 # [m] fixes this close agree (the object's facing surface moves with the robot)

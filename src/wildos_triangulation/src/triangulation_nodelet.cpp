@@ -1,9 +1,11 @@
 #include "wildos_triangulation/triangulation_nodelet.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
 #include <boost/make_shared.hpp>
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/Float64.h>
@@ -53,6 +55,7 @@ void TriangulationNodelet::onInit() {
   pnh.param("lidar_sigma_floor", lidar.sigma_floor, lidar.sigma_floor);
   pnh.param("fixed_frame", fixed_frame_, fixed_frame_);
   pnh.param("min_inlier_views", min_inlier_views_, min_inlier_views_);
+  pnh.param("max_spread_fraction", max_spread_fraction_, max_spread_fraction_);
   pnh.param("mask_threshold", mask_threshold_, mask_threshold_);
   pnh.param("max_cloud_age", max_cloud_age_, max_cloud_age_);
   pnh.param("display_particles", display_particles_, display_particles_);
@@ -133,7 +136,7 @@ void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr&
   std::vector<std::string> errors;
   const std::vector<MaskedView> views = maskedViews(*msg, static_cast<uint8_t>(mask_threshold_), errors);
   for (const std::string& e : errors)
-    NODELET_ERROR_THROTTLE(kThrottle, "vision maps: %s; skipping that camera", e.c_str());
+    if (throttle_.due(e)) NODELET_ERROR("vision maps: %s; skipping that camera", e.c_str());
   if (views.empty()) return;
   const bool kept = triangulate(views, msg->header.stamp.toSec());
   const bool fixed = localiseWithLidar(views, msg->header.stamp);
@@ -149,7 +152,8 @@ bool TriangulationNodelet::triangulate(const std::vector<MaskedView>& views, dou
     try {
       kept = triangulator_->addView(v.K, v.T_world_optical, v.pixels, stamp) || kept;
     } catch (const std::invalid_argument& e) {
-      NODELET_ERROR_THROTTLE(kThrottle, "view of %s refused (%s)", v.name.c_str(), e.what());
+      if (throttle_.due(v.name + e.what()))
+        NODELET_ERROR("view of %s refused (%s)", v.name.c_str(), e.what());
     }
   }
   return kept;
@@ -187,6 +191,22 @@ bool TriangulationNodelet::localiseWithLidar(const std::vector<MaskedView>& view
   return true;
 }
 
+bool TriangulationNodelet::triangulationUsable(const Eigen::Vector3d& estimate,
+                                               const Eigen::Matrix3d& spread) const {
+  // Only the robust estimator's covariance measures how well the rays fix the point;
+  // the paper's particle covariance spans the sampled depths whatever the views.
+  if (max_spread_fraction_ <= 0.0 ||
+      triangulator_->activeEstimator() != wildos::TriangulationEstimator::kRobustRayIntersection)
+    return true;
+  const std::vector<wildos::CentroidRay> rays = triangulator_->rays();
+  if (rays.empty() || !spread.allFinite()) return false;
+  const double range = (estimate - rays.back().origin).norm();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(spread, Eigen::EigenvaluesOnly);  // closed form for 3x3
+  const double sigma = std::sqrt(std::max(0.0, eigen.eigenvalues().maxCoeff()));
+  return sigma <= max_spread_fraction_ * range;
+}
+
 void TriangulationNodelet::publish(const std_msgs::Header& stamp_header) {
   std_msgs::Header header = stamp_header;
   header.frame_id = fixed_frame_;
@@ -202,9 +222,11 @@ void TriangulationNodelet::publish(const std_msgs::Header& stamp_header) {
     covariance = c->covariance;
     source = "lidar";
     support = c->support;
-  } else if ((support = supportingViews(*triangulator_)) >= static_cast<size_t>(min_inlier_views_)) {
+  } else if ((support = supportingViews(*triangulator_)) >= static_cast<size_t>(min_inlier_views_) &&
+             triangulator_->estimate() && triangulator_->spread() &&
+             triangulationUsable(*triangulator_->estimate(), *triangulator_->spread())) {
     goal = triangulator_->estimate();
-    covariance = triangulator_->spread().value_or(covariance);
+    covariance = *triangulator_->spread();
     source = "triangulation";
   }
   if (!goal || !goal->allFinite() || !covariance.allFinite()) return;

@@ -20,6 +20,7 @@
 
 #include "wildos_core/triangulation/goal_triangulator.h"
 #include "wildos_triangulation/lidar_fix_consensus.h"
+#include "wildos_triangulation/log_throttle.h"
 #include "wildos_triangulation/view_conversion.h"
 
 namespace wildos_triangulation {
@@ -38,11 +39,14 @@ class TriangulationNodelet : public nodelet::Nodelet {
   // One LiDAR fix from the view with the most points in its mask; true when one was made.
   bool localiseWithLidar(const std::vector<MaskedView>& views, const ros::Time& stamp);
   void publish(const std_msgs::Header& header);
+  // Whether the triangulated estimate is good enough to drive to (see the yaml).
+  bool triangulationUsable(const Eigen::Vector3d& estimate, const Eigen::Matrix3d& spread) const;
 
   std::unique_ptr<wildos::GoalTriangulator> triangulator_;
   LidarFixConsensus lidar_;
   std::string fixed_frame_ = "map";
   int min_inlier_views_ = 3;
+  double max_spread_fraction_ = 0.5;
   int mask_threshold_ = 128;
   double max_cloud_age_ = 0.5;
   int display_particles_ = 20000;
@@ -52,6 +56,7 @@ class TriangulationNodelet : public nodelet::Nodelet {
   std::optional<std::string> query_;           // of the last vision maps
   sensor_msgs::PointCloud2::ConstPtr cloud_;   // the latest, transformed when needed
   std::string source_;                         // what the published goal came from
+  LogThrottle throttle_{5.0};                  // per camera and reason
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
