@@ -138,9 +138,13 @@ void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr&
   for (const std::string& e : errors)
     if (throttle_.due(e)) NODELET_ERROR("vision maps: %s; skipping that camera", e.c_str());
   if (views.empty()) return;
-  const bool kept = triangulate(views, msg->header.stamp.toSec());
-  const bool fixed = localiseWithLidar(views, msg->header.stamp);
-  if (kept || fixed) publish(msg->header);
+  try {  // an exception escaping a callback would take the whole manager down
+    const bool kept = triangulate(views, msg->header.stamp.toSec());
+    const bool fixed = localiseWithLidar(views, msg->header.stamp);
+    if (kept || fixed) publish(msg->header);
+  } catch (const std::exception& e) {
+    NODELET_ERROR_THROTTLE(kThrottle, "triangulation failed on these vision maps (%s); skipping them", e.what());
+  }
   std_msgs::Float64 ms;
   ms.data = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   time_pub_.publish(ms);
