@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.16)
+project(wildos_explorfm)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib message_filters sensor_msgs std_msgs tf2_ros wildos_msgs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(Torch REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES wildos_explorfm_core
+  CATKIN_DEPENDS roscpp nodelet message_filters sensor_msgs std_msgs tf2_ros wildos_msgs
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+
+# ROS-free core. libtorch only in explorfm.cpp, its headers as SYSTEM (no warnings from them).
+add_library(wildos_explorfm_core src/explorfm.cpp src/model_info.cpp src/text_encoder.cpp src/similarity.cpp)
+target_include_directories(wildos_explorfm_core SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+target_link_libraries(wildos_explorfm_core ${TORCH_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+
+add_library(wildos_explorfm_nodelet src/explorfm_nodelet.cpp src/image_conversion.cpp src/vision_visualisation.cpp)
+target_link_libraries(wildos_explorfm_nodelet wildos_explorfm_core ${catkin_LIBRARIES} ${OpenCV_LIBS})
+add_dependencies(wildos_explorfm_nodelet ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS wildos_explorfm_core wildos_explorfm_nodelet
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # Tiny models of the contract (and broken ones), made by Debian's python3-torch at build time.
+  set(TEST_MODELS ${CMAKE_CURRENT_BINARY_DIR}/test_models)
+  add_custom_command(OUTPUT ${TEST_MODELS}/tiny_explorfm.pt
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_test_models.py --out ${TEST_MODELS}
+    DEPENDS scripts/make_test_models.py
+    COMMENT "tiny ExploRFM test models")
+  add_custom_target(explorfm_test_models DEPENDS ${TEST_MODELS}/tiny_explorfm.pt)
+
+  catkin_add_gtest(test_explorfm test/test_explorfm.cpp)
+  target_link_libraries(test_explorfm wildos_explorfm_core gtest_main)
+  target_compile_definitions(test_explorfm PRIVATE TEST_MODELS="${TEST_MODELS}")
+  add_dependencies(test_explorfm explorfm_test_models)
+
+  catkin_add_gtest(test_text_encoder test/test_text_encoder.cpp)
+  target_link_libraries(test_text_encoder wildos_explorfm_core gtest_main)
+  target_compile_definitions(test_text_encoder PRIVATE TEST_MODELS="${TEST_MODELS}")
+  add_dependencies(test_text_encoder explorfm_test_models)
+
+  catkin_add_gtest(test_similarity test/test_similarity.cpp)
+  target_link_libraries(test_similarity wildos_explorfm_core gtest_main)
+
+  catkin_add_gtest(test_image_conversion test/test_image_conversion.cpp src/image_conversion.cpp)
+  target_link_libraries(test_image_conversion ${catkin_LIBRARIES} ${OpenCV_LIBS} gtest_main)
+
+  # The rostest is told where the tiny models are (they live in the build tree).
+  catkin_add_executable_with_gtest(test_explorfm_nodelet test/test_explorfm_nodelet.cpp EXCLUDE_FROM_ALL)
+  target_link_libraries(test_explorfm_nodelet ${catkin_LIBRARIES})
+  add_dependencies(test_explorfm_nodelet explorfm_test_models wildos_explorfm_nodelet ${catkin_EXPORTED_TARGETS})
+  set_target_properties(test_explorfm_nodelet PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  if(TARGET tests)
+    add_dependencies(tests test_explorfm_nodelet)
+  endif()
+  add_rostest(test/explorfm_nodelet.test ARGS test_models:=${TEST_MODELS} DEPENDENCIES test_explorfm_nodelet)
+endif()

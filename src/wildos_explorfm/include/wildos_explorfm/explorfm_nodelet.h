@@ -1,0 +1,69 @@
+// ExploRFMNodelet: stage 2 of WildOS (paper Sec. IV-C, V-A). Synchronises the three
+// cameras, runs ExploRFM on the latest set as one batch at ~rate, and publishes
+// wildos_msgs/VisionMaps (T_vis, F_vis, S_vis for the query, camera poses from TF at the
+// image stamp) for the scorer and the triangulation, plus overlays for rviz.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <message_filters/subscriber.h>
+#include <message_filters/sync_policies/approximate_time.h>
+#include <message_filters/synchronizer.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <std_msgs/String.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "wildos_explorfm/explorfm.h"
+#include "wildos_explorfm/text_encoder.h"
+
+namespace wildos_explorfm {
+
+class ExploRFMNodelet : public nodelet::Nodelet {
+ public:
+  ExploRFMNodelet() = default;
+  ~ExploRFMNodelet() override;
+
+ private:
+  using Image = sensor_msgs::Image;
+  using SyncPolicy = message_filters::sync_policies::ApproximateTime<Image, Image, Image>;
+
+  void onInit() override;
+  void onImages(const Image::ConstPtr& a, const Image::ConstPtr& b, const Image::ConstPtr& c);
+  void onInfo(size_t camera, const sensor_msgs::CameraInfo::ConstPtr& info);
+  void onQuery(const std_msgs::String::ConstPtr& query);
+  void onTimer(const ros::TimerEvent&);
+  void process(const std::vector<Image::ConstPtr>& images);
+  void setQuery(const std::string& query);
+
+  std::unique_ptr<ExploRFM> model_;
+  std::unique_ptr<TextEncoder> text_encoder_;
+  std::string fixed_frame_;
+  float tau_sim_ = 0.09f, tau_front_ = 0.6f;
+  double rate_ = 1.4;
+
+  std::mutex mutex_;  // guards the members below
+  std::vector<Image::ConstPtr> latest_;
+  bool fresh_ = false;
+  std::vector<sensor_msgs::CameraInfo::ConstPtr> infos_;
+  std::string query_;
+  std::vector<float> q_goal_;  // empty: no S_vis
+
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::vector<std::unique_ptr<message_filters::Subscriber<Image>>> image_subs_;
+  std::unique_ptr<message_filters::Synchronizer<SyncPolicy>> sync_;
+  std::vector<ros::Subscriber> info_subs_;
+  ros::Subscriber query_sub_;
+  ros::Timer timer_;
+  ros::Publisher maps_pub_;
+  std::vector<ros::Publisher> overlay_pubs_;
+};
+
+}  // namespace wildos_explorfm

@@ -1,0 +1,224 @@
+#include "wildos_explorfm/explorfm_nodelet.h"
+
+#include <chrono>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <wildos_msgs/VisionMaps.h>
+
+#include "wildos_explorfm/image_conversion.h"
+#include "wildos_explorfm/similarity.h"
+#include "wildos_explorfm/vision_visualisation.h"
+
+namespace wildos_explorfm {
+namespace {
+
+constexpr double kThrottle = 5.0;  // [s] one line per kind of bad input per period
+constexpr size_t kCameras = 3;     // the synchroniser's arity (paper: left, front, right)
+
+}  // namespace
+
+ExploRFMNodelet::~ExploRFMNodelet() = default;
+
+void ExploRFMNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  ExploRFMParams p;
+  std::vector<std::string> cameras{"camera_left", "camera_front", "camera_right"};
+  double slop = 0.1, tau_sim = -1.0, tau_front = tau_front_;
+  int queue_size = 3, input_width = 0, input_height = 0;
+  std::string encoder_type = "table", encoder_path, query;
+  pnh.param("model_path", p.model_path, p.model_path);
+  pnh.param("num_threads", p.num_threads, p.num_threads);
+  pnh.param("device", p.device, p.device);
+  pnh.param("input_width", input_width, input_width);
+  pnh.param("input_height", input_height, input_height);
+  pnh.param("check_ranges", p.check_ranges, p.check_ranges);
+  pnh.param("cameras", cameras, cameras);
+  pnh.param("slop", slop, slop);
+  pnh.param("queue_size", queue_size, queue_size);
+  pnh.param("rate", rate_, rate_);
+  pnh.param("fixed_frame", fixed_frame_, std::string("map"));
+  pnh.param("tau_sim", tau_sim, tau_sim);
+  pnh.param("tau_front", tau_front, tau_front);
+  pnh.param("text_encoder", encoder_type, encoder_type);
+  pnh.param("text_encoder_path", encoder_path, encoder_path);
+  pnh.param("query", query, query);
+  p.input_size = cv::Size(input_width, input_height);
+  tau_front_ = static_cast<float>(tau_front);
+  if (cameras.size() != kCameras) {
+    NODELET_FATAL("~cameras needs %zu camera namespaces, got %zu; ExploRFM will not run", kCameras, cameras.size());
+    return;
+  }
+  try {
+    model_ = std::make_unique<ExploRFM>(p);
+  } catch (const ExploRFMError& e) {
+    NODELET_FATAL("ExploRFM model refused: %s. This nodelet publishes nothing.", e.what());
+    return;
+  }
+  const ModelInfo& info = model_->info();
+  tau_sim_ = tau_sim >= 0.0 ? static_cast<float>(tau_sim) : info.tau_sim;  // < 0: the model's calibration
+  if (!encoder_path.empty()) {
+    try {
+      text_encoder_ = makeTextEncoder(encoder_type, encoder_path);
+      model_->checkTextSpace(text_encoder_->space(), text_encoder_->dim());
+    } catch (const std::exception& e) {
+      NODELET_ERROR("text encoder refused: %s. Vision maps go out without object masks.", e.what());
+      text_encoder_.reset();
+    }
+  }
+  NODELET_INFO("ExploRFM: %s (backbone %s, stride %d, D %d, text space %s) on %s; rate %.2f Hz, slop %.3f s, "
+               "tau_sim %.3f, text encoder %s", p.model_path.c_str(), info.backbone.c_str(), info.stride,
+               info.text_dim, info.text_space.c_str(), model_->deviceName().c_str(), rate_, slop, tau_sim_,
+               text_encoder_ ? encoder_type.c_str() : "none");
+
+  tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+  maps_pub_ = nh.advertise<wildos_msgs::VisionMaps>("vision_maps", 1);
+  infos_.resize(kCameras);
+  for (size_t i = 0; i < kCameras; ++i) {
+    image_subs_.push_back(std::make_unique<message_filters::Subscriber<Image>>(nh, cameras[i] + "/image_raw", queue_size));
+    info_subs_.push_back(nh.subscribe<sensor_msgs::CameraInfo>(
+        cameras[i] + "/camera_info", 1, [this, i](const sensor_msgs::CameraInfo::ConstPtr& m) { onInfo(i, m); }));
+    overlay_pubs_.push_back(nh.advertise<Image>("explorfm/" + cameras[i] + "/overlay", 1));
+  }
+  sync_ = std::make_unique<message_filters::Synchronizer<SyncPolicy>>(SyncPolicy(queue_size), *image_subs_[0],
+                                                                      *image_subs_[1], *image_subs_[2]);
+  sync_->getPolicy()->setMaxIntervalDuration(ros::Duration(slop));
+  sync_->registerCallback(&ExploRFMNodelet::onImages, this);
+  query_sub_ = nh.subscribe("query", 1, &ExploRFMNodelet::onQuery, this);
+  if (!query.empty()) setQuery(query);
+  // rate <= 0: every synchronised set, as it comes (no clock involved).
+  if (rate_ > 0.0) timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &ExploRFMNodelet::onTimer, this);
+}
+
+void ExploRFMNodelet::onInfo(size_t camera, const sensor_msgs::CameraInfo::ConstPtr& info) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  infos_[camera] = info;
+}
+
+void ExploRFMNodelet::onQuery(const std_msgs::String::ConstPtr& query) { setQuery(query->data); }
+
+// The query is embedded once per change, not once per frame.
+void ExploRFMNodelet::setQuery(const std::string& query) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (query == query_) return;
+  query_ = query;
+  q_goal_.clear();
+  if (query.empty()) return;
+  if (!text_encoder_) {
+    NODELET_ERROR("query '%s' but no usable text encoder (~text_encoder_path); no object masks", query.c_str());
+    return;
+  }
+  try {
+    q_goal_ = text_encoder_->encode(query);
+    NODELET_INFO("query '%s' embedded (D = %zu)", query.c_str(), q_goal_.size());
+  } catch (const std::exception& e) {
+    NODELET_ERROR("query '%s' cannot be embedded: %s; no object masks", query.c_str(), e.what());
+  }
+}
+
+void ExploRFMNodelet::onImages(const Image::ConstPtr& a, const Image::ConstPtr& b, const Image::ConstPtr& c) {
+  std::vector<Image::ConstPtr> set{a, b, c};
+  if (rate_ <= 0.0) {
+    process(set);
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  latest_ = std::move(set);
+  fresh_ = true;
+}
+
+void ExploRFMNodelet::onTimer(const ros::TimerEvent&) {
+  std::vector<Image::ConstPtr> set;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!fresh_) return;
+    fresh_ = false;
+    set = latest_;
+  }
+  process(set);
+}
+
+void ExploRFMNodelet::process(const std::vector<Image::ConstPtr>& images) {
+  std::vector<sensor_msgs::CameraInfo::ConstPtr> infos;
+  std::vector<float> q_goal;
+  std::string query;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    infos = infos_;
+    q_goal = q_goal_;
+    query = query_;
+  }
+  std::vector<cv::Mat> rgb(images.size());
+  auto msg = boost::make_shared<wildos_msgs::VisionMaps>();
+  msg->header.stamp = images.front()->header.stamp;
+  msg->header.frame_id = fixed_frame_;
+  msg->query = q_goal.empty() ? "" : query;
+  msg->cameras.resize(images.size());
+  for (size_t i = 0; i < images.size(); ++i) {
+    const Image& img = *images[i];
+    std::string error;
+    if (!toRgb(img, rgb[i], error)) {
+      NODELET_ERROR_THROTTLE(kThrottle, "camera %zu (%s): %s; skipping this set", i, img.header.frame_id.c_str(),
+                             error.c_str());
+      return;
+    }
+    if (!infos[i]) {
+      NODELET_WARN_THROTTLE(kThrottle, "camera %zu: no camera_info yet; skipping this set", i);
+      return;
+    }
+    if (infos[i]->width != img.width || infos[i]->height != img.height) {
+      NODELET_ERROR_THROTTLE(kThrottle, "camera %zu: image %u x %u but camera_info %u x %u; skipping this set", i,
+                             img.width, img.height, infos[i]->width, infos[i]->height);
+      return;
+    }
+    // Never a timed wait: under a lockstep simulator the clock may stand still.
+    const std::string& frame = img.header.frame_id.empty() ? infos[i]->header.frame_id : img.header.frame_id;
+    geometry_msgs::TransformStamped pose;
+    try {
+      pose = tf_buffer_->lookupTransform(fixed_frame_, frame, img.header.stamp);
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(kThrottle, "no pose of %s in %s at the image stamp (%s); skipping this set",
+                            frame.c_str(), fixed_frame_.c_str(), e.what());
+      return;
+    }
+    auto& cam = msg->cameras[i];
+    cam.camera_info = *infos[i];
+    cam.camera_info.header = img.header;
+    cam.camera_info.header.frame_id = frame;
+    cam.camera_pose.position.x = pose.transform.translation.x;
+    cam.camera_pose.position.y = pose.transform.translation.y;
+    cam.camera_pose.position.z = pose.transform.translation.z;
+    cam.camera_pose.orientation = pose.transform.rotation;
+  }
+  std::vector<CameraOutput> out;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    out = model_->infer(rgb);
+  } catch (const ExploRFMError& e) {
+    NODELET_ERROR_THROTTLE(kThrottle, "ExploRFM inference refused: %s; publishing nothing", e.what());
+    return;
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  NODELET_DEBUG("ExploRFM: %zu cameras in %.0f ms", images.size(), ms);
+  for (size_t i = 0; i < images.size(); ++i) {
+    auto& cam = msg->cameras[i];
+    const std_msgs::Header& header = cam.camera_info.header;
+    cam.traversability = toImageMsg(header, out[i].traversability);
+    cam.frontiers = toImageMsg(header, out[i].frontiers);
+    cv::Mat mask;
+    if (!q_goal.empty()) {
+      mask = similarityMask(out[i].text_feats, q_goal, tau_sim_, rgb[i].size());
+      cam.object_mask = toImageMsg(header, mask);
+    }
+    if (overlay_pubs_[i].getNumSubscribers() > 0)
+      overlay_pubs_[i].publish(toImageMsg(header, visionOverlay(rgb[i], out[i].traversability, out[i].frontiers,
+                                                                mask, tau_front_)));
+  }
+  maps_pub_.publish(msg);
+}
+
+}  // namespace wildos_explorfm
+
+PLUGINLIB_EXPORT_CLASS(wildos_explorfm::ExploRFMNodelet, nodelet::Nodelet)

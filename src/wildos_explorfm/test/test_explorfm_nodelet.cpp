@@ -1,0 +1,145 @@
+// rostest: ExploRFMNodelet with the tiny model turns three synthetic camera images into
+// one VisionMaps message of the images' size; bad encodings and a corrupt model give no
+// message and no crash.
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/TransformStamped.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <wildos_msgs/VisionMaps.h>
+
+namespace {
+
+const std::vector<std::string> kCameras{"camera_left", "camera_front", "camera_right"};
+constexpr uint32_t kW = 96, kH = 64;
+
+struct Rig {
+  ros::NodeHandle nh;
+  std::vector<ros::Publisher> images, infos;
+  tf2_ros::StaticTransformBroadcaster tf;
+  std::vector<wildos_msgs::VisionMaps::ConstPtr> maps, bad_maps;
+  ros::Subscriber sub = nh.subscribe<wildos_msgs::VisionMaps>(
+      "vision_maps", 10, [this](const wildos_msgs::VisionMaps::ConstPtr& m) { maps.push_back(m); });
+  ros::Subscriber bad_sub = nh.subscribe<wildos_msgs::VisionMaps>(
+      "bad/vision_maps", 10, [this](const wildos_msgs::VisionMaps::ConstPtr& m) { bad_maps.push_back(m); });
+
+  Rig() {
+    std::vector<geometry_msgs::TransformStamped> tfs;
+    for (size_t i = 0; i < kCameras.size(); ++i) {
+      images.push_back(nh.advertise<sensor_msgs::Image>(kCameras[i] + "/image_raw", 1));
+      infos.push_back(nh.advertise<sensor_msgs::CameraInfo>(kCameras[i] + "/camera_info", 1, true));
+      geometry_msgs::TransformStamped t;
+      t.header.frame_id = "map";
+      t.child_frame_id = kCameras[i] + "_optical";
+      t.transform.translation.x = static_cast<double>(i);
+      t.transform.translation.z = 1.5;
+      t.transform.rotation.w = 1.0;
+      tfs.push_back(t);
+    }
+    tf.sendTransform(tfs);
+    for (int k = 0; k < 100 && !connected(); ++k) ros::WallDuration(0.05).sleep();
+  }
+  bool connected() const {
+    for (const auto& p : images)
+      if (p.getNumSubscribers() == 0) return false;
+    return sub.getNumPublishers() > 0;
+  }
+  // Left red, front green, right blue (the tiny model: green = safe, blue = frontier).
+  void publish(const ros::Time& stamp, const std::string& encoding = "rgb8") {
+    const std::vector<std::vector<uint8_t>> colours{{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
+    for (size_t i = 0; i < kCameras.size(); ++i) {
+      sensor_msgs::Image img;
+      img.header.stamp = stamp;
+      img.header.frame_id = kCameras[i] + "_optical";
+      img.width = kW;
+      img.height = kH;
+      img.encoding = encoding;
+      const int channels = encoding == "16UC1" ? 2 : 3;
+      img.step = kW * channels;
+      img.data.resize(img.step * kH);
+      for (size_t p = 0; p < img.data.size(); ++p) img.data[p] = colours[i][p % channels];
+      sensor_msgs::CameraInfo info;
+      info.header = img.header;
+      info.width = kW;
+      info.height = kH;
+      info.K = {50, 0, kW / 2.0, 0, 50, kH / 2.0, 0, 0, 1};
+      infos[i].publish(info);
+      images[i].publish(img);
+    }
+  }
+  // Spins until a message for this stamp arrived or the wall-clock budget is spent.
+  wildos_msgs::VisionMaps::ConstPtr waitFor(const ros::Time& stamp, double seconds) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::WallTime::now() < end) {
+      ros::spinOnce();
+      for (const auto& m : maps)
+        if (m->header.stamp == stamp) return m;
+      ros::WallDuration(0.02).sleep();
+    }
+    return nullptr;
+  }
+};
+
+}  // namespace
+
+TEST(ExploRFMNodelet, PublishesVisionMapsOfTheImageSizeForTheThreeCameras) {
+  Rig rig;
+  ASSERT_TRUE(rig.connected());
+  wildos_msgs::VisionMaps::ConstPtr maps;
+  // The infos are latched and TF static; a few sets let them arrive first.
+  for (int k = 0; k < 20 && !maps; ++k) {
+    const ros::Time stamp = ros::Time::now();
+    rig.publish(stamp);
+    maps = rig.waitFor(stamp, 1.0);
+  }
+  ASSERT_TRUE(maps);
+  EXPECT_EQ(maps->header.frame_id, "map");
+  EXPECT_EQ(maps->query, "red");
+  ASSERT_EQ(maps->cameras.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    const auto& cam = maps->cameras[i];
+    EXPECT_EQ(cam.camera_info.header.frame_id, kCameras[i] + "_optical");
+    EXPECT_DOUBLE_EQ(cam.camera_pose.position.x, static_cast<double>(i));
+    EXPECT_DOUBLE_EQ(cam.camera_pose.position.z, 1.5);
+    for (const sensor_msgs::Image* img : {&cam.traversability, &cam.frontiers}) {
+      EXPECT_EQ(img->encoding, "32FC1");
+      EXPECT_EQ(img->width, kW);
+      EXPECT_EQ(img->height, kH);
+      EXPECT_EQ(img->data.size(), kW * kH * 4);
+    }
+    EXPECT_EQ(cam.object_mask.encoding, "mono8");
+    ASSERT_EQ(cam.object_mask.data.size(), kW * kH);
+  }
+  const auto value = [](const sensor_msgs::Image& img) { return reinterpret_cast<const float*>(img.data.data())[0]; };
+  EXPECT_GT(value(maps->cameras[1].traversability), 0.9f);  // green
+  EXPECT_GT(value(maps->cameras[2].frontiers), 0.9f);       // blue
+  EXPECT_EQ(maps->cameras[0].object_mask.data[0], 255);     // "red" on the red camera
+  EXPECT_EQ(maps->cameras[1].object_mask.data[0], 0);
+}
+
+TEST(ExploRFMNodelet, GivesNoMapsForABadEncodingAndKeepsRunning) {
+  Rig rig;
+  ASSERT_TRUE(rig.connected());
+  const ros::Time bad = ros::Time::now();
+  rig.publish(bad, "16UC1");
+  EXPECT_FALSE(rig.waitFor(bad, 2.0));
+  wildos_msgs::VisionMaps::ConstPtr maps;
+  for (int k = 0; k < 10 && !maps; ++k) {
+    const ros::Time good = ros::Time::now();
+    rig.publish(good);
+    maps = rig.waitFor(good, 1.0);
+  }
+  EXPECT_TRUE(maps) << "no vision maps after the bad images: did the nodelet die?";
+  EXPECT_TRUE(rig.bad_maps.empty()) << "the nodelet with a corrupt model published";
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_explorfm_nodelet");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}
