@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib message_filters sensor_msgs std_msgs tf2_ros wildos_msgs)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Torch REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
@@ -31,9 +31,22 @@ add_library(wildos_explorfm_nodelet src/explorfm_nodelet.cpp src/image_conversio
 target_link_libraries(wildos_explorfm_nodelet wildos_explorfm_core ${catkin_LIBRARIES} ${OpenCV_LIBS})
 add_dependencies(wildos_explorfm_nodelet ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS wildos_explorfm_core wildos_explorfm_nodelet
+add_executable(explorfm_bench tools/explorfm_bench.cpp)
+target_link_libraries(explorfm_bench wildos_explorfm_core)
+
+# Training data from the simulator's procedural worlds (only the tool links wildos_sim).
+find_package(wildos_sim REQUIRED)
+add_executable(render_dataset tools/render_dataset.cpp)
+target_include_directories(render_dataset PRIVATE ${wildos_sim_INCLUDE_DIRS})
+target_link_libraries(render_dataset ${wildos_sim_LIBRARIES} ${OpenCV_LIBS})
+if(TARGET wildos_sim_core)  # one catkin_make workspace: build the simulator first
+  add_dependencies(render_dataset wildos_sim_core)
+endif()
+
+install(TARGETS wildos_explorfm_core wildos_explorfm_nodelet render_dataset explorfm_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Trains ExploRFM-Lite's heads on render_dataset frames and exports the TorchScript model.
+
+Losses and optimiser per the paper's table (Sec. V-B, Table I F): BCE for f_trav, weighted
+BCE (positive weight 4) for f_front, Adam, batch 8, learning rate 5e-5; the language head
+is fitted to the MiniLM embeddings of the patch's class or object name (a softmax over
+the names, as CLIP-style heads are). The backbone is frozen, so its features are computed
+once. tau_sim is calibrated on the validation frames and written into the file.
+"""
+import argparse
+import json
+import time
+
+import torch
+import torch.nn.functional as F
+
+import explorfm_data
+import explorfm_lite
+import minilm
+
+TEMPERATURE = 0.07
+OBJECT_WEIGHT = 5.0  # object patches are rare and are what queries ask for
+
+
+@torch.no_grad()
+def backbone_features(model, rgb, batch=16):
+    return torch.cat([model.features(rgb[i:i + batch]) for i in range(0, rgb.shape[0], batch)])
+
+
+def losses(model, feats, trav, front, labels, name_emb, weights, size):
+    t, f, lang = model.heads(feats, size)
+    l_trav = F.binary_cross_entropy(t, trav)
+    # Weighted BCE: frontier pixels count 4 times (paper: positive class weight 4).
+    w = 1.0 + 3.0 * front
+    l_front = F.binary_cross_entropy(f, front, weight=w)
+    lang = F.normalize(lang, dim=1)
+    logits = torch.einsum("bdhw,kd->bkhw", lang, name_emb) / TEMPERATURE
+    l_lang = F.cross_entropy(logits, labels, weight=weights)
+    return l_trav, l_front, l_lang
+
+
+@torch.no_grad()
+def calibrate_tau_sim(model, feats, frames, ids, names, name_emb):
+    """The tau_sim that gives the best F1 of object patches, over the objects in the frames."""
+    lang = F.normalize(model.lang_head(feats), dim=1)
+    labels = frames.patch_labels(ids)
+    best = (0.0, 0.3)
+    for tau in [i / 100 for i in range(5, 95, 5)]:
+        tp = fp = fn = 0
+        for k, i in enumerate(ids):
+            if i < 64 or not (labels == k).any():
+                continue
+            pred = torch.einsum("bdhw,d->bhw", lang, name_emb[k]) > tau
+            truth = labels == k
+            tp += (pred & truth).sum().item()
+            fp += (pred & ~truth).sum().item()
+            fn += (~pred & truth).sum().item()
+        f1 = 2 * tp / max(1, 2 * tp + fp + fn)
+        if f1 > best[0]:
+            best = (f1, tau)
+    return best[1], best[0]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--train", required=True, help="render_dataset folder")
+    ap.add_argument("--val", required=True, help="render_dataset folder for tau_sim and the report")
+    ap.add_argument("--out", required=True, help="TorchScript file to write")
+    ap.add_argument("--epochs", type=int, default=100)
+    ap.add_argument("--batch", type=int, default=8)
+    ap.add_argument("--lr", type=float, default=5e-5)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--threads", type=int, default=2)
+    a = ap.parse_args()
+    torch.manual_seed(a.seed)
+    torch.set_num_threads(a.threads)
+
+    t0 = time.time()
+    train, val = explorfm_data.Frames(a.train), explorfm_data.Frames(a.val)
+    names = dict(train.names)
+    names.update(val.names)
+    ids = sorted(names)
+    encoder = minilm.SentenceEncoder()
+    name_emb = encoder.encode([names[i] for i in ids])
+    weights = torch.tensor([OBJECT_WEIGHT if i >= 64 else 1.0 for i in ids])
+    model = explorfm_lite.ExploRFMLite(explorfm_lite.load_backbone(), text_dim=minilm.DIM)
+    feats = backbone_features(model, train.rgb)
+    val_feats = backbone_features(model, val.rgb)
+    labels = train.patch_labels(ids)
+    size = tuple(train.rgb.shape[-2:])
+    print(f"data: {len(train)} train / {len(val)} val frames {size}, {len(ids)} names, features "
+          f"{tuple(feats.shape)} in {time.time() - t0:.0f} s", flush=True)
+
+    params = [p for p in model.parameters() if p.requires_grad]
+    opt = torch.optim.Adam(params, lr=a.lr)
+    model.train()
+    for epoch in range(a.epochs):
+        perm = torch.randperm(len(train))
+        total = [0.0, 0.0, 0.0]
+        for s in range(0, len(train), a.batch):
+            b = perm[s:s + a.batch]
+            parts = losses(model, feats[b], train.trav[b], train.front[b], labels[b], name_emb, weights, size)
+            opt.zero_grad()
+            sum(parts).backward()
+            opt.step()
+            total = [x + p.item() * len(b) for x, p in zip(total, parts)]
+        n = len(train)
+        print(f"epoch {epoch + 1}/{a.epochs}: BCE trav {total[0] / n:.4f}, wBCE front {total[1] / n:.4f}, "
+              f"lang {total[2] / n:.4f} ({time.time() - t0:.0f} s)", flush=True)
+
+    model.eval()
+    tau_sim, f1 = calibrate_tau_sim(model, val_feats, val, ids, names, name_emb)
+    print(f"tau_sim {tau_sim:.2f} (object patch F1 {f1:.2f} on val)")
+    meta = explorfm_lite.metadata(minilm.SPACE, minilm.DIM, tau_sim)
+    explorfm_lite.export(model, a.out, meta, example_hw=size)
+    print(f"wrote {a.out} ({json.dumps(meta)}) after {time.time() - t0:.0f} s")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,33 @@
+#!/usr/bin/python3
+"""Writes an embedding table {text_space, D, phrases} for EmbeddingTableEncoder (C++): the
+MiniLM embeddings of the given phrases, or of the simulator's class and object names and
+their paraphrases when none are given. A table for another space (SigLIP-2) is written
+by the export script of the real model with that model's text encoder."""
+import argparse
+import json
+
+import minilm
+
+DEFAULT_PHRASES = [
+    "grass", "dirt", "gravel", "asphalt", "concrete", "sand", "mulch", "water", "bush", "tree", "rock",
+    "building", "wall", "fence", "car", "sky", "water tank", "orange flag", "garbage container", "golf cart",
+    "sign", "trash bin", "flag", "lawn", "water tower", "small electric car", "signboard", "road", "trail",
+]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("phrases", nargs="*")
+    a = ap.parse_args()
+    phrases = a.phrases or DEFAULT_PHRASES
+    emb = minilm.SentenceEncoder().encode(phrases)
+    table = {"text_space": minilm.SPACE, "D": minilm.DIM,
+             "phrases": {p: [round(v, 6) for v in e.tolist()] for p, e in zip(phrases, emb)}}
+    with open(a.out, "w") as f:
+        json.dump(table, f)
+    print(f"wrote {len(phrases)} phrases of {minilm.SPACE} to {a.out}")
+
+
+if __name__ == "__main__":
+    main()
