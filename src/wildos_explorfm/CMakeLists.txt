@@ -23,7 +23,8 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # ROS-free core. libtorch only in explorfm.cpp, its headers as SYSTEM (no warnings from them).
-add_library(wildos_explorfm_core src/explorfm.cpp src/model_info.cpp src/text_encoder.cpp src/similarity.cpp)
+add_library(wildos_explorfm_core src/explorfm.cpp src/minilm_encoder.cpp src/wordpiece_tokenizer.cpp src/model_info.cpp
+  src/text_encoder.cpp src/similarity.cpp)
 target_include_directories(wildos_explorfm_core SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(wildos_explorfm_core ${TORCH_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 
@@ -58,7 +59,16 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_test_models.py --out ${TEST_MODELS}
     DEPENDS scripts/make_test_models.py
     COMMENT "tiny ExploRFM test models")
-  add_custom_target(explorfm_test_models DEPENDS ${TEST_MODELS}/tiny_explorfm.pt)
+  # A tiny random MiniLM (2 layers, 16-d) over the tokenizer test's vocabulary, with the
+  # embeddings Python gives for two phrases.
+  add_custom_command(OUTPUT ${TEST_MODELS}/tiny_minilm.pt
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${TEST_MODELS}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/export_minilm.py --out ${TEST_MODELS}/tiny_minilm.pt
+      --tiny-vocab ${CMAKE_CURRENT_SOURCE_DIR}/test/data/wordpiece_reference.json
+      --reference "water tank" "a tree-lined dirt road"
+    DEPENDS scripts/export_minilm.py scripts/minilm.py test/data/wordpiece_reference.json
+    COMMENT "tiny MiniLM test encoder" VERBATIM)
+  add_custom_target(explorfm_test_models DEPENDS ${TEST_MODELS}/tiny_explorfm.pt ${TEST_MODELS}/tiny_minilm.pt)
 
   catkin_add_gtest(test_explorfm test/test_explorfm.cpp)
   target_link_libraries(test_explorfm wildos_explorfm_core gtest_main)
@@ -69,6 +79,15 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_text_encoder wildos_explorfm_core gtest_main)
   target_compile_definitions(test_text_encoder PRIVATE TEST_MODELS="${TEST_MODELS}")
   add_dependencies(test_text_encoder explorfm_test_models)
+
+  catkin_add_gtest(test_wordpiece_tokenizer test/test_wordpiece_tokenizer.cpp)
+  target_link_libraries(test_wordpiece_tokenizer wildos_explorfm_core nlohmann_json::nlohmann_json gtest_main)
+  target_compile_definitions(test_wordpiece_tokenizer PRIVATE TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+
+  catkin_add_gtest(test_minilm_encoder test/test_minilm_encoder.cpp)
+  target_link_libraries(test_minilm_encoder wildos_explorfm_core nlohmann_json::nlohmann_json gtest_main)
+  target_compile_definitions(test_minilm_encoder PRIVATE TEST_MODELS="${TEST_MODELS}")
+  add_dependencies(test_minilm_encoder explorfm_test_models)
 
   catkin_add_gtest(test_similarity test/test_similarity.cpp)
   target_link_libraries(test_similarity wildos_explorfm_core gtest_main)

@@ -41,7 +41,7 @@ class Stride16(nn.Module):
 class Head(nn.Module):
     """f_trav / f_front: 4 x [DeConv k2 s2 -> Conv 3x3 -> ReLU], then 1x1 and sigmoid."""
 
-    def __init__(self, c_in=BACKBONE_CHANNELS, widths=(64, 48, 32, 16)):
+    def __init__(self, c_in=BACKBONE_CHANNELS, widths=(64, 32, 16, 8)):
         super().__init__()
         layers, c = [], c_in
         for w in widths:

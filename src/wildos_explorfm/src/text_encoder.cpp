@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wildos_explorfm/minilm_encoder.h"
+
 namespace wildos_explorfm {
 
 std::string normalisePhrase(const std::string& text) {
@@ -53,7 +55,8 @@ std::vector<float> EmbeddingTableEncoder::encode(const std::string& text) const 
 
 std::unique_ptr<TextEncoder> makeTextEncoder(const std::string& type, const std::string& path) {
   if (type == "table") return std::make_unique<EmbeddingTableEncoder>(path);
-  throw TextEncoderError("text encoder type '" + type + "' is not available in this build (known: table)");
+  if (type == "minilm") return std::make_unique<MiniLMEncoder>(path);
+  throw TextEncoderError("text encoder type '" + type + "' is unknown (known: table, minilm)");
 }
 
 }  // namespace wildos_explorfm

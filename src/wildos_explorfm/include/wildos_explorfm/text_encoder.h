@@ -44,7 +44,7 @@ class EmbeddingTableEncoder : public TextEncoder {
 // Lower case, single spaces, no leading or trailing blanks: the table's key form.
 std::string normalisePhrase(const std::string& text);
 
-// type "table" (path: the JSON table); other types name encoders this build lacks.
+// type "table" (path: the JSON table) or "minilm" (path: scripts/export_minilm.py output).
 std::unique_ptr<TextEncoder> makeTextEncoder(const std::string& type, const std::string& path);
 
 }  // namespace wildos_explorfm
