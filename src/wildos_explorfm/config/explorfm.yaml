@@ -13,6 +13,6 @@ rate: 1.4                   # [Hz] inference rate (paper: 1.4 Hz); <= 0: every s
 fixed_frame: map            # frame of the camera poses in VisionMaps
 tau_sim: -1.0               # tau_sim: S_vis = cos(F_lang, q_goal) > tau_sim; < 0: the model's calibration (paper 0.09)
 tau_front: 0.6              # tau_front: frontier pixels shown in the overlay
-text_encoder: table         # table (embedding table JSON); MiniLM TorchScript to come
-text_encoder_path: ""       # the table, written by scripts/write_embedding_table.py
+text_encoder: table         # table (embedding table JSON) | minilm (scripts/export_minilm.py file)
+text_encoder_path: ""       # the table (scripts/write_embedding_table.py) or the MiniLM file
 query: ""                   # initial text query; later ones on the std_msgs/String topic 'query'
