@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib message_filters sensor_msgs std_msgs tf2_ros wildos_msgs)
+  roscpp nodelet pluginlib message_filters geometry_msgs sensor_msgs std_msgs tf2_ros wildos_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Torch REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -17,7 +17,7 @@ find_package(nlohmann_json REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_explorfm_core
-  CATKIN_DEPENDS roscpp nodelet message_filters sensor_msgs std_msgs tf2_ros wildos_msgs
+  CATKIN_DEPENDS roscpp nodelet message_filters geometry_msgs sensor_msgs std_msgs tf2_ros wildos_msgs
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})

@@ -11,6 +11,7 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>message_filters</depend>
+  <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>tf2_ros</depend>

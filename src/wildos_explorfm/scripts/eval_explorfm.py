@@ -16,8 +16,8 @@ import torch.nn.functional as F
 import explorfm_data
 import minilm
 
-PARAPHRASES = {"garbage container": "trash bin", "orange flag": "flag", "water tank": "water tower",
-               "golf cart": "small electric car", "sign": "signboard"}
+# The untrained paraphrases.
+PARAPHRASES = {"garbage container": "trash bin", "orange flag": "flag"}
 TERRAIN_PARAPHRASES = {"grass": "lawn"}
 
 

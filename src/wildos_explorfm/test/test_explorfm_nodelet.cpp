@@ -49,7 +49,7 @@ struct Rig {
     return sub.getNumPublishers() > 0;
   }
   // Left red, front green, right blue (the tiny model: green = safe, blue = frontier).
-  void publish(const ros::Time& stamp, const std::string& encoding = "rgb8") {
+  void publish(const ros::Time& stamp, const std::string& encoding = "rgb8", uint32_t info_width = kW) {
     const std::vector<std::vector<uint8_t>> colours{{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
     for (size_t i = 0; i < kCameras.size(); ++i) {
       sensor_msgs::Image img;
@@ -64,7 +64,7 @@ struct Rig {
       for (size_t p = 0; p < img.data.size(); ++p) img.data[p] = colours[i][p % channels];
       sensor_msgs::CameraInfo info;
       info.header = img.header;
-      info.width = kW;
+      info.width = info_width;
       info.height = kH;
       info.K = {50, 0, kW / 2.0, 0, 50, kH / 2.0, 0, 0, 1};
       infos[i].publish(info);
@@ -121,12 +121,15 @@ TEST(ExploRFMNodelet, PublishesVisionMapsOfTheImageSizeForTheThreeCameras) {
   EXPECT_EQ(maps->cameras[1].object_mask.data[0], 0);
 }
 
-TEST(ExploRFMNodelet, GivesNoMapsForABadEncodingAndKeepsRunning) {
+TEST(ExploRFMNodelet, GivesNoMapsForABadEncodingOrSizeAndKeepsRunning) {
   Rig rig;
   ASSERT_TRUE(rig.connected());
   const ros::Time bad = ros::Time::now();
   rig.publish(bad, "16UC1");
   EXPECT_FALSE(rig.waitFor(bad, 2.0));
+  const ros::Time wrong_size = ros::Time::now();
+  rig.publish(wrong_size, "rgb8", kW / 2);  // CameraInfo says another size
+  EXPECT_FALSE(rig.waitFor(wrong_size, 2.0));
   wildos_msgs::VisionMaps::ConstPtr maps;
   for (int k = 0; k < 10 && !maps; ++k) {
     const ros::Time good = ros::Time::now();
