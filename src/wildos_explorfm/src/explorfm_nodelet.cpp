@@ -4,6 +4,7 @@
 
 #include <geometry_msgs/TransformStamped.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/Float64.h>
 #include <wildos_msgs/VisionMaps.h>
 
 #include "wildos_explorfm/image_conversion.h"
@@ -75,6 +76,7 @@ void ExploRFMNodelet::onInit() {
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
   maps_pub_ = nh.advertise<wildos_msgs::VisionMaps>("vision_maps", 1);
+  time_pub_ = nh.advertise<std_msgs::Float64>("explorfm/time_ms", 10);
   infos_.resize(kCameras);
   for (size_t i = 0; i < kCameras; ++i) {
     image_subs_.push_back(std::make_unique<message_filters::Subscriber<Image>>(nh, cameras[i] + "/image_raw", queue_size));
@@ -201,7 +203,9 @@ void ExploRFMNodelet::process(const std::vector<Image::ConstPtr>& images) {
     return;
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  NODELET_DEBUG("ExploRFM: %zu cameras in %.0f ms", images.size(), ms);
+  std_msgs::Float64 time;
+  time.data = ms;
+  time_pub_.publish(time);
   for (size_t i = 0; i < images.size(); ++i) {
     auto& cam = msg->cameras[i];
     const std_msgs::Header& header = cam.camera_info.header;

@@ -62,7 +62,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   std::vector<ros::Subscriber> info_subs_;
   ros::Subscriber query_sub_;
   ros::Timer timer_;
-  ros::Publisher maps_pub_;
+  ros::Publisher maps_pub_, time_pub_;
   std::vector<ros::Publisher> overlay_pubs_;
 };
 
