@@ -54,8 +54,8 @@ struct FrontierScorer::Buffers {
   std::vector<float> best, best_optimistic, threshold;
   std::vector<int> tile_left;   // per tile: slots not visited yet (one run)
   std::vector<float> tile_R;    // per tile: R_conf of the cheapest conceivable path to it
-  std::vector<size_t> todo;  // nodes valid in the current camera
-  std::vector<Pixel> todo_pixel;
+  std::vector<size_t> visible;  // nodes valid in the current camera
+  std::vector<Pixel> visible_pixel;
 
   void prepareCamera(const CameraFrame& frame, const ScoringParams& p);
   void buildLevel(Level& level, int block, Pooling pooling, const ScoringParams& p,
@@ -96,33 +96,33 @@ std::vector<NodeScore> FrontierScorer::score(const std::vector<CameraFrame>& cam
   std::vector<NodeScore> out(nodes.size());
   stats_ = {};
   for (const CameraFrame& frame : cameras) {
-    b.todo.clear();
-    b.todo_pixel.clear();
+    b.visible.clear();
+    b.visible_pixel.clear();
     for (size_t i = 0; i < nodes.size(); ++i) {
       if (groundDistance(nodes[i].position, robot) > p.d_score_max) continue;
       if (const auto px = frame.camera.projectToPixel(nodes[i].position)) {
-        b.todo.push_back(i);
-        b.todo_pixel.push_back(*px);
+        b.visible.push_back(i);
+        b.visible_pixel.push_back(*px);
       }
     }
-    if (b.todo.empty()) continue;  // no node needs this camera's maps
+    if (b.visible.empty()) continue;  // no node needs this camera's maps
     const int H = frame.camera.height(), W = frame.camera.width();
     b.prepareCamera(frame, p);
     b.full_ready = false;
     if (b.frontier_pixel.empty()) {  // no frontier pixel: every bin of every node is 0
-      for (size_t i : b.todo)
+      for (size_t i : b.visible)
         if (!out[i].valid) out[i] = {true, std::vector<float>(n_bins, 0.0f)};
-      stats_.evaluations += b.todo.size();
+      stats_.evaluations += b.visible.size();
       continue;
     }
     if (block > 1) {
       b.buildLevel(b.scored, block, Pooling::kMin, p, H, W);
       if (p.gap_tolerance < 1.0f) b.buildLevel(b.optimistic, block, Pooling::kMax, p, H, W);
     }
-    for (size_t t = 0; t < b.todo.size(); ++t) {
-      NodeScore& result = out[b.todo[t]];
+    for (size_t t = 0; t < b.visible.size(); ++t) {
+      NodeScore& result = out[b.visible[t]];
       if (!result.valid) result = {true, std::vector<float>(n_bins, 0.0f)};
-      const Pixel& px = b.todo_pixel[t];
+      const Pixel& px = b.visible_pixel[t];
       // A node whose own pixel is impassable (an occluder in front of it) leaves it
       // only to adjacent passable pixels, which a block cannot tell: full resolution,
       // unless no neighbour is passable either (then nothing is reachable: all 0).
