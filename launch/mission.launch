@@ -13,7 +13,9 @@
   <arg name="lockstep" default="true" doc="false: real time"/>
   <arg name="realtime_factor" default="1.0"/>
   <arg name="cameras" default="true"/>
-  <arg name="oracle_vision" default="none" doc="vision maps from the simulator's truth, degraded: none | mild | strong; off when a model publishes them"/>
+  <arg name="vision" default="oracle" doc="oracle: vision maps from the simulator's truth | explorfm: the model on the rendered cameras"/>
+  <arg name="oracle_vision" default="none" doc="the oracle's degradation: none | mild | strong"/>
+  <arg name="explorfm_model" default="$(find wildos_explorfm)/models/explorfm_lite.pt"/>
   <arg name="camera_width" default="480"  doc="the paper's cameras are 960 x 540"/>
   <arg name="camera_height" default="270"/>
   <arg name="lidar" default="true"/>
@@ -27,6 +29,11 @@
     <arg name="loader_args" value="--no-bond"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="planner_params" value="$(arg planner_params)"/>
+    <arg name="explorfm" value="$(eval vision == 'explorfm')"/>
+    <arg name="explorfm_model" value="$(arg explorfm_model)"/>
+    <!-- One inference per rendered camera set (the simulator renders at the paper's 1.4 Hz),
+         so that lockstep missions do not depend on the machine's speed. -->
+    <arg name="explorfm_rate" value="0"/>
     <arg name="planner" value="$(eval 'none' if arg('planner') == 'straight_to_goal' else arg('planner'))"/>
   </include>
 
@@ -42,7 +49,7 @@
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="realtime_factor" value="$(arg realtime_factor)"/>
     <param name="cameras" value="$(arg cameras)"/>
-    <param name="oracle_vision" value="$(arg oracle_vision)"/>
+    <param name="oracle_vision" value="$(eval 'off' if vision == 'explorfm' else arg('oracle_vision'))"/>
     <param name="camera_width" value="$(arg camera_width)"/>
     <param name="camera_height" value="$(arg camera_height)"/>
     <param name="lidar" value="$(arg lidar)"/>

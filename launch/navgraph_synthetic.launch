@@ -10,6 +10,7 @@
   <include file="$(find wildos)/launch/wildos.launch">
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="loader_args" value="$(arg loader_args)"/>
+    <arg name="explorfm" value="false"/>  <!-- no cameras -->
   </include>
 
   <node pkg="wildos" type="synthetic_drive" name="synthetic_drive" output="screen">

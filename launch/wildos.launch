@@ -1,6 +1,8 @@
-<!-- WildOS on a robot: a nodelet manager with the navigation-graph stage, frontier
-     scoring, goal triangulation and the global planner (its local goal goes to the
-     robot's local planner).
+<!-- WildOS on a robot: one nodelet manager with the navigation-graph stage, ExploRFM
+     (the vision model on the three cameras), frontier scoring, goal triangulation and
+     the global planner (its local goal goes to the robot's local planner).
+     The query is a std_msgs/String on 'query', e.g.
+       rostopic pub -l /query std_msgs/String "data: 'orange flag'"
      Point local_map_topic at the robot's traversability OccupancyGrid
      (0 safe ... 100 lethal, -1 unknown), e.g. from elevation mapping. -->
 <launch>
@@ -17,6 +19,15 @@
   <arg name="planner" default="scored_graph" doc="planner config in wildos_planner/config: scored_graph | vanilla_graphnav | lrn | none; or octomap_frontier (wildos_octomap)"/>
   <arg name="planner_config" default="$(eval find('wildos_octomap') + '/config/octomap_frontier.yaml' if arg('planner') == 'octomap_frontier' else find('wildos_planner') + '/config/' + arg('planner') + '.yaml')"/>
   <arg name="vision_maps_topic" default="vision_maps" doc="wildos_msgs/VisionMaps from ExploRFM or the simulator's oracle"/>
+  <arg name="explorfm" default="true"      doc="false: another source publishes the vision maps (the simulator's oracle)"/>
+  <arg name="explorfm_model" default="$(find wildos_explorfm)/models/explorfm_lite.pt" doc="TorchScript file of the ExploRFM contract"/>
+  <arg name="text_encoder" default="table" doc="table | minilm"/>
+  <arg name="text_encoder_path" default="$(find wildos_explorfm)/models/explorfm_lite_table.json"/>
+  <arg name="query" default=""             doc="initial text query; later ones on the 'query' topic"/>
+  <arg name="cameras" default="[camera_left, camera_front, camera_right]" doc="namespaces of image_raw + camera_info"/>
+  <arg name="explorfm_rate" default="1.4"  doc="[Hz] inference rate (paper 1.4 Hz); 0: every synchronised camera set"/>
+  <arg name="explorfm_input_width" default="0"  doc="[px] model input; 0: the camera's"/>
+  <arg name="explorfm_input_height" default="0"/>
   <arg name="scoring_config" default="$(find wildos_scoring)/config/scoring.yaml"/>
   <arg name="triangulation" default="$(eval arg('planner') == 'scored_graph')"
        doc="goal triangulation (goal_estimate for the planner); by default with WildOS's planner only, so the baselines plan on g0"/>
@@ -40,6 +51,22 @@
     <param name="load_graph" value="$(arg load_graph)"/>
     <remap from="local_map" to="$(arg local_map_topic)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
+  </node>
+
+  <!-- Stage 2: ExploRFM, T_vis / F_vis / S_vis for each camera. -->
+  <node if="$(arg explorfm)" pkg="nodelet" type="nodelet" name="explorfm" output="screen"
+        args="load wildos_explorfm/ExploRFMNodelet $(arg manager) $(arg loader_args)">
+    <rosparam command="load" file="$(find wildos_explorfm)/config/explorfm.yaml"/>
+    <rosparam subst_value="true">cameras: $(arg cameras)</rosparam>
+    <param name="model_path" value="$(arg explorfm_model)"/>
+    <param name="text_encoder" value="$(arg text_encoder)"/>
+    <param name="text_encoder_path" value="$(arg text_encoder_path)"/>
+    <param name="query" value="$(arg query)"/>
+    <param name="rate" value="$(arg explorfm_rate)"/>
+    <param name="input_width" value="$(arg explorfm_input_width)"/>
+    <param name="input_height" value="$(arg explorfm_input_height)"/>
+    <param name="fixed_frame" value="$(arg fixed_frame)"/>
+    <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
   </node>
 
   <!-- Stage 4: frontier scoring, for the planners that plan on the scored graph. -->

@@ -31,6 +31,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <wildos_msgs/NavGraph.h>
+#include <wildos_msgs/VisionMaps.h>
 
 #include "wildos_core/synthetic/synthetic_scene.h"
 #include "wildos_sim/mission/mission_picture.h"
@@ -176,11 +177,23 @@ class SimNode {
       }
     }
     // Lockstep: each local map must be answered by a graph and by a local goal
-    // stamped with the map's stamp (or later) before time moves on.
-    pnh_.param("wait_for_graph", wait_for_graph_, true);
-    pnh_.param("wait_for_local_goal", wait_for_goal_, true);
+    // stamped with the map's stamp (or later) before time moves on; with a vision
+    // model (oracle off), the latest camera set by its vision maps as well.
+    pnh_.param("wait_for_graph", graph_ack_.wanted, true);
+    pnh_.param("wait_for_local_goal", goal_ack_.wanted, true);
+    pnh_.param("wait_for_vision_maps", vision_ack_.wanted, config.cameras && oracle_level == "off");
     goal_sub_ = nh_.subscribe("local_goal", 1, &SimNode::onLocalGoal, this);
     graph_sub_ = nh_.subscribe("nav_graph", 1, &SimNode::onGraph, this);
+    if (vision_ack_.wanted) vision_sub_ = nh_.subscribe("vision_maps", 1, &SimNode::onVisionMaps, this);
+    // The operator's text query: the name of the mission's goal object (latched).
+    bool publish_query = true;
+    pnh_.param("publish_query", publish_query, publish_query);
+    if (publish_query) {
+      query_pub_ = nh_.advertise<std_msgs::String>("query", 1, true);
+      std_msgs::String query;
+      query.data = sim_->world().mission.goal_object;
+      query_pub_.publish(query);
+    }
     publishStatic();
 
     ros::AsyncSpinner spinner(2);
@@ -203,8 +216,7 @@ class SimNode {
   void onLocalGoal(const geometry_msgs::PoseStamped::ConstPtr& goal) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_goal_ = Vec2(goal->pose.position.x, goal->pose.position.y);
-    goal_stamp_ = std::max(goal_stamp_, goal->header.stamp.toSec());
-    goal_silent_ = false;
+    goal_ack_.heard(goal->header.stamp);
   }
   void onCommand(const geometry_msgs::Twist::ConstPtr& cmd) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -218,8 +230,11 @@ class SimNode {
   void onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
     std::lock_guard<std::mutex> lock(mutex_);
     graph_ = graph;
-    graph_stamp_ = std::max(graph_stamp_, graph->header.stamp.toSec());
-    graph_silent_ = false;
+    graph_ack_.heard(graph->header.stamp);
+  }
+  void onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& maps) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    vision_ack_.heard(maps->header.stamp);
   }
 
   void publishStatic();
@@ -245,9 +260,19 @@ class SimNode {
   std::optional<VelocityCommand> pending_command_;
   double graph_update_ms_ = 0.0;
   int graph_updates_ = 0;
-  bool wait_for_graph_ = true, wait_for_goal_ = true;
-  double graph_stamp_ = -1.0, goal_stamp_ = -1.0;  // latest answers (sim seconds)
-  bool graph_silent_ = false, goal_silent_ = false;
+  // One answer the lockstep waits for: the latest stamp heard, and whether the stage
+  // stayed silent past ack_timeout (then it is not waited for until it speaks again).
+  struct Ack {
+    const char* what;
+    bool wanted = true, silent = false;
+    double stamp = -1.0;  // sim seconds
+    void heard(const ros::Time& t) { stamp = std::max(stamp, t.toSec()); silent = false; }
+    bool answered(double t) const { return !wanted || silent || stamp >= t - 1e-6; }
+  };
+  Ack graph_ack_{"navigation graph"}, goal_ack_{"local goal"}, vision_ack_{"vision maps"};
+  double camera_stamp_ = -1.0;  // the latest camera set, which the vision maps must answer
+  ros::Subscriber vision_sub_;
+  ros::Publisher query_pub_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   tf2_ros::TransformBroadcaster tf_;
   std::mutex mutex_;
@@ -377,16 +402,19 @@ void SimNode::waitForAcks(const ros::Time& stamp) {
   while (ros::ok()) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      const bool graph_ok = !wait_for_graph_ || graph_silent_ || graph_stamp_ >= t - 1e-6;
-      const bool goal_ok = !wait_for_goal_ || goal_silent_ || goal_stamp_ >= t - 1e-6;
-      if (graph_ok && goal_ok) return;
+      const std::vector<std::pair<Ack*, double>> acks{
+          {&graph_ack_, t}, {&goal_ack_, t}, {&vision_ack_, camera_stamp_}};
+      bool all = true;
+      for (const auto& [ack, due] : acks) all = all && ack->answered(due);
+      if (all) return;
       if (ros::WallTime::now() > deadline) {
-        // A silent stage is not waited for again until it speaks.
-        ROS_WARN("wildos_sim: no %s answered the local map at t = %.2f s within %.0f s; "
-                 "time goes on without waiting for it until it publishes again",
-                 !graph_ok ? "navigation graph" : "local goal", t, ack_timeout_);
-        graph_silent_ = graph_silent_ || !graph_ok;
-        goal_silent_ = goal_silent_ || !goal_ok;
+        for (const auto& [ack, due] : acks) {
+          if (ack->answered(due)) continue;
+          ROS_WARN("wildos_sim: no %s answered the sensors of t = %.2f s within %.0f s; "
+                   "time goes on without waiting for it until it publishes again",
+                   ack->what, due, ack_timeout_);
+          ack->silent = true;
+        }
         return;
       }
     }
@@ -421,7 +449,11 @@ void SimNode::loop() {
       twist.angular.z = sim_->command().omega;
       cmd_pub_.publish(twist);
     }
-    if (due.cameras) publishCameras(stamp);
+    if (due.cameras) {
+      publishCameras(stamp);
+      std::lock_guard<std::mutex> lock(mutex_);
+      camera_stamp_ = stamp.toSec();
+    }
     if (due.lidar) publishLidar(stamp);
     if (due.local_map) {
       publishLocalMap(stamp);
