@@ -32,8 +32,9 @@ add_library(wildos_explorfm_nodelet src/explorfm_nodelet.cpp src/image_conversio
 target_link_libraries(wildos_explorfm_nodelet wildos_explorfm_core ${catkin_LIBRARIES} ${OpenCV_LIBS})
 add_dependencies(wildos_explorfm_nodelet ${catkin_EXPORTED_TARGETS})
 
-add_executable(explorfm_bench tools/explorfm_bench.cpp)
-target_link_libraries(explorfm_bench wildos_explorfm_core)
+find_package(benchmark REQUIRED)
+add_executable(explorfm_benchmark bench/explorfm_benchmark.cpp)
+target_link_libraries(explorfm_benchmark wildos_explorfm_core benchmark::benchmark)
 
 # Training data from the simulator's procedural worlds (only the tool links wildos_sim).
 find_package(wildos_sim REQUIRED)
@@ -44,7 +45,7 @@ if(TARGET wildos_sim_core)  # one catkin_make workspace: build the simulator fir
   add_dependencies(render_dataset wildos_sim_core)
 endif()
 
-install(TARGETS wildos_explorfm_core wildos_explorfm_nodelet render_dataset explorfm_bench
+install(TARGETS wildos_explorfm_core wildos_explorfm_nodelet render_dataset explorfm_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

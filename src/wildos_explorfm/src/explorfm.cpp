@@ -141,6 +141,10 @@ std::string ExploRFM::deviceName() const {
   return impl_->device.is_cuda() ? "cuda (fp16)" : "cpu (fp32, " + std::to_string(at::get_num_threads()) + " threads)";
 }
 
+void ExploRFM::setNumThreads(int threads) {
+  if (threads > 0) at::set_num_threads(threads);
+}
+
 void ExploRFM::checkTextSpace(const std::string& space, int dim) const {
   if (space != info_.text_space || dim != info_.text_dim)
     throw ExploRFMError("text encoder space '" + space + "' (D = " + std::to_string(dim) + ") differs from the model's '" +

@@ -64,6 +64,9 @@ class ExploRFM {
   // Throws unless a text encoder of this space and dimension can be used with the model.
   void checkTextSpace(const std::string& space, int dim) const;
 
+  // libtorch's intra-op threads (process-wide, like at::set_num_threads).
+  static void setNumThreads(int threads);
+
   // One batch: CV_8UC3 RGB images (any sizes; resized to the input size and back).
   std::vector<CameraOutput> infer(const std::vector<cv::Mat>& rgb);
 
