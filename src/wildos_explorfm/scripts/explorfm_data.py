@@ -58,16 +58,17 @@ class Frames:
     def __len__(self):
         return self.rgb.shape[0]
 
-    def patch_labels(self, ids):
-        """Per stride-16 patch, the index into `ids` of its semantic class: the object where it
-        covers OBJECT_PATCH_FRACTION of the patch, else the most frequent class. [N,h,w]."""
+    def patch_labels(self, ids, stride=STRIDE):
+        """Per cell of `stride` px, the index into `ids` of its semantic class: the object where
+        it covers OBJECT_PATCH_FRACTION of the cell, else the most frequent class. The image is
+        padded to a multiple of 16 first, as the backbone does. [N,h,w]."""
         n, h, w = self.sem.shape
-        ph, pw = -(-h // STRIDE), -(-w // STRIDE)
-        pad = (0, pw * STRIDE - w, 0, ph * STRIDE - h)
+        ph, pw = -(-h // STRIDE) * STRIDE, -(-w // STRIDE) * STRIDE
+        pad = (0, pw - w, 0, ph - h)
         counts = []
         for i in ids:
             m = (self.sem == i).float()[:, None]
-            counts.append(F.avg_pool2d(F.pad(m, pad), STRIDE, STRIDE)[:, 0])
+            counts.append(F.avg_pool2d(F.pad(m, pad), stride, stride)[:, 0])
         counts = torch.stack(counts, 1)  # [N,K,h,w]
         labels = counts.argmax(1)
         for k, i in enumerate(ids):

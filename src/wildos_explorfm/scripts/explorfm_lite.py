@@ -2,8 +2,8 @@
 
 Frozen EfficientNet-Lite0 (ImageNet) cut at stride 16 (112 channels) stands in for
 C-RADIO-v3-B; the two heads are the paper's (Sec. V-B): four [ConvTranspose k2 s2 ->
-Conv 3x3 -> ReLU] blocks and a sigmoid; a 1x1 language head maps the patch features
-into the MiniLM text space. Input RGB in [0, 1], NCHW; normalisation is inside.
+Conv 3x3 -> ReLU] blocks and a sigmoid; a small language head maps the patch features
+into the MiniLM text space at stride 4. Input RGB in [0, 1], NCHW; normalisation is inside.
 """
 import json
 
@@ -57,6 +57,24 @@ class Head(nn.Module):
         return torch.sigmoid(y)
 
 
+class LanguageHead(nn.Module):
+    """F_lang: patch features into the text space at stride 4 (two [DeConv k2 s2 -> Conv 3x3
+    -> ReLU] blocks, then 1x1). A 1x1 head at stride 16 misses objects smaller than a patch,
+    which is what a far object is at these image sizes."""
+
+    LANG_STRIDE = 4
+
+    def __init__(self, c_in=BACKBONE_CHANNELS, text_dim=384, width=128):
+        super().__init__()
+        self.blocks = nn.Sequential(
+            nn.ConvTranspose2d(c_in, width, 2, 2), nn.Conv2d(width, width, 3, padding=1), nn.ReLU(inplace=True),
+            nn.ConvTranspose2d(width, width, 2, 2), nn.Conv2d(width, width, 3, padding=1), nn.ReLU(inplace=True))
+        self.out = nn.Conv2d(width, text_dim, 1)
+
+    def forward(self, f):
+        return self.out(self.blocks(f))
+
+
 class ExploRFMLite(nn.Module):
     def __init__(self, backbone, text_dim=384):
         super().__init__()
@@ -68,7 +86,7 @@ class ExploRFMLite(nn.Module):
         self.register_buffer("std", torch.tensor([0.5, 0.5, 0.5]).view(1, 3, 1, 1))
         self.trav_head = Head()
         self.front_head = Head()
-        self.lang_head = nn.Conv2d(BACKBONE_CHANNELS, text_dim, 1)
+        self.lang_head = LanguageHead(text_dim=text_dim)
 
     def features(self, x):
         return self.backbone((x - self.mean) / self.std)

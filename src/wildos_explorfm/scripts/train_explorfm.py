@@ -43,7 +43,7 @@ def losses(model, feats, trav, front, labels, name_emb, weights, size):
 def calibrate_tau_sim(model, feats, frames, ids, names, name_emb):
     """The tau_sim that gives the best F1 of object patches, over the objects in the frames."""
     lang = F.normalize(model.lang_head(feats), dim=1)
-    labels = frames.patch_labels(ids)
+    labels = frames.patch_labels(ids, explorfm_lite.LanguageHead.LANG_STRIDE)
     best = (0.0, 0.3)
     for tau in [i / 100 for i in range(5, 95, 5)]:
         tp = fp = fn = 0
@@ -86,7 +86,7 @@ def main():
     model = explorfm_lite.ExploRFMLite(explorfm_lite.load_backbone(), text_dim=minilm.DIM)
     feats = backbone_features(model, train.rgb)
     val_feats = backbone_features(model, val.rgb)
-    labels = train.patch_labels(ids)
+    labels = train.patch_labels(ids, explorfm_lite.LanguageHead.LANG_STRIDE)
     size = tuple(train.rgb.shape[-2:])
     print(f"data: {len(train)} train / {len(val)} val frames {size}, {len(ids)} names, features "
           f"{tuple(feats.shape)} in {time.time() - t0:.0f} s", flush=True)
