@@ -85,8 +85,8 @@ class ExploRFMLite(nn.Module):
         return self
 
 
-def metadata(text_space, text_dim, tau_sim):
-    return {"contract": "explorfm-v1", "backbone": "efficientnet-lite0-s16", "stride": STRIDE, "D": text_dim,
+def metadata(text_space, text_dim, tau_sim, backbone="efficientnet-lite0-s16"):
+    return {"contract": "explorfm-v1", "backbone": backbone, "stride": STRIDE, "D": text_dim,
             "text_space": text_space, "tau_sim": float(tau_sim)}
 
 

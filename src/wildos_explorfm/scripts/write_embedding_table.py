@@ -15,17 +15,21 @@ DEFAULT_PHRASES = [
 ]
 
 
+def write_table(path, text_space, phrases, embeddings):
+    """The JSON that EmbeddingTableEncoder (text_encoder.cpp) reads; embeddings [n, D], one row per phrase."""
+    table = {"text_space": text_space, "D": int(embeddings.shape[1]),
+             "phrases": {p: [round(v, 6) for v in e.tolist()] for p, e in zip(phrases, embeddings)}}
+    with open(path, "w") as f:
+        json.dump(table, f)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--out", required=True)
     ap.add_argument("phrases", nargs="*")
     a = ap.parse_args()
     phrases = a.phrases or DEFAULT_PHRASES
-    emb = minilm.SentenceEncoder().encode(phrases)
-    table = {"text_space": minilm.SPACE, "D": minilm.DIM,
-             "phrases": {p: [round(v, 6) for v in e.tolist()] for p, e in zip(phrases, emb)}}
-    with open(a.out, "w") as f:
-        json.dump(table, f)
+    write_table(a.out, minilm.SPACE, phrases, minilm.SentenceEncoder().encode(phrases))
     print(f"wrote {len(phrases)} phrases of {minilm.SPACE} to {a.out}")
 
 
