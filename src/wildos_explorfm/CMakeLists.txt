@@ -68,7 +68,20 @@ if(CATKIN_ENABLE_TESTING)
       --reference "water tank" "a tree-lined dirt road"
     DEPENDS scripts/export_minilm.py scripts/minilm.py test/data/wordpiece_reference.json
     COMMENT "tiny MiniLM test encoder" VERBATIM)
-  add_custom_target(explorfm_test_models DEPENDS ${TEST_MODELS}/tiny_explorfm.pt ${TEST_MODELS}/tiny_minilm.pt)
+  # A random ViT of C-RADIO-v3-B's shape (D = 1152) through scripts/export_radio.py, as a user's real model.
+  add_custom_command(OUTPUT ${TEST_MODELS}/tiny_radio.pt ${TEST_MODELS}/tiny_radio_table.json
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${TEST_MODELS}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tiny_radio.py --out ${TEST_MODELS}/tiny_radio.pt
+      --table-out ${TEST_MODELS}/tiny_radio_table.json
+    DEPENDS scripts/tiny_radio.py scripts/export_radio.py scripts/explorfm_lite.py scripts/write_embedding_table.py
+    COMMENT "tiny RADIO-shaped ExploRFM through export_radio.py" VERBATIM)
+  add_custom_target(explorfm_test_models
+    DEPENDS ${TEST_MODELS}/tiny_explorfm.pt ${TEST_MODELS}/tiny_minilm.pt ${TEST_MODELS}/tiny_radio.pt)
+
+  # The real model's export path on that ViT, in Python; rosunit writes the JUnit file that ctest's wrapper reads.
+  set(RADIO_EXPORT_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_export_radio.xml)
+  catkin_run_tests_target("python" "test_export_radio" "rosunit-test_export_radio.xml" COMMAND
+    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_export_radio.py --gtest_output=xml:${RADIO_EXPORT_XML}")
 
   catkin_add_gtest(test_explorfm test/test_explorfm.cpp)
   target_link_libraries(test_explorfm wildos_explorfm_core gtest_main)

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "wildos_explorfm/explorfm.h"
+#include "wildos_explorfm/similarity.h"
+#include "wildos_explorfm/text_encoder.h"
 
 using wildos_explorfm::ExploRFM;
 using wildos_explorfm::ExploRFMError;
@@ -97,6 +99,30 @@ TEST(ExploRFM, ResizesToTheInputSizeAndBackToEachImage) {
   EXPECT_EQ(out[0].traversability.size(), cv::Size(120, 80));
   EXPECT_EQ(out[1].frontiers.size(), cv::Size(60, 40));
   EXPECT_EQ(out[1].text_feats.width, 6);  // patches of the model input
+}
+
+// A random ViT of C-RADIO-v3-B's shape (patch 16, D = 1152) exported by scripts/export_radio.py at 64 x 96,
+// with the embedding table the export wrote: what a user's real export gives, minus the weights.
+TEST(ExploRFM, RunsARadioShapedExportWithD1152) {
+  ExploRFM model(params("tiny_radio.pt"));
+  EXPECT_EQ(model.info().backbone, "tiny-radio-vit");
+  EXPECT_EQ(model.info().text_dim, 1152);
+  EXPECT_FLOAT_EQ(model.info().tau_sim, 0.09f);
+  const wildos_explorfm::EmbeddingTableEncoder table(std::string(TEST_MODELS) + "/tiny_radio_table.json");
+  EXPECT_NO_THROW(model.checkTextSpace(table.space(), table.dim()));
+  const auto out = model.infer({solid(96, 64, {0, 255, 0}), solid(96, 64, {0, 0, 255}), solid(96, 64, {255, 0, 0})});
+  ASSERT_EQ(out.size(), 3u);
+  for (const auto& o : out) {
+    EXPECT_EQ(o.traversability.size(), cv::Size(96, 64));
+    EXPECT_EQ(o.frontiers.size(), cv::Size(96, 64));
+    EXPECT_EQ(o.text_feats.height, 4);
+    EXPECT_EQ(o.text_feats.width, 6);
+    EXPECT_EQ(o.text_feats.dim, 1152);
+  }
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(wildos_explorfm::cosineMap(out[0].text_feats, table.encode("Orange Flag")), &lo, &hi);
+  EXPECT_GE(lo, -1.0001);
+  EXPECT_LE(hi, 1.0001);
 }
 
 TEST(ExploRFM, RefusesImagesThatAreNotRgb8) {
