@@ -16,6 +16,8 @@
   <arg name="vision" default="oracle" doc="oracle: vision maps from the simulator's truth | explorfm: the model on the rendered cameras"/>
   <arg name="oracle_vision" default="none" doc="the oracle's degradation: none | mild | strong"/>
   <arg name="explorfm_model" default="$(find wildos_explorfm)/models/explorfm_lite.pt"/>
+  <arg name="explorfm_input_width" default="256" doc="[px] model input (the default model's training size); 0: the camera's"/>
+  <arg name="explorfm_input_height" default="144"/>
   <arg name="camera_width" default="480"  doc="the paper's cameras are 960 x 540"/>
   <arg name="camera_height" default="270"/>
   <arg name="lidar" default="true"/>
@@ -34,6 +36,9 @@
     <!-- One inference per rendered camera set (the simulator renders at the paper's 1.4 Hz),
          so that lockstep missions do not depend on the machine's speed. -->
     <arg name="explorfm_rate" value="0"/>
+    <!-- ExploRFM-Lite was trained on 256 x 144 renders; the maps come back at camera size. -->
+    <arg name="explorfm_input_width" value="$(arg explorfm_input_width)"/>
+    <arg name="explorfm_input_height" value="$(arg explorfm_input_height)"/>
     <arg name="planner" value="$(eval 'none' if arg('planner') == 'straight_to_goal' else arg('planner'))"/>
   </include>
 

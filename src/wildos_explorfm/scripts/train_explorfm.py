@@ -2,7 +2,8 @@
 """Trains ExploRFM-Lite's heads on render_dataset frames and exports the TorchScript model.
 
 Losses and optimiser per the paper's table (Sec. V-B, Table I F): BCE for f_trav, weighted
-BCE (positive weight 4) for f_front, Adam, batch 8, learning rate 5e-5; the language head
+BCE (positive weight 4) for f_front, Adam, batch 8; the learning rate is 1e-3 rather than the
+paper's 5e-5, since these heads start from scratch on a few hundred frames; the language head
 is fitted to the MiniLM embeddings of the patch's class or object name (a softmax over
 the names, as CLIP-style heads are). The backbone is frozen, so its features are computed
 once. tau_sim is calibrated on the validation frames and written into the file.
@@ -66,9 +67,9 @@ def main():
     ap.add_argument("--train", required=True, help="render_dataset folder")
     ap.add_argument("--val", required=True, help="render_dataset folder for tau_sim and the report")
     ap.add_argument("--out", required=True, help="TorchScript file to write")
-    ap.add_argument("--epochs", type=int, default=100)
+    ap.add_argument("--epochs", type=int, default=30)
     ap.add_argument("--batch", type=int, default=8)
-    ap.add_argument("--lr", type=float, default=5e-5)
+    ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()

@@ -111,21 +111,22 @@ int main(int argc, char** argv) {
     const int frames = opt.frames / opt.worlds + (wi < opt.frames % opt.worlds ? 1 : 0);
     CameraFrame frame;
     for (int fi = 0; fi < frames;) {
-      // A third of the views look at the goal object from 8-40 m, so language targets see it.
+      // Half of the views look at the goal object from 8-40 m through a random camera of
+      // the rig (the robot turned so that this camera faces it), so that language targets
+      // see it often enough; the other half are anywhere, facing anywhere.
+      const size_t cam = static_cast<size_t>(rng() % rig.size());
       Vec2 p;
       double yaw;
-      const bool at_goal = unit(rng) < 0.33;
-      if (at_goal) {
+      if (unit(rng) < 0.5) {
         const double r = 8.0 + 32.0 * unit(rng), a = 2.0 * M_PI * unit(rng);
         p = goal + r * Vec2(std::cos(a), std::sin(a));
-        yaw = std::atan2(goal.y() - p.y(), goal.x() - p.x()) + 0.4 * (unit(rng) - 0.5);
+        yaw = std::atan2(goal.y() - p.y(), goal.x() - p.x()) - rig.mount(cam).yaw + 0.4 * (unit(rng) - 0.5);
       } else {
         p = world.min + Vec2(unit(rng) * (world.max - world.min).x(), unit(rng) * (world.max - world.min).y());
         yaw = 2.0 * M_PI * unit(rng);
       }
       if (raster.blockedAt(p)) continue;
       const wildos::Pose2D robot{p.x(), p.y(), yaw};
-      const size_t cam = static_cast<size_t>(rng() % rig.size());
       renderer.render(rig.camera(cam), rig.opticalInWorld(cam, robot), frame, spec.goal_object);
       const int w = frame.width, h = frame.height;
       cv::Mat rgb(h, w, CV_8UC3, frame.rgb.data()), bgr, trav(h, w, CV_8UC1), front(h, w, CV_8UC1),
