@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nav_msgs std_msgs rosgraph_msgs tf2_ros wildos_msgs wildos_core)
+  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs rosgraph_msgs tf2_ros wildos_msgs wildos_core)
 find_package(Eigen3 REQUIRED)
 catkin_package()
 include_directories(${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -36,8 +36,15 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_planner_bad_input ${catkin_LIBRARIES})
   add_rostest_gtest(test_scored_mission test/scored_mission_fence.test test/test_scored_mission.cpp)
   target_link_libraries(test_scored_mission ${catkin_LIBRARIES})
+  # The whole stack in one manager on a short object search, and the zero-copy checks: its
+  # probe nodelet (test/zero_copy_probe_plugins.xml, exported in package.xml) is test-only.
+  add_library(wildos_zero_copy_probe EXCLUDE_FROM_ALL test/zero_copy_probe.cpp)
+  target_link_libraries(wildos_zero_copy_probe ${catkin_LIBRARIES})
+  add_dependencies(tests wildos_zero_copy_probe)
+  add_rostest_gtest(test_stack_object_search test/stack_object_search.test test/test_stack_object_search.cpp)
+  target_link_libraries(test_stack_object_search ${catkin_LIBRARIES})
   foreach(t test_navgraph_pipeline test_navgraph_bad_input test_sim_mission test_planner_bad_input
-            test_scored_mission)
+            test_scored_mission test_stack_object_search wildos_zero_copy_probe)
     add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   endforeach()
 endif()

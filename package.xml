@@ -13,12 +13,20 @@
   <depend>tf2_ros</depend>
   <depend>wildos_msgs</depend>
   <depend>wildos_core</depend>
-  <exec_depend>nodelet</exec_depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>geometry_msgs</depend>
   <exec_depend>wildos_navgraph</exec_depend>
   <exec_depend>wildos_sim</exec_depend>
   <exec_depend>wildos_planner</exec_depend>
   <exec_depend>wildos_scoring</exec_depend>
   <exec_depend>wildos_triangulation</exec_depend>
+  <exec_depend>wildos_explorfm</exec_depend>
+  <exec_depend>wildos_octomap</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
+  <export>
+    <!-- The zero-copy probe of test/stack_object_search.test (its library is built with the tests). -->
+    <nodelet plugin="${prefix}/test/zero_copy_probe_plugins.xml"/>
+  </export>
 </package>

@@ -1,6 +1,7 @@
 <!-- A headless closed-loop mission: wildos_sim (world, sensors, robot, local
      planner, lockstep /clock) + the WildOS stack + a global planner.
-     roslaunch wildos mission.launch world:=fence_corridor planner:=straight_to_goal out_dir:=/tmp/m -->
+     roslaunch wildos mission.launch world:=fence_corridor planner:=straight_to_goal out_dir:=/tmp/m
+     roslaunch wildos mission.launch world:=object_search query:="golf cart" out_dir:=/tmp/m -->
 <launch>
   <arg name="world" default="open_field" doc="a name in wildos_sim/worlds, a path to a .yaml world, or procedural_off_road / procedural_urban (generated from seed)"/>
   <arg name="procedural_size" default="200.0" doc="[m] side of a procedural world"/>
@@ -8,7 +9,9 @@
   <arg name="procedural_time_limit" default="900.0" doc="[s] of simulated time in a procedural world"/>
   <arg name="planner" default="scored_graph" doc="scored_graph (WildOS) | vanilla_graphnav | lrn | straight_to_goal | octomap_frontier (dense baseline)"/>
   <arg name="planner_params" default="{}" doc="YAML overriding the planner config, e.g. '{commitment: true}'"/>
-  <arg name="seed" default="0"/>
+  <arg name="seed" default="0"     doc="the simulator's seeds (local planner, oracle noise, procedural worlds, g0 for a query)"/>
+  <arg name="query" default=""     doc="the object to find, named as in the world (empty: the world's goal object); g0 moves with it"/>
+  <arg name="publish_query" default="true" doc="false: someone else publishes the query on 'query' (a test, an operator)"/>
   <arg name="out_dir" default="" doc="where results.json and mission.png go (empty: nowhere)"/>
   <arg name="lockstep" default="true" doc="false: real time"/>
   <arg name="realtime_factor" default="1.0"/>
@@ -45,6 +48,8 @@
     <param name="procedural_time_limit" value="$(arg procedural_time_limit)"/>
     <param name="planner" value="$(arg planner)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="goal_object" type="str" value="$(arg query)"/>
+    <param name="publish_query" value="$(arg publish_query)"/>
     <param name="out_dir" value="$(arg out_dir)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="realtime_factor" value="$(arg realtime_factor)"/>

@@ -45,6 +45,7 @@ add_library(wildos_sim_core
   src/planning/geodesic.cpp
   src/mission/mission_metrics.cpp
   src/mission/goal_reversals.cpp
+  src/mission/goal_estimate_track.cpp
   src/mission/mission_picture.cpp
   src/mission/simulation.cpp
 )

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include <boost/make_shared.hpp>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <visualization_msgs/MarkerArray.h>
@@ -142,8 +143,7 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   if (!goal_estimate_ && !prior_goal_) {
     NODELET_WARN_THROTTLE(kThrottle, "no goal yet (neither a goal estimate nor g0 on prior_goal)");
     status.status = "waiting_for_goal";
-    status_pub_.publish(status);
-    local_goal_pub_.publish(local_goal);
+    publish(std::move(status), local_goal);
     return;
   }
   PlanningProblem problem;
@@ -155,8 +155,7 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   } catch (const std::invalid_argument& e) {
     NODELET_ERROR_THROTTLE(kThrottle, "malformed navigation graph (%s); holding", e.what());
     status.status = "invalid_problem";
-    status_pub_.publish(status);
-    local_goal_pub_.publish(local_goal);
+    publish(std::move(status), local_goal);
     return;
   }
   size_t bad_scores = 0;
@@ -220,16 +219,22 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   status.blacklisted.assign(blacklist_.begin(), blacklist_.end());
   status.planning_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  path_pub_.publish(path);
-  local_goal_pub_.publish(local_goal);
-  status_pub_.publish(status);
   if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data);
+  path_pub_.publish(boost::make_shared<nav_msgs::Path>(std::move(path)));
+  publish(std::move(status), local_goal);
 }
 
 // When the robot has not moved progress_distance within progress_timeout, the
 // frontier it is heading for is blacklisted with the frontier nodes around it:
 // the local planner could not reach it. Measured on the robot, not per frontier,
 // so that a planner switching between two unreachable frontiers is caught too.
+// As shared pointers, never touched again: subscribers in the manager get these very
+// objects (a message published by value is serialised even within the process).
+void PlannerNodelet::publish(wildos_msgs::PlannerStatus status, const geometry_msgs::PoseStamped& local_goal) {
+  status_pub_.publish(boost::make_shared<wildos_msgs::PlannerStatus>(std::move(status)));
+  local_goal_pub_.publish(boost::make_shared<geometry_msgs::PoseStamped>(local_goal));
+}
+
 void PlannerNodelet::updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot,
                                      const ros::Time& now) {
   if (progress_time_.isZero() || (robot - progress_position_).norm() >= progress_distance_ ||

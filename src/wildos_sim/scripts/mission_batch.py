@@ -1,14 +1,17 @@
 #!/usr/bin/python3
-"""Runs worlds x planners x seeds through `wildos mission` and prints mean +- 95 % CI.
+"""Runs worlds x planners x queries x seeds through `wildos mission` and prints mean +- 95 % CI.
 
 Usage: mission_batch.py --wildos PATH --out DIR --worlds a,b --planners p,q --seeds 1,2,3
-                        [--planner-params YAML --label NAME]
-A label names the rows of a planner variant (e.g. "vanilla_graphnav + commitment").
+                        [--queries "orange flag,golf cart"] [--planner-params YAML --label NAME]
+A label names the rows of a planner variant (e.g. "vanilla_graphnav + commitment"). Queries
+name objects of the world (each a row); without them each world's own goal object is searched.
+When the missions triangulated a goal, the table adds the goal estimates' errors.
 """
 import argparse
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -35,6 +38,24 @@ def fmt(values, digits=1):
     return f"{mean:.{digits}f} ± {half:.{digits}f}" if values else "—"
 
 
+def slug(text):
+    return re.sub(r'[^a-z0-9]', '_', text.lower())
+
+
+def tri(result, key):
+    """A field of results.json's "triangulation" object, or None."""
+    return (result.get('triangulation') or {}).get(key)
+
+
+def fmt_some(values, digits=1):
+    """mean ± CI of the values that exist, with how many of the runs had one."""
+    have = [v for v in values if v is not None]
+    if not have:
+        return "—"
+    text = fmt(have, digits)
+    return text if len(have) == len(values) else f"{text} ({len(have)}/{len(values)})"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--wildos', required=True)
@@ -45,41 +66,60 @@ def main():
     ap.add_argument('--planner-params', default='{}')
     ap.add_argument('--label', default='')
     ap.add_argument('--vision', default='none')
+    ap.add_argument('--queries', default='', help='comma-separated object names; empty: the world\'s goal')
     args = ap.parse_args()
     worlds = args.worlds.split(',')
     planners = args.planners.split(',')
+    queries = [q.strip() for q in args.queries.split(',') if q.strip()] or ['']
     seeds = [int(s) for s in args.seeds.split(',')]
     rows = []
     for world in worlds:
         for planner in planners:
-            results = []
-            for seed in seeds:
-                out = os.path.join(args.out, f"{world}_{planner}_{seed}")
-                print(f"== {world} / {planner} / seed {seed}", flush=True)
-                subprocess.run([args.wildos, 'mission', '--world', world, '--planner', planner,
-                                '--seed', str(seed), '--out', out,
-                                '--planner-params', args.planner_params,
-                                '--vision', args.vision], check=False,
-                               env=dict(os.environ, WILDOS_SKIP_BUILD='1'))
-                path = os.path.join(out, 'results.json')
-                if os.path.exists(path):
-                    with open(path) as f:
-                        results.append(json.load(f))
-                else:
-                    print(f"   no results.json in {out}", file=sys.stderr)
-            name = args.label or planner
-            if args.vision != 'none':
-                name += f" (vision {args.vision})"
-            rows.append((world, name, results))
+            for query in queries:
+                results = []
+                for seed in seeds:
+                    tag = f"{world}_{planner}_{slug(query)}_{seed}" if query else f"{world}_{planner}_{seed}"
+                    out = os.path.join(args.out, tag)
+                    print(f"== {world} / {planner} / {query or 'the world goal'} / seed {seed}", flush=True)
+                    subprocess.run([args.wildos, 'mission', '--world', world, '--planner', planner,
+                                    '--seed', str(seed), '--out', out,
+                                    '--planner-params', args.planner_params,
+                                    '--vision', args.vision, '--query', query], check=False,
+                                   env=dict(os.environ, WILDOS_SKIP_BUILD='1'))
+                    path = os.path.join(out, 'results.json')
+                    if os.path.exists(path):
+                        with open(path) as f:
+                            results.append(json.load(f))
+                    else:
+                        print(f"   no results.json in {out}", file=sys.stderr)
+                name = args.label or planner
+                if args.vision != 'none':
+                    name += f" (vision {args.vision})"
+                rows.append((world, name, query, results))
+    with_queries = queries != ['']
+    # The goal estimates' columns, when any mission triangulated a goal.
+    triangulated = any((tri(r, 'estimates') or 0) > 0 for _, _, _, results in rows for r in results)
+    head = "| world | planner | " + ("query | " if with_queries else "") + \
+        "runs | success | path length [m] | time [s] | SPL | stops | reversals |"
+    rule = "|---|---|" + ("---|" if with_queries else "") + "---:|---:|---:|---:|---:|---:|---:|"
+    if triangulated:
+        head += " first estimate: error [m] | at range [m] | error at 50 m [m] | final error [m] | goal switch [s] |"
+        rule += "---:|---:|---:|---:|---:|"
     print()
-    print("| world | planner | runs | success | path length [m] | time [s] | SPL | stops | reversals |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
-    for world, planner, results in rows:
+    print(head)
+    print(rule)
+    for world, planner, query, results in rows:
         ok = [r for r in results if r.get('success')]
-        print(f"| {world} | {planner} | {len(results)} | {len(ok)}/{len(results)} | "
-              f"{fmt([r['path_length_m'] for r in ok])} | {fmt([r['time_s'] for r in ok])} | "
-              f"{fmt([r['spl'] for r in results], 2)} | {fmt([r['stops'] for r in results])} | "
-              f"{fmt([r.get('reversals', 0) for r in results])} |")
+        line = f"| {world} | {planner} | " + (f"{query} | " if with_queries else "") + \
+            f"{len(results)} | {len(ok)}/{len(results)} | " \
+            f"{fmt([r['path_length_m'] for r in ok])} | {fmt([r['time_s'] for r in ok])} | " \
+            f"{fmt([r['spl'] for r in results], 2)} | {fmt([r['stops'] for r in results])} | " \
+            f"{fmt([r.get('reversals', 0) for r in results])} |"
+        if triangulated:
+            line += " " + " | ".join(fmt_some([tri(r, k) for r in results]) for k in (
+                'first_error_m', 'first_range_m', 'error_at_50m_m', 'final_error_m',
+                'goal_switch_time_s')) + " |"
+        print(line)
 
 
 if __name__ == '__main__':

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -245,6 +246,41 @@ TEST(Procedural, RejectsSpecsThatCannotBeMet) {
   ProceduralSpec s = spec(Kind::kOffRoad, 1);
   s.prior_goal_error = -1.0;
   EXPECT_THROW(generateWorld(s), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------- the prior goal g0
+
+TEST(PlacePrior, LiesTheErrorAwayInsideTheExtentAndOutsideObstaclesAndWater) {
+  World w;
+  w.min = Vec2(-30, -30);
+  w.max = Vec2(6, 30);  // cuts off the east of the 10 m circle round the goal
+  Obstacle building;
+  building.kind = ObstacleKind::kBuilding;
+  building.shape = Obstacle::Shape::kBox;
+  building.center = Vec2(0, -15);
+  building.half_size = Vec2(20, 14.5);  // the whole south half of the circle, y < -0.5
+  w.obstacles.push_back(building);
+  GroundRegion pond;
+  pond.ground = GroundClass::kWater;
+  pond.shape = GroundRegion::Shape::kCircle;
+  pond.center = Vec2(-10, 0);
+  pond.radii = Vec2(4, 4);
+  w.ground.push_back(pond);
+  const Vec2 goal(0, 0);
+  std::set<std::pair<double, double>> distinct;
+  for (uint32_t seed = 0; seed < 40; ++seed) {
+    const Vec2 g0 = placePrior(w, goal, 10.0, seed);
+    EXPECT_NEAR((g0 - goal).norm(), 10.0, 1e-9);
+    EXPECT_LE(g0.x(), 6.0) << "seed " << seed;
+    EXPECT_GE(g0.y(), -0.5) << "seed " << seed;
+    EXPECT_TRUE(isTraversable(w.groundAt(g0))) << "seed " << seed;
+    EXPECT_EQ(g0, placePrior(w, goal, 10.0, seed)) << "not deterministic";
+    distinct.insert({g0.x(), g0.y()});
+  }
+  EXPECT_GT(distinct.size(), 10u) << "the seed does not choose the direction";
+  EXPECT_EQ(placePrior(w, goal, 0.0, 3), goal);
+  // A circle that lies wholly inside the building: no g0 fits.
+  EXPECT_THROW(placePrior(w, Vec2(0, -15), 5.0, 1), std::invalid_argument);
 }
 
 TEST(Reachability, NeedsAnOpeningTwiceTheClearanceWide) {

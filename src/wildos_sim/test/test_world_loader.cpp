@@ -294,6 +294,59 @@ TEST(Scenarios, ObjectSearchGoesAbout150mFromTheAlleyToTheSignWithG0Off) {
   EXPECT_GE(w.objects.size(), 3u);  // distractors for the open-vocabulary search
 }
 
+// ---------------------------------------------------------------- another goal object (a query)
+
+TEST(GoalObject, MovesTheGoalAndPlacesG0AsFarFromItAsTheWorldsOwnG0) {
+  const World own = scenario("object_search");
+  const double error = (own.mission.prior_goal - own.goalPosition()).norm();
+  EXPECT_NEAR(error, 17.7, 0.05);
+  for (const TargetObject& target : own.objects) {
+    if (target.name == own.mission.goal_object) continue;
+    std::set<std::pair<double, double>> directions;
+    for (uint32_t seed = 1; seed <= 6; ++seed) {
+      World w = own;
+      setGoalObject(w, target.name, seed);
+      EXPECT_EQ(w.mission.goal_object, target.name);
+      EXPECT_EQ(w.goalPosition(), target.position);
+      const Vec2 g0 = w.mission.prior_goal;
+      EXPECT_NEAR((g0 - target.position).norm(), error, 1e-9) << target.name;
+      EXPECT_TRUE(g0.x() >= w.min.x() && g0.y() >= w.min.y() && g0.x() <= w.max.x() &&
+                  g0.y() <= w.max.y()) << target.name << " seed " << seed;
+      EXPECT_FALSE(blockedByAnyObstacle(w, g0)) << target.name << " seed " << seed;
+      EXPECT_TRUE(isTraversable(w.groundAt(g0)));
+      EXPECT_EQ(w.mission.start, own.mission.start);  // the rest of the mission stays
+      EXPECT_EQ(w.mission.time_limit, own.mission.time_limit);
+      World again = own;
+      setGoalObject(again, target.name, seed);
+      EXPECT_EQ(again.mission.prior_goal, g0) << "the same seed must give the same g0";
+      directions.insert({g0.x(), g0.y()});
+    }
+    EXPECT_GE(directions.size(), 4u) << target.name << ": the seed does not choose the direction";
+  }
+}
+
+TEST(GoalObject, TheWorldsOwnGoalObjectChangesNothing) {
+  World w = scenario("object_search");
+  const Mission before = w.mission;
+  setGoalObject(w, before.goal_object, 5);
+  EXPECT_EQ(w.mission.goal_object, before.goal_object);
+  EXPECT_EQ(w.mission.prior_goal, before.prior_goal);
+}
+
+TEST(GoalObject, AnUnknownNameIsAnErrorThatNamesTheObjects) {
+  World w = scenario("object_search");
+  try {
+    setGoalObject(w, "water tank", 1);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'water tank'"), std::string::npos) << what;
+    for (const TargetObject& o : w.objects)
+      EXPECT_NE(what.find("'" + o.name + "'"), std::string::npos) << what;
+  }
+  EXPECT_EQ(w.mission.goal_object, "red sign with a logo");  // unchanged
+}
+
 // ---------------------------------------------------------------- errors
 
 TEST(WorldLoader, NamesTheFileAndLineOfEachError) {

@@ -18,6 +18,7 @@
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <wildos_msgs/NavGraph.h>
+#include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/ScoredNavGraph.h>
 
 #include "wildos_planner/global_planner.h"
@@ -40,6 +41,7 @@ class PlannerNodelet : public nodelet::Nodelet {
             const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins);
   void updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot, const ros::Time& now);
   void publishMarkers(const std_msgs::Header& header, const PlannerData& data);
+  void publish(wildos_msgs::PlannerStatus status, const geometry_msgs::PoseStamped& local_goal);
 
   pluginlib::ClassLoader<GlobalPlanner> loader_;
   boost::shared_ptr<GlobalPlanner> planner_;

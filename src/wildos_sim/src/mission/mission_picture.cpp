@@ -50,7 +50,16 @@ cv::Mat drawMission(const World& world, const WorldRaster& raster, const Mission
   cv::drawMarker(img, px(goal), cv::Scalar(0, 0, 200), cv::MARKER_STAR, 2 * mark, 2);
   cv::drawMarker(img, px(world.mission.prior_goal), cv::Scalar(160, 0, 160),
                  cv::MARKER_TILTED_CROSS, 2 * mark, 2);
-  if (d.estimate) cv::circle(img, px(*d.estimate), mark, cv::Scalar(255, 255, 0), -1, cv::LINE_AA);
+  const cv::Scalar cyan(255, 255, 0), dark_cyan(120, 120, 0);
+  const int dot = std::max(2, mark / 4);
+  for (const Vec2& e : d.estimate_trail) {
+    cv::circle(img, px(e), dot, cyan, -1, cv::LINE_AA);
+    cv::circle(img, px(e), dot, dark_cyan, 1, cv::LINE_AA);  // visible on pale ground
+  }
+  if (d.estimate) {
+    cv::circle(img, px(*d.estimate), mark, cyan, -1, cv::LINE_AA);
+    cv::circle(img, px(*d.estimate), mark, dark_cyan, 2, cv::LINE_AA);
+  }
   if (!d.trajectory.empty()) {
     cv::circle(img, px(d.trajectory.front()), mark / 2 + 2, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
     cv::circle(img, px(d.trajectory.back()), mark / 2 + 2, cv::Scalar(0, 140, 255), -1, cv::LINE_AA);

@@ -244,8 +244,12 @@ const wildos::LocalMap& Simulation::senseLocalMap() {
 }
 
 const std::vector<CameraFrame>& Simulation::renderCameras() {
+  return renderCameras(world_.mission.goal_object);
+}
+
+const std::vector<CameraFrame>& Simulation::renderCameras(const std::string& mask_object) {
   const auto t0 = Clock::now();
-  renderer_.renderRig(rig_, robot_.pose(), frames_, world_.mission.goal_object);
+  renderer_.renderRig(rig_, robot_.pose(), frames_, mask_object);
   accumulate(times_.cameras_ms, times_.camera_frames, msSince(t0));
   return frames_;
 }

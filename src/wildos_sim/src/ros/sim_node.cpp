@@ -3,8 +3,11 @@
 // map -> odom -> base_link -> sensors, /clock), takes the stack's local goal,
 // and at the end writes results.json and mission.png. In lockstep mode (the
 // default) simulated time advances only once the stack has answered the latest
-// local map, so a mission does not depend on how busy the machine is.
+// local map, so a mission does not depend on how busy the machine is. It publishes the
+// operator's query (the goal object's name; ~goal_object asks for another object of the
+// world) and records the goal estimates against the true object (results.json).
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <optional>
 #include <fstream>
@@ -31,9 +34,11 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <wildos_msgs/NavGraph.h>
+#include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/VisionMaps.h>
 
 #include "wildos_core/synthetic/synthetic_scene.h"
+#include "wildos_sim/mission/goal_estimate_track.h"
 #include "wildos_sim/mission/mission_picture.h"
 #include "wildos_sim/mission/simulation.h"
 #include "wildos_sim/world/procedural.h"
@@ -59,6 +64,15 @@ geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& t, const st
   out.transform.rotation.y = q.y();
   out.transform.rotation.z = q.z();
   out.transform.rotation.w = q.w();
+  return out;
+}
+
+std::string jsonEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
   return out;
 }
 
@@ -125,10 +139,24 @@ class SimNode {
       ROS_FATAL("wildos_sim: cannot load the world: %s", e.what());
       return 1;
     }
-    ROS_INFO("wildos_sim: world '%s' (%.0f x %.0f m, %zu obstacles), goal '%s', %s",
+    // Another object of the world as the goal (./wildos mission --query): g0 moves with it.
+    std::string goal_object;
+    pnh_.param<std::string>("goal_object", goal_object, "");
+    if (!goal_object.empty()) {
+      try {
+        setGoalObject(world, goal_object, static_cast<uint32_t>(seed));
+      } catch (const std::invalid_argument& e) {
+        ROS_FATAL("wildos_sim: ~goal_object: %s", e.what());
+        return 1;
+      }
+    }
+    ROS_INFO("wildos_sim: world '%s' (%.0f x %.0f m, %zu obstacles), goal '%s' at (%.1f, %.1f), "
+             "g0 (%.1f, %.1f), %s",
              world.name.c_str(), world.max.x() - world.min.x(), world.max.y() - world.min.y(),
-             world.obstacles.size(), world.mission.goal_object.c_str(),
+             world.obstacles.size(), world.mission.goal_object.c_str(), world.goalPosition().x(),
+             world.goalPosition().y(), world.mission.prior_goal.x(), world.mission.prior_goal.y(),
              lockstep_ ? "lockstep" : "real time");
+    track_ = std::make_unique<GoalEstimateTrack>(world.goalPosition());
     sim_ = std::make_unique<Simulation>(std::move(world), config);
 
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
@@ -185,15 +213,22 @@ class SimNode {
     goal_sub_ = nh_.subscribe("local_goal", 1, &SimNode::onLocalGoal, this);
     graph_sub_ = nh_.subscribe("nav_graph", 1, &SimNode::onGraph, this);
     if (vision_ack_.wanted) vision_sub_ = nh_.subscribe("vision_maps", 1, &SimNode::onVisionMaps, this);
-    // The operator's text query: the name of the mission's goal object (latched).
+    // The operator's text query: the name of the mission's goal object (latched), unless
+    // someone else (a test, an operator) publishes it. The oracle vision and the rendered
+    // object mask follow the latest query heard, as a vision model would.
     bool publish_query = true;
     pnh_.param("publish_query", publish_query, publish_query);
+    query_sub_ = nh_.subscribe("query", 1, &SimNode::onQuery, this);
     if (publish_query) {
       query_pub_ = nh_.advertise<std_msgs::String>("query", 1, true);
       std_msgs::String query;
       query.data = sim_->world().mission.goal_object;
       query_pub_.publish(query);
+      query_ = query.data;
     }
+    // The triangulation's estimates and the planner's goal, for results.json.
+    estimate_sub_ = nh_.subscribe("goal_estimate", 10, &SimNode::onGoalEstimate, this);
+    status_sub_ = nh_.subscribe("planner_status", 10, &SimNode::onPlannerStatus, this);
     publishStatic();
 
     ros::AsyncSpinner spinner(2);
@@ -236,6 +271,26 @@ class SimNode {
     std::lock_guard<std::mutex> lock(mutex_);
     vision_ack_.heard(maps->header.stamp);
   }
+  void onQuery(const std_msgs::String::ConstPtr& query) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (query->data == query_) return;
+    query_ = query->data;
+    if (!sim_->world().object(query_))
+      ROS_WARN("wildos_sim: query '%s' names no object of world '%s'; the oracle vision sees no "
+               "object", query_.c_str(), sim_->world().name.c_str());
+    else
+      ROS_INFO("wildos_sim: query '%s'", query_.c_str());
+  }
+  // Queued for the simulation thread, which knows where the robot is.
+  void onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& goal) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_estimates_.emplace_back(goal->pose.position.x, goal->pose.position.y);
+  }
+  void onPlannerStatus(const wildos_msgs::PlannerStatus::ConstPtr& status) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_sources_.emplace_back(status->header.stamp.toSec(), status->goal_source == "estimate");
+  }
+  void trackEstimates();
 
   void publishStatic();
   void loop();
@@ -271,8 +326,12 @@ class SimNode {
   };
   Ack graph_ack_{"navigation graph"}, goal_ack_{"local goal"}, vision_ack_{"vision maps"};
   double camera_stamp_ = -1.0;  // the latest camera set, which the vision maps must answer
-  ros::Subscriber vision_sub_;
+  ros::Subscriber vision_sub_, query_sub_, estimate_sub_, status_sub_;
   ros::Publisher query_pub_;
+  std::string query_;  // the latest query heard (or published)
+  std::unique_ptr<GoalEstimateTrack> track_;
+  std::vector<Vec2> pending_estimates_;
+  std::vector<std::pair<double, bool>> pending_sources_;  // (stamp, planned on an estimate)
   tf2_ros::StaticTransformBroadcaster static_tf_;
   tf2_ros::TransformBroadcaster tf_;
   std::mutex mutex_;
@@ -353,7 +412,12 @@ void SimNode::publishLocalMap(const ros::Time& stamp) {
 }
 
 void SimNode::publishCameras(const ros::Time& stamp) {
-  const std::vector<CameraFrame>& frames = sim_->renderCameras();
+  std::string query;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    query = query_;
+  }
+  const std::vector<CameraFrame>& frames = sim_->renderCameras(query);
   for (size_t i = 0; i < frames.size() && i < cameras_.size(); ++i) {
     const CameraFrame& f = frames[i];
     const CameraPubs& pubs = cameras_[i];
@@ -369,7 +433,7 @@ void SimNode::publishCameras(const ros::Time& stamp) {
     pubs.frontier.publish(toImage(header, f.width, f.height, "mono8", f.frontier, 1));
     pubs.object.publish(toImage(header, f.width, f.height, "mono8", f.object_mask, 1));
   }
-  if (oracle_) oracle_->publish(stamp, frames, sim_->rig(), sim_->pose(), sim_->world().mission.goal_object);
+  if (oracle_) oracle_->publish(stamp, frames, sim_->rig(), sim_->pose(), query);
 }
 
 void SimNode::publishLidar(const ros::Time& stamp) {
@@ -427,6 +491,33 @@ void SimNode::waitForAcks(const ros::Time& stamp) {
   }
 }
 
+void SimNode::trackEstimates() {
+  const wildos::Pose2D& p = sim_->pose();
+  const Vec2 robot(p.x, p.y);
+  std::vector<Vec2> estimates;
+  std::vector<std::pair<double, bool>> sources;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    estimates.swap(pending_estimates_);
+    sources.swap(pending_sources_);
+  }
+  track_->addRobot(sim_->time(), robot);
+  for (const Vec2& e : estimates) {
+    const bool first = track_->estimates().empty();
+    track_->addEstimate(sim_->time(), robot, e);
+    if (first && !track_->estimates().empty())
+      ROS_INFO("[sim %6.1f s] first goal estimate (%.1f, %.1f): %.1f m off the %s, %.1f m away",
+               sim_->time(), e.x(), e.y(), track_->estimates().back().error_m,
+               sim_->world().mission.goal_object.c_str(), track_->estimates().back().range_m);
+  }
+  for (const auto& [stamp, from_estimate] : sources) {
+    const bool switched = track_->switchTime().has_value();
+    track_->addGoalSource(stamp, from_estimate);
+    if (!switched && track_->switchTime())
+      ROS_INFO("[sim %6.1f s] the planner's goal switched from g0 to the estimate", *track_->switchTime());
+  }
+}
+
 void SimNode::loop() {
   double next_progress = 0.0;
   const ros::WallTime wall_start = ros::WallTime::now();
@@ -440,6 +531,7 @@ void SimNode::loop() {
       pending_command_.reset();
     }
     const Simulation::Due due = sim_->step();
+    trackEstimates();
     const ros::Time stamp(sim_->time());
     publishClock();
     publishPose(stamp);
@@ -469,11 +561,14 @@ void SimNode::loop() {
       next_progress += progress_period_;
       const auto status = sim_->localPlanStatus();
       const auto goal = sim_->localGoal();
+      const auto estimate = track_->last();
+      char off[32] = "none";
+      if (estimate) std::snprintf(off, sizeof(off), "%.1f m off", estimate->error_m);
       ROS_INFO("[sim %6.1f s] at (%.1f, %.1f), driven %6.1f m, %6.1f m to the goal, local goal "
-               "(%.1f, %.1f), local planner: %s",
+               "(%.1f, %.1f), local planner: %s, goal estimate %s",
                sim_->time(), sim_->pose().x, sim_->pose().y, sim_->report().path_length_m,
                sim_->distanceToGoal(), goal ? goal->x() : NAN, goal ? goal->y() : NAN,
-               status ? statusName(*status) : "waiting for a local goal");
+               status ? statusName(*status) : "waiting for a local goal", off);
     }
   }
 }
@@ -487,11 +582,20 @@ void SimNode::finish(const std::string& out_dir, const std::string& planner, int
   outcome.data = outcomeName(r.outcome);
   outcome_pub_.publish(outcome);
   if (out_dir.empty()) return;
+  std::string query;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    query = query_;
+  }
+  const Mission& mission = sim_->world().mission;
   std::ofstream json(out_dir + "/results.json");
   json << std::setprecision(6) << "{\n"
        << "  \"world\": \"" << sim_->world().name << "\",\n"
        << "  \"planner\": \"" << planner << "\",\n"
        << "  \"seed\": " << seed << ",\n"
+       << "  \"query\": \"" << jsonEscape(query) << "\",\n"
+       << "  \"goal_object\": \"" << jsonEscape(mission.goal_object) << "\",\n"
+       << "  \"prior_goal\": [" << mission.prior_goal.x() << ", " << mission.prior_goal.y() << "],\n"
        << "  \"success\": " << (r.outcome == MissionOutcome::kSuccess ? "true" : "false") << ",\n"
        << "  \"outcome\": \"" << outcomeName(r.outcome) << "\",\n"
        << "  \"time_s\": " << r.time_s << ",\n"
@@ -504,10 +608,14 @@ void SimNode::finish(const std::string& out_dir, const std::string& planner, int
        << "  \"compute_ms\": {\"local_map\": " << r.times.local_map_ms
        << ", \"cameras\": " << r.times.cameras_ms << ", \"lidar\": " << r.times.lidar_ms
        << ", \"local_planner\": " << r.times.local_planner_ms
-       << ", \"navgraph_update\": " << graph_update_ms_ << "}\n"
-       << "}\n";
+       << ", \"navgraph_update\": " << graph_update_ms_ << "},\n"
+       << "  \"triangulation\": ";
+  track_->writeJson(json);
+  json << "\n}\n";
   MissionDrawing drawing;
   drawing.trajectory = sim_->trajectory();
+  for (const GoalEstimateTrack::Estimate& e : track_->estimates()) drawing.estimate_trail.push_back(e.position);
+  if (const auto last = track_->last()) drawing.estimate = last->position;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (graph_) {
@@ -523,7 +631,7 @@ void SimNode::finish(const std::string& out_dir, const std::string& planner, int
     }
   }
   std::ostringstream caption;
-  caption << sim_->world().name << " | " << planner << " | seed " << seed << " | "
+  caption << sim_->world().name << " | " << planner << " | '" << query << "' | seed " << seed << " | "
           << outcomeName(r.outcome) << " after " << std::fixed << std::setprecision(1) << r.time_s
           << " s, " << r.path_length_m << " m, SPL " << std::setprecision(2) << r.spl;
   drawing.caption = caption.str();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <queue>
 #include <random>
@@ -405,14 +406,22 @@ void clearAlong(World& world, const std::vector<Vec2>& line, double half_width) 
                      world.ground.end());
 }
 
-Vec2 placePrior(Rng& rng, const World& world, const Vec2& goal, double error) {
+// g0 `error` from the goal, trying 64 directions from a0 on: the first inside the extent,
+// on traversable ground and outside every obstacle (a g0 inside a building or a pond would
+// be a prior no operator gives).
+Vec2 placePriorFrom(const World& world, const Vec2& goal, double error, double a0) {
   if (error <= 0) return goal;
-  const double a0 = rng.angle();
   for (int k = 0; k < 64; ++k) {
     const Vec2 g0 = goal + error * direction(a0 + k * (2.0 * kPi / 64.0));
-    if (insideBox(g0, world.min, world.max, 0.0)) return g0;
+    if (!insideBox(g0, world.min, world.max, 0.0) || !isTraversable(world.groundAt(g0))) continue;
+    if (std::none_of(world.obstacles.begin(), world.obstacles.end(),
+                     [&](const Obstacle& o) { return o.footprintContains(g0); }))
+      return g0;
   }
-  throw std::invalid_argument("generateWorld: prior_goal_error does not fit in the extent");
+  char what[160];
+  std::snprintf(what, sizeof(what), "no prior goal %.1f m from (%.1f, %.1f) lies inside the extent, "
+                "on traversable ground and outside every obstacle", error, goal.x(), goal.y());
+  throw std::invalid_argument(what);
 }
 
 GroundRegion ellipseRegion(GroundClass ground, const Vec2& c, const Vec2& radii, double yaw) {
@@ -1114,7 +1123,7 @@ World generateWorld(const ProceduralSpec& spec) {
                 : generateUrban(spec, rng, route, route_half_width);
   w.mission.d_reach = spec.d_reach;
   w.mission.time_limit = spec.time_limit;
-  w.mission.prior_goal = placePrior(rng, w, w.goalPosition(), spec.prior_goal_error);
+  w.mission.prior_goal = placePriorFrom(w, w.goalPosition(), spec.prior_goal_error, rng.angle());
 
   // The generator's own route is kept free first; the straight line is the last resort.
   const double margin = spec.clearance + 2.0 * spec.check_resolution + 0.5;
@@ -1127,6 +1136,27 @@ World generateWorld(const ProceduralSpec& spec) {
     }
   }
   return w;
+}
+
+Vec2 placePrior(const World& world, const Vec2& goal, double error, uint32_t seed) {
+  Rng rng(seed);
+  return placePriorFrom(world, goal, error, rng.angle());
+}
+
+void setGoalObject(World& world, const std::string& goal_object, uint32_t seed) {
+  if (goal_object == world.mission.goal_object) return;
+  const TargetObject* target = world.object(goal_object);
+  if (!target) {
+    std::string names;
+    for (const TargetObject& o : world.objects) names += (names.empty() ? "'" : ", '") + o.name + "'";
+    throw std::invalid_argument("goal object '" + goal_object + "' names no object of world '" +
+                                world.name + "' (objects: " + (names.empty() ? "none" : names) + ")");
+  }
+  const double error = (world.mission.prior_goal - world.goalPosition()).norm();
+  const Vec2 goal = target->position;
+  world.mission.prior_goal = placePrior(world, goal, error, seed);
+  world.mission.goal_object = goal_object;
+  world.mission.goal_point.reset();
 }
 
 }  // namespace wildos_sim

@@ -1,6 +1,7 @@
 // Top-down picture of a mission: the true world (ground classes, obstacles,
 // objects), the robot's trajectory, the final navigation graph in the paper's
-// colours, the goal, the prior goal g0 and the goal estimate.
+// colours, the goal, the prior goal g0 and the goal estimates (a trail of small cyan
+// marks, the last one larger: the paper's object-search figure).
 #pragma once
 
 #include <optional>
@@ -24,6 +25,7 @@ struct MissionDrawing {
   std::vector<Vec2> trajectory;
   GraphDrawing graph;
   std::optional<Vec2> estimate;  // triangulated goal, when there is one
+  std::vector<Vec2> estimate_trail;  // every goal estimate in order: small cyan marks
   std::string caption;
 };
 

@@ -101,6 +101,9 @@ class Simulation {
 
   const wildos::LocalMap& senseLocalMap();           // fused like elevation mapping
   const std::vector<CameraFrame>& renderCameras();
+  // The same, with the object mask of the object named `mask_object` (the query being
+  // answered; none when it names no object) instead of the goal object's.
+  const std::vector<CameraFrame>& renderCameras(const std::string& mask_object);
   const std::vector<LidarPoint>& scanLidar();
 
   double time() const { return time_; }

@@ -112,6 +112,19 @@ struct ProceduralSpec {
   double time_limit = 900.0;
 };
 
+// The prior goal g0 for a goal: `error` [m] from it in a direction drawn from `seed`, or the
+// next of 64 directions round from there whose point lies inside the extent, on traversable
+// ground and outside every obstacle. error <= 0 gives the goal itself. Throws
+// std::invalid_argument when no direction fits.
+Vec2 placePrior(const World& world, const Vec2& goal, double error, uint32_t seed);
+
+// Makes the object named `goal_object` the mission's goal (the operator asks for another object
+// of the same world): g0 moves to placePrior() around it, as far from it as the world's own g0
+// lies from the world's own goal, in a direction drawn from `seed`. The world's own goal object
+// leaves the mission unchanged. Throws std::invalid_argument naming the world's objects when
+// `goal_object` is none of them.
+void setGoalObject(World& world, const std::string& goal_object, uint32_t seed);
+
 // Throws std::invalid_argument when the spec cannot be met (e.g. goal_distance does not fit
 // the extent). Start and goal lie on free traversable ground, goal_distance apart, with a
 // connection that keeps `clearance`; the goal object stands at the goal and g0 lies
