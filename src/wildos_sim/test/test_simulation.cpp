@@ -116,3 +116,38 @@ TEST(Simulation, ObeysExternalVelocityCommandsAndStopsWhenTheyCease) {
   EXPECT_NEAR(sim.command().v, 0.0, 1e-12);
   EXPECT_LT(sim.pose().y, 1.6);
 }
+
+// The object mask answers the query being asked, which need not be the mission's goal.
+TEST(Simulation, MasksTheObjectTheQueryNames) {
+  World w = parseWorld(R"(
+name: two
+extent: {min: [-20, -20], max: [20, 40]}
+objects:
+  - {name: orange flag, shape: cylinder, position: [-3, 15], radius: 0.5, height: 2.0}
+  - {name: golf cart, shape: box, position: [3, 15], size: [2.4, 1.3], height: 1.8}
+mission: {start: [0, 0], start_yaw_deg: 90, goal_object: orange flag, prior_goal: [0, 25]}
+)", "two");
+  SimulationConfig config = fastConfig();
+  config.cameras = true;
+  config.rig.width = 160;
+  config.rig.height = 90;
+  Simulation sim(w, config);
+  const size_t front = 1;  // left, front, right
+  // Mask pixels left (u < W/2) and right of the image centre.
+  auto masked = [&](const std::vector<CameraFrame>& frames, int& left, int& right) {
+    left = right = 0;
+    const CameraFrame& f = frames.at(front);
+    for (int v = 0; v < f.height; ++v)
+      for (int u = 0; u < f.width; ++u)
+        if (f.object_mask[v * f.width + u]) (u < f.width / 2 ? left : right)++;
+  };
+  int left = 0, right = 0;
+  masked(sim.renderCameras(), left, right);  // the goal object, the flag on the left
+  EXPECT_GT(left, 0);
+  EXPECT_EQ(right, 0);
+  masked(sim.renderCameras("golf cart"), left, right);
+  EXPECT_EQ(left, 0);
+  EXPECT_GT(right, 0);
+  masked(sim.renderCameras("water tank"), left, right);  // no such object: nothing
+  EXPECT_EQ(left + right, 0);
+}

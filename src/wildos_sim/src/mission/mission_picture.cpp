@@ -51,7 +51,7 @@ cv::Mat drawMission(const World& world, const WorldRaster& raster, const Mission
   cv::drawMarker(img, px(world.mission.prior_goal), cv::Scalar(160, 0, 160),
                  cv::MARKER_TILTED_CROSS, 2 * mark, 2);
   const cv::Scalar cyan(255, 255, 0), dark_cyan(120, 120, 0);
-  const int dot = std::max(2, mark / 4);
+  const int dot = std::max(3, mark / 3);
   for (const Vec2& e : d.estimate_trail) {
     cv::circle(img, px(e), dot, cyan, -1, cv::LINE_AA);
     cv::circle(img, px(e), dot, dark_cyan, 1, cv::LINE_AA);  // visible on pale ground

@@ -288,7 +288,7 @@ class SimNode {
   }
   void onPlannerStatus(const wildos_msgs::PlannerStatus::ConstPtr& status) {
     std::lock_guard<std::mutex> lock(mutex_);
-    pending_sources_.emplace_back(status->header.stamp.toSec(), status->goal_source == "estimate");
+    pending_sources_.push_back(status->goal_source == "estimate");
   }
   void trackEstimates();
 
@@ -331,7 +331,7 @@ class SimNode {
   std::string query_;  // the latest query heard (or published)
   std::unique_ptr<GoalEstimateTrack> track_;
   std::vector<Vec2> pending_estimates_;
-  std::vector<std::pair<double, bool>> pending_sources_;  // (stamp, planned on an estimate)
+  std::vector<bool> pending_sources_;  // planned on an estimate?
   tf2_ros::StaticTransformBroadcaster static_tf_;
   tf2_ros::TransformBroadcaster tf_;
   std::mutex mutex_;
@@ -495,7 +495,7 @@ void SimNode::trackEstimates() {
   const wildos::Pose2D& p = sim_->pose();
   const Vec2 robot(p.x, p.y);
   std::vector<Vec2> estimates;
-  std::vector<std::pair<double, bool>> sources;
+  std::vector<bool> sources;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     estimates.swap(pending_estimates_);
@@ -510,9 +510,10 @@ void SimNode::trackEstimates() {
                sim_->time(), e.x(), e.y(), track_->estimates().back().error_m,
                sim_->world().mission.goal_object.c_str(), track_->estimates().back().range_m);
   }
-  for (const auto& [stamp, from_estimate] : sources) {
+  // Both in the simulated time they were heard at, so that they compare.
+  for (const bool from_estimate : sources) {
     const bool switched = track_->switchTime().has_value();
-    track_->addGoalSource(stamp, from_estimate);
+    track_->addGoalSource(sim_->time(), from_estimate);
     if (!switched && track_->switchTime())
       ROS_INFO("[sim %6.1f s] the planner's goal switched from g0 to the estimate", *track_->switchTime());
   }
