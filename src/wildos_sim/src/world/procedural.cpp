@@ -406,17 +406,26 @@ void clearAlong(World& world, const std::vector<Vec2>& line, double half_width) 
                      world.ground.end());
 }
 
-// g0 `error` from the goal, trying 64 directions from a0 on: the first inside the extent,
-// on traversable ground and outside every obstacle (a g0 inside a building or a pond would
-// be a prior no operator gives).
-Vec2 placePriorFrom(const World& world, const Vec2& goal, double error, double a0) {
+// g0 `error` from the goal in a direction drawn from rng: the first draw whose point lies
+// inside the extent, on traversable ground and outside every obstacle (a g0 inside a building
+// or a pond would be a prior no operator gives). Redrawing keeps the direction uniform over
+// the free ones; a sweep of whole degrees settles the rare case where draws keep missing.
+Vec2 placePriorFrom(const World& world, const Vec2& goal, double error, Rng& rng) {
   if (error <= 0) return goal;
-  for (int k = 0; k < 64; ++k) {
-    const Vec2 g0 = goal + error * direction(a0 + k * (2.0 * kPi / 64.0));
-    if (!insideBox(g0, world.min, world.max, 0.0) || !isTraversable(world.groundAt(g0))) continue;
-    if (std::none_of(world.obstacles.begin(), world.obstacles.end(),
-                     [&](const Obstacle& o) { return o.footprintContains(g0); }))
-      return g0;
+  auto fits = [&](const Vec2& g0) {
+    return insideBox(g0, world.min, world.max, 0.0) && isTraversable(world.groundAt(g0)) &&
+           std::none_of(world.obstacles.begin(), world.obstacles.end(),
+                        [&](const Obstacle& o) { return o.footprintContains(g0); });
+  };
+  const double a0 = rng.angle();
+  if (fits(goal + error * direction(a0))) return goal + error * direction(a0);
+  for (int k = 0; k < 256; ++k) {
+    const Vec2 g0 = goal + error * direction(rng.angle());
+    if (fits(g0)) return g0;
+  }
+  for (int k = 1; k < 360; ++k) {
+    const Vec2 g0 = goal + error * direction(a0 + k * kPi / 180.0);
+    if (fits(g0)) return g0;
   }
   char what[160];
   std::snprintf(what, sizeof(what), "no prior goal %.1f m from (%.1f, %.1f) lies inside the extent, "
@@ -1123,7 +1132,7 @@ World generateWorld(const ProceduralSpec& spec) {
                 : generateUrban(spec, rng, route, route_half_width);
   w.mission.d_reach = spec.d_reach;
   w.mission.time_limit = spec.time_limit;
-  w.mission.prior_goal = placePriorFrom(w, w.goalPosition(), spec.prior_goal_error, rng.angle());
+  w.mission.prior_goal = placePriorFrom(w, w.goalPosition(), spec.prior_goal_error, rng);
 
   // The generator's own route is kept free first; the straight line is the last resort.
   const double margin = spec.clearance + 2.0 * spec.check_resolution + 0.5;
@@ -1139,8 +1148,13 @@ World generateWorld(const ProceduralSpec& spec) {
 }
 
 Vec2 placePrior(const World& world, const Vec2& goal, double error, uint32_t seed) {
-  Rng rng(seed);
-  return placePriorFrom(world, goal, error, rng.angle());
+  // mt19937's first draws of neighbouring seeds lie close together (seeds 1 and 2 gave
+  // directions 7 degrees apart): spread the seed first (splitmix64's finaliser).
+  uint64_t z = seed + 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  Rng rng(static_cast<uint32_t>(z ^ (z >> 31)));
+  return placePriorFrom(world, goal, error, rng);
 }
 
 void setGoalObject(World& world, const std::string& goal_object, uint32_t seed) {

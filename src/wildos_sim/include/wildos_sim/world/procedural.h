@@ -112,10 +112,10 @@ struct ProceduralSpec {
   double time_limit = 900.0;
 };
 
-// The prior goal g0 for a goal: `error` [m] from it in a direction drawn from `seed`, or the
-// next of 64 directions round from there whose point lies inside the extent, on traversable
-// ground and outside every obstacle. error <= 0 gives the goal itself. Throws
-// std::invalid_argument when no direction fits.
+// The prior goal g0 for a goal: `error` [m] from it in a direction drawn from `seed`, uniform
+// over the directions whose point lies inside the extent, on traversable ground and outside
+// every obstacle. error <= 0 gives the goal itself. Throws std::invalid_argument when no
+// direction fits.
 Vec2 placePrior(const World& world, const Vec2& goal, double error, uint32_t seed);
 
 // Makes the object named `goal_object` the mission's goal (the operator asks for another object
