@@ -278,9 +278,11 @@ TEST(StackObjectSearch, SubscribersInTheManagerShareOneObjectPerMessage) {
     compare(watch.probe_a, watch.probe_far, topic, &Probe::in, far_keys, far_same);
     ROS_INFO("%s: %zu messages both probes in the manager saw, %zu at the same address; %zu also seen "
              "in the second manager, %zu at the same address there", topic.c_str(), keys, same, far_keys, far_same);
-    EXPECT_GE(keys, topic == "goal_estimate" ? 1u : 5u) << topic << ": too few messages compared";
+    // Without an estimate (the mission test fails then) there is no goal_estimate to compare.
+    const size_t least = topic != "goal_estimate" ? 5u : watch.estimates > 0 ? 1u : 0u;
+    EXPECT_GE(keys, least) << topic << ": too few messages compared";
     EXPECT_EQ(same, keys) << topic << ": the probes in the manager were handed different objects";
-    EXPECT_GE(far_keys, 1u) << topic;
+    EXPECT_GE(far_keys, std::min<size_t>(least, 1u)) << topic;
     EXPECT_EQ(far_same, 0u) << topic << ": the second manager shares the address (the check is blind)";
   }
 }
