@@ -66,7 +66,11 @@ cv::Mat drawMission(const World& world, const WorldRaster& raster, const Mission
   }
   if (!d.caption.empty()) {
     cv::rectangle(img, cv::Point(0, 0), cv::Point(w, 28), cv::Scalar(255, 255, 255), -1);
-    cv::putText(img, d.caption, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55,
+    // Smaller type for a long caption (a query in it) on a narrow picture.
+    int baseline = 0;
+    const double width = cv::getTextSize(d.caption, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &baseline).width;
+    const double scale = 0.55 * std::min(1.0, (w - 16) / std::max(1.0, width));
+    cv::putText(img, d.caption, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, scale,
                 cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
   }
   return img;
