@@ -283,8 +283,15 @@ class SimNode {
   }
   // Queued for the simulation thread, which knows where the robot is.
   void onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& goal) {
+    const Vec2 p(goal->pose.position.x, goal->pose.position.y);
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || goal->header.frame_id != fixed_frame_) {
+      ROS_WARN_THROTTLE(5.0, "wildos_sim: goal_estimate (%.1f, %.1f) in frame '%s' is not a finite "
+                        "point in '%s'; not recorded", p.x(), p.y(), goal->header.frame_id.c_str(),
+                        fixed_frame_.c_str());
+      return;
+    }
     std::lock_guard<std::mutex> lock(mutex_);
-    pending_estimates_.emplace_back(goal->pose.position.x, goal->pose.position.y);
+    pending_estimates_.push_back(p);
   }
   void onPlannerStatus(const wildos_msgs::PlannerStatus::ConstPtr& status) {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -1,8 +1,8 @@
 // GoalEstimateTrack: how the goal triangulation's estimates (paper Sec. IV-D) closed in
 // on the true object over a mission, for results.json and the mission picture: the first
 // estimate (its error, and the robot's range to the object when it came), the latest
-// estimate when the robot first came within near_range of the object (50 m: the LiDAR's
-// range, so until then only the cameras can have placed it), the last estimate, and the
+// estimate when the robot first came within near_range of the object (50 m, the LiDAR's
+// range: farther away only the cameras can place it), the last estimate, and the
 // time the planner's goal switched from g0 to an estimate. Errors and ranges are planar
 // (the planner plans in x, y) and measured to the object's centre. ROS-free: the
 // simulator node feeds it in simulated time.
