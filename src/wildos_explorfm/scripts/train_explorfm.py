@@ -2,7 +2,8 @@
 """Trains ExploRFM-Lite's heads on render_dataset frames and exports the TorchScript model.
 
 Losses and optimiser per the paper's table (Sec. V-B, Table I F): BCE for f_trav, weighted
-BCE (positive weight 4) for f_front, Adam, batch 8, learning rate 5e-5; the language head
+BCE (positive weight 4) for f_front, Adam, batch 8; the learning rate is 1e-3 rather than the
+paper's 5e-5, since these heads start from scratch on a few hundred frames; the language head
 is fitted to the MiniLM embeddings of the patch's class or object name (a softmax over
 the names, as CLIP-style heads are). The backbone is frozen, so its features are computed
 once. tau_sim is calibrated on the validation frames and written into the file.
@@ -43,7 +44,7 @@ def losses(model, feats, trav, front, labels, name_emb, weights, size):
 def calibrate_tau_sim(model, feats, frames, ids, names, name_emb):
     """The tau_sim that gives the best F1 of object patches, over the objects in the frames."""
     lang = F.normalize(model.lang_head(feats), dim=1)
-    labels = frames.patch_labels(ids)
+    labels = frames.patch_labels(ids, explorfm_lite.LanguageHead.LANG_STRIDE)
     best = (0.0, 0.3)
     for tau in [i / 100 for i in range(5, 95, 5)]:
         tp = fp = fn = 0
@@ -66,9 +67,9 @@ def main():
     ap.add_argument("--train", required=True, help="render_dataset folder")
     ap.add_argument("--val", required=True, help="render_dataset folder for tau_sim and the report")
     ap.add_argument("--out", required=True, help="TorchScript file to write")
-    ap.add_argument("--epochs", type=int, default=100)
+    ap.add_argument("--epochs", type=int, default=30)
     ap.add_argument("--batch", type=int, default=8)
-    ap.add_argument("--lr", type=float, default=5e-5)
+    ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()
@@ -86,7 +87,7 @@ def main():
     model = explorfm_lite.ExploRFMLite(explorfm_lite.load_backbone(), text_dim=minilm.DIM)
     feats = backbone_features(model, train.rgb)
     val_feats = backbone_features(model, val.rgb)
-    labels = train.patch_labels(ids)
+    labels = train.patch_labels(ids, explorfm_lite.LanguageHead.LANG_STRIDE)
     size = tuple(train.rgb.shape[-2:])
     print(f"data: {len(train)} train / {len(val)} val frames {size}, {len(ids)} names, features "
           f"{tuple(feats.shape)} in {time.time() - t0:.0f} s", flush=True)
