@@ -50,14 +50,27 @@ cv::Mat drawMission(const World& world, const WorldRaster& raster, const Mission
   cv::drawMarker(img, px(goal), cv::Scalar(0, 0, 200), cv::MARKER_STAR, 2 * mark, 2);
   cv::drawMarker(img, px(world.mission.prior_goal), cv::Scalar(160, 0, 160),
                  cv::MARKER_TILTED_CROSS, 2 * mark, 2);
-  if (d.estimate) cv::circle(img, px(*d.estimate), mark, cv::Scalar(255, 255, 0), -1, cv::LINE_AA);
+  const cv::Scalar cyan(255, 255, 0), dark_cyan(120, 120, 0);
+  const int dot = std::max(3, mark / 3);
+  for (const Vec2& e : d.estimate_trail) {
+    cv::circle(img, px(e), dot, cyan, -1, cv::LINE_AA);
+    cv::circle(img, px(e), dot, dark_cyan, 1, cv::LINE_AA);  // visible on pale ground
+  }
+  if (d.estimate) {
+    cv::circle(img, px(*d.estimate), mark, cyan, -1, cv::LINE_AA);
+    cv::circle(img, px(*d.estimate), mark, dark_cyan, 2, cv::LINE_AA);
+  }
   if (!d.trajectory.empty()) {
     cv::circle(img, px(d.trajectory.front()), mark / 2 + 2, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
     cv::circle(img, px(d.trajectory.back()), mark / 2 + 2, cv::Scalar(0, 140, 255), -1, cv::LINE_AA);
   }
   if (!d.caption.empty()) {
     cv::rectangle(img, cv::Point(0, 0), cv::Point(w, 28), cv::Scalar(255, 255, 255), -1);
-    cv::putText(img, d.caption, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, 0.55,
+    // Smaller type for a long caption (a query in it) on a narrow picture.
+    int baseline = 0;
+    const double width = cv::getTextSize(d.caption, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &baseline).width;
+    const double scale = 0.55 * std::min(1.0, (w - 16) / std::max(1.0, width));
+    cv::putText(img, d.caption, cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX, scale,
                 cv::Scalar(20, 20, 20), 1, cv::LINE_AA);
   }
   return img;
