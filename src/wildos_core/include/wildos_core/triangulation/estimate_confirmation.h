@@ -1,0 +1,73 @@
+// EstimateConfirmation: whether the goal estimate is really the object. A mask that
+// fires on something else gives a consistent, well-triangulated estimate too; the robot
+// drives there and would wait forever. Close to the estimate (well inside LiDAR range)
+// the real object is unmistakable, so cameras that view the estimate from there and see
+// no object mask, set after set, reject it; a rejected place is not accepted again.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "wildos_core/scoring/pinhole_camera.h"
+
+namespace wildos {
+
+struct EstimateConfirmationParams {
+  double confirm_min_range = 2.0;  // [m] closer, the object may fill or leave the image
+  double confirm_range = 8.0;      // [m] farther, a missing mask proves little
+  size_t confirm_misses = 4;       // consecutive sets without the mask that reject
+  double reject_radius = 5.0;      // [m] (ground plane) estimates this close to a rejected one are refused
+};
+
+// Throws std::invalid_argument unless 0 <= confirm_min_range < confirm_range (finite),
+// confirm_misses >= 1 and reject_radius >= 0 (finite).
+void validate(const EstimateConfirmationParams& params);
+
+// One camera of a vision-maps set and how many object-mask pixels it has.
+struct CameraSight {
+  PinholeCamera camera;
+  size_t mask_pixels = 0;
+};
+
+enum class ConfirmationResult {
+  kNotViewed,  // no camera views the estimate from the band: the count is unchanged
+  kSeen,       // a camera viewing it from the band has mask pixels: the count restarts
+  kMiss,       // cameras view it from the band, none has a mask pixel
+  kRejected,   // the confirm_misses-th consecutive miss: the estimate is rejected
+};
+
+const char* toString(ConfirmationResult result);
+
+class EstimateConfirmation {
+ public:
+  explicit EstimateConfirmation(const EstimateConfirmationParams& params = {});  // validates
+
+  // One vision-maps set against the current estimate (fixed frame). An estimate more
+  // than reject_radius from the one the misses were counted on starts a new count.
+  ConfirmationResult update(const Eigen::Vector3d& estimate, const std::vector<CameraSight>& cameras);
+  // The object was found at the estimate otherwise (a LiDAR fix): the count restarts.
+  void confirm() { misses_ = 0; }
+  // A new estimate is to come (a reset): the count restarts, rejected places stay.
+  void restart() { misses_ = 0; }
+  // Another object is searched for: rejected places are forgotten too.
+  void clear();
+
+  // Within reject_radius (ground plane) of a rejected estimate.
+  bool isRejected(const Eigen::Vector3d& p) const;
+  size_t misses() const { return misses_; }
+  const std::vector<Eigen::Vector3d>& rejected() const { return rejected_; }
+  const EstimateConfirmationParams& params() const { return params_; }
+
+ private:
+  // Whether the camera views p in front of it, inside its image, from the band.
+  bool views(const PinholeCamera& camera, const Eigen::Vector3d& p) const;
+
+  EstimateConfirmationParams params_;
+  size_t misses_ = 0;
+  Eigen::Vector3d counted_at_ = Eigen::Vector3d::Zero();  // the estimate the misses are of
+  std::vector<Eigen::Vector3d> rejected_;
+};
+
+}  // namespace wildos

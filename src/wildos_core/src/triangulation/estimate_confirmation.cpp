@@ -1,0 +1,70 @@
+#include "wildos_core/triangulation/estimate_confirmation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace wildos {
+
+void validate(const EstimateConfirmationParams& p) {
+  if (!std::isfinite(p.confirm_min_range) || !std::isfinite(p.confirm_range) ||
+      !(p.confirm_min_range >= 0.0) || !(p.confirm_min_range < p.confirm_range))
+    throw std::invalid_argument("need 0 <= confirm_min_range < confirm_range");
+  if (p.confirm_misses < 1) throw std::invalid_argument("confirm_misses is below 1");
+  if (!std::isfinite(p.reject_radius) || !(p.reject_radius >= 0.0))
+    throw std::invalid_argument("reject_radius is negative or not finite");
+}
+
+const char* toString(ConfirmationResult result) {
+  switch (result) {
+    case ConfirmationResult::kNotViewed: return "not viewed";
+    case ConfirmationResult::kSeen: return "seen";
+    case ConfirmationResult::kMiss: return "miss";
+    case ConfirmationResult::kRejected: return "rejected";
+  }
+  return "?";
+}
+
+EstimateConfirmation::EstimateConfirmation(const EstimateConfirmationParams& params) : params_(params) {
+  validate(params_);
+}
+
+bool EstimateConfirmation::views(const PinholeCamera& camera, const Eigen::Vector3d& p) const {
+  const double range = (p - camera.position()).norm();
+  if (!(range >= params_.confirm_min_range && range <= params_.confirm_range)) return false;
+  return camera.projectToPixel(p).has_value();  // in front of the camera and inside its image
+}
+
+ConfirmationResult EstimateConfirmation::update(const Eigen::Vector3d& estimate,
+                                                const std::vector<CameraSight>& cameras) {
+  if (!estimate.allFinite()) return ConfirmationResult::kNotViewed;
+  if (misses_ > 0 && (estimate - counted_at_).head<2>().norm() > params_.reject_radius)
+    misses_ = 0;  // misses of another place say nothing about this one
+  bool viewed = false;
+  for (const CameraSight& c : cameras) {
+    if (!views(c.camera, estimate)) continue;
+    if (c.mask_pixels > 0) {
+      misses_ = 0;
+      return ConfirmationResult::kSeen;
+    }
+    viewed = true;
+  }
+  if (!viewed) return ConfirmationResult::kNotViewed;
+  if (misses_ == 0) counted_at_ = estimate;
+  if (++misses_ < params_.confirm_misses) return ConfirmationResult::kMiss;
+  rejected_.push_back(estimate);
+  misses_ = 0;
+  return ConfirmationResult::kRejected;
+}
+
+void EstimateConfirmation::clear() {
+  misses_ = 0;
+  rejected_.clear();
+}
+
+bool EstimateConfirmation::isRejected(const Eigen::Vector3d& p) const {
+  for (const Eigen::Vector3d& r : rejected_)
+    if ((p - r).head<2>().norm() <= params_.reject_radius) return true;
+  return false;
+}
+
+}  // namespace wildos

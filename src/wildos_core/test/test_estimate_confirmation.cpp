@@ -1,0 +1,124 @@
+// EstimateConfirmation: an estimate approached with empty masks is rejected after
+// confirm_misses sets; a mask keeps it; views from outside the band never count; a
+// rejected place is refused later, another place is not.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "wildos_core/triangulation/estimate_confirmation.h"
+
+using namespace wildos;
+
+namespace {
+
+constexpr int kW = 320, kH = 240;
+
+// A camera at (0, y, 1) looking along world +y (optical x = world x, y = -world z).
+PinholeCamera cameraAt(double y, bool facing_forward = true) {
+  Eigen::Matrix3d K;
+  K << 200, 0, 159.5, 0, 200, 119.5, 0, 0, 1;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  if (facing_forward)
+    T.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  else
+    T.linear() << -1, 0, 0, 0, 0, -1, 0, -1, 0;  // looking along -y
+  T.translation() = Eigen::Vector3d(0, y, 1);
+  return PinholeCamera(K, T, kH, kW);
+}
+
+const Eigen::Vector3d kEstimate(0.0, 20.0, 1.0);
+
+std::vector<CameraSight> sight(double y, size_t mask_pixels, bool facing_forward = true) {
+  return {CameraSight{cameraAt(y, facing_forward), mask_pixels}};
+}
+
+}  // namespace
+
+TEST(EstimateConfirmation, AnEstimateApproachedWithEmptyMasksIsRejectedAfterNMisses) {
+  EstimateConfirmation c;  // 2-8 m, 4 misses
+  EXPECT_EQ(c.update(kEstimate, sight(0.0, 0)), ConfirmationResult::kNotViewed);  // 20 m: too far
+  EXPECT_EQ(c.update(kEstimate, sight(13.0, 0)), ConfirmationResult::kMiss);     // 7 m
+  EXPECT_EQ(c.update(kEstimate, sight(14.0, 0)), ConfirmationResult::kMiss);
+  EXPECT_EQ(c.update(kEstimate, sight(15.0, 0)), ConfirmationResult::kMiss);
+  EXPECT_EQ(c.misses(), 3u);
+  EXPECT_FALSE(c.isRejected(kEstimate));
+  EXPECT_EQ(c.update(kEstimate, sight(16.0, 0)), ConfirmationResult::kRejected);
+  EXPECT_TRUE(c.isRejected(kEstimate));
+  ASSERT_EQ(c.rejected().size(), 1u);
+  EXPECT_TRUE(c.rejected()[0].isApprox(kEstimate));
+  EXPECT_EQ(c.misses(), 0u);
+}
+
+TEST(EstimateConfirmation, AnEstimateWhoseMaskIsThereIsKept) {
+  EstimateConfirmation c;
+  for (int i = 0; i < 10; ++i) {
+    // An empty mask now and then (a missed detection) is forgiven by the next mask.
+    const size_t pixels = i % 3 == 2 ? 0 : 500;
+    const ConfirmationResult r = c.update(kEstimate, sight(12.5 + 0.5 * i, pixels));
+    EXPECT_NE(r, ConfirmationResult::kRejected) << "set " << i;
+  }
+  EXPECT_FALSE(c.isRejected(kEstimate));
+  EXPECT_TRUE(c.rejected().empty());
+
+  // One camera with the mask among cameras without it: seen.
+  std::vector<CameraSight> two = sight(15.0, 0);
+  two.push_back(CameraSight{cameraAt(15.0), 80});
+  EXPECT_EQ(c.update(kEstimate, two), ConfirmationResult::kSeen);
+}
+
+TEST(EstimateConfirmation, ViewsOutsideTheBandOrBehindTheCameraNeverCount) {
+  EstimateConfirmation c;
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_EQ(c.update(kEstimate, sight(5.0, 0)), ConfirmationResult::kNotViewed);          // 15 m
+    EXPECT_EQ(c.update(kEstimate, sight(19.0, 0)), ConfirmationResult::kNotViewed);         // 1 m
+    EXPECT_EQ(c.update(kEstimate, sight(15.0, 0, false)), ConfirmationResult::kNotViewed);  // behind
+    EXPECT_EQ(c.update(Eigen::Vector3d(6.0, 20.0, 1.0), sight(15.0, 0)),
+              ConfirmationResult::kNotViewed);  // beside the image (at 5 m, 6 m to the side)
+    EXPECT_EQ(c.update(kEstimate, {}), ConfirmationResult::kNotViewed);  // no camera
+  }
+  EXPECT_EQ(c.misses(), 0u);
+  EXPECT_TRUE(c.rejected().empty());
+  // Not-viewed sets do not break a run of misses either.
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(c.update(kEstimate, sight(14.0, 0)), ConfirmationResult::kMiss);
+    EXPECT_EQ(c.update(kEstimate, sight(0.0, 0)), ConfirmationResult::kNotViewed);
+  }
+  EXPECT_EQ(c.update(kEstimate, sight(14.0, 0)), ConfirmationResult::kRejected);
+}
+
+TEST(EstimateConfirmation, ALaterEstimateNearARejectedPointIsRefusedOneFarFromItIsNot) {
+  EstimateConfirmation c;
+  for (int i = 0; i < 4; ++i) c.update(kEstimate, sight(14.0, 0));
+  ASSERT_EQ(c.rejected().size(), 1u);
+  EXPECT_TRUE(c.isRejected(kEstimate + Eigen::Vector3d(3.0, -2.0, 5.0)));  // 3.6 m on the ground
+  EXPECT_FALSE(c.isRejected(kEstimate + Eigen::Vector3d(4.0, 4.0, 0.0)));  // 5.7 m
+  EXPECT_FALSE(c.isRejected(Eigen::Vector3d(-17.5, 69.4, 0.6)));
+  c.restart();  // a reset keeps the rejected places
+  EXPECT_TRUE(c.isRejected(kEstimate));
+  c.clear();  // another object: forgotten
+  EXPECT_FALSE(c.isRejected(kEstimate));
+}
+
+TEST(EstimateConfirmation, MissesOfAnotherPlaceDoNotCount) {
+  EstimateConfirmation c;
+  for (int i = 0; i < 3; ++i) c.update(kEstimate, sight(14.0, 0));
+  // The estimate jumps 10 m: its count starts anew.
+  const Eigen::Vector3d moved = kEstimate + Eigen::Vector3d(0.0, 10.0, 0.0);
+  EXPECT_EQ(c.update(moved, sight(24.0, 0)), ConfirmationResult::kMiss);
+  EXPECT_EQ(c.misses(), 1u);
+  c.confirm();  // a LiDAR fix at the estimate
+  EXPECT_EQ(c.misses(), 0u);
+}
+
+TEST(EstimateConfirmation, RefusesBadParameters) {
+  EstimateConfirmationParams p;
+  p.confirm_min_range = 9.0;  // above confirm_range
+  EXPECT_THROW(EstimateConfirmation{p}, std::invalid_argument);
+  p = {};
+  p.confirm_misses = 0;
+  EXPECT_THROW(EstimateConfirmation{p}, std::invalid_argument);
+  p = {};
+  p.reject_radius = -1.0;
+  EXPECT_THROW(EstimateConfirmation{p}, std::invalid_argument);
+  EXPECT_NO_THROW(EstimateConfirmation{});
+}
