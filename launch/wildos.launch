@@ -85,6 +85,7 @@
     <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
     <remap from="lidar/points" to="$(arg lidar_points_topic)"/>
     <remap from="goal_estimate" to="$(arg goal_estimate_topic)"/>
+    <remap from="goal_estimate/source" to="$(arg goal_estimate_topic)/source"/>
   </node>
 
   <node unless="$(eval planner == 'none')" pkg="nodelet" type="nodelet" name="planner" output="screen"
@@ -95,6 +96,7 @@
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
     <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
     <remap from="goal_estimate" to="$(arg goal_estimate_topic)"/>
+    <remap from="goal_estimate/source" to="$(arg goal_estimate_topic)/source"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wildos)/rviz/wildos.rviz"/>

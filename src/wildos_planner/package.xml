@@ -11,6 +11,7 @@
   <depend>pluginlib</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
+  <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>visualization_msgs</depend>
   <depend>wildos_msgs</depend>

@@ -21,6 +21,7 @@
   <depend>wildos_msgs</depend>
   <depend>wildos_core</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>wildos_planner</test_depend>
   <test_depend>gtest</test_depend>
   <!-- The mission rostest also runs wildos/launch/mission.launch (not declared: wildos runs this package). -->
   <test_depend>wildos_sim</test_depend>

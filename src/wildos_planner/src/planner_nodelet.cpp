@@ -75,6 +75,8 @@ void PlannerNodelet::onInit() {
   reset_srv_ = pnh.advertiseService("reset", &PlannerNodelet::onReset, this);
   prior_sub_ = nh.subscribe("prior_goal", 1, &PlannerNodelet::onPriorGoal, this);
   estimate_sub_ = nh.subscribe("goal_estimate", 1, &PlannerNodelet::onGoalEstimate, this);
+  // Latched by the triangulation; remapped beside goal_estimate (launch/wildos.launch).
+  estimate_source_sub_ = nh.subscribe("goal_estimate/source", 1, &PlannerNodelet::onGoalEstimateSource, this);
   // The scored graph (WildOS) or the bare navigation graph (geometric planners).
   bool scored = false;
   pnh.param("scored_graph", scored, scored);
@@ -102,6 +104,15 @@ void PlannerNodelet::onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& 
   }
   std::lock_guard<std::mutex> lock(mutex_);
   goal_estimate_ = g;
+}
+
+void PlannerNodelet::onGoalEstimateSource(const std_msgs::String::ConstPtr& source) {
+  if (source->data != "none") return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!goal_estimate_) return;
+  NODELET_INFO("goal estimate (%.1f, %.1f) withdrawn by the triangulation; planning on %s again",
+               goal_estimate_->x(), goal_estimate_->y(), prior_goal_ ? "g0" : "no goal");
+  goal_estimate_.reset();
 }
 
 bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {

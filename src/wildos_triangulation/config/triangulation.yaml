@@ -28,6 +28,18 @@ min_lidar_fixes: 3       # ... of which this many must agree, for the same reaso
 lidar_fix_agreement: 2.0 # [m] fixes this close agree (the object's facing surface moves with the robot)
 lidar_sigma_floor: 0.3   # [m] least standard deviation of the LiDAR goal's spread
 
+# Confirmation up close. A mask on the wrong thing (a learned model's false positive) gives
+# a consistent goal too; the robot would drive there and wait forever. Well inside LiDAR
+# range the real object is unmistakable, so when cameras view the goal from
+# confirm_min_range..confirm_range and see no object mask on confirm_misses vision maps in
+# a row, the goal is forgotten (a reset: "none" on goal_estimate/source, the planner plans
+# on g0 again) and no goal within reject_radius of it is published again until the query
+# changes or ~reset. A mask there, or a LiDAR fix near it, restarts the count.
+confirm_min_range: 2.0   # [m] closer, the object may fill or leave the image
+confirm_range: 8.0       # [m] farther, a missing mask proves little
+confirm_misses: 4        # consecutive vision maps; 0 disables the confirmation
+reject_radius: 5.0       # [m] on the ground plane
+
 # Inputs
 fixed_frame: map         # the VisionMaps poses' frame; the LiDAR cloud is transformed into it
 mask_threshold: 128      # object mask pixels >= this are the object (255 = object)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -36,12 +37,14 @@ void TriangulationNodelet::onInit() {
   ros::NodeHandle& pnh = getPrivateNodeHandle();
   wildos::GoalTriangulatorParams p;
   LidarConsensusParams lidar;
+  wildos::EstimateConfirmationParams confirm;
   std::string estimator = "robust";
   bool sizes_ok = sizeParam(pnh, "N_p", p.N_p) && sizeParam(pnh, "max_views", p.max_views) &&
                   sizeParam(pnh, "min_lidar_points", p.min_lidar_points) &&
                   sizeParam(pnh, "max_hypotheses", p.max_hypotheses) &&
                   sizeParam(pnh, "lidar_fix_window", lidar.window) &&
-                  sizeParam(pnh, "min_lidar_fixes", lidar.min_fixes);
+                  sizeParam(pnh, "min_lidar_fixes", lidar.min_fixes) &&
+                  sizeParam(pnh, "confirm_misses", confirm.confirm_misses);
   int seed = static_cast<int>(p.seed);
   pnh.param("d_min", p.d_min, p.d_min);
   pnh.param("d_max", p.d_max, p.d_max);
@@ -53,6 +56,9 @@ void TriangulationNodelet::onInit() {
   pnh.param("estimator", estimator, estimator);
   pnh.param("lidar_fix_agreement", lidar.agreement, lidar.agreement);
   pnh.param("lidar_sigma_floor", lidar.sigma_floor, lidar.sigma_floor);
+  pnh.param("confirm_min_range", confirm.confirm_min_range, confirm.confirm_min_range);
+  pnh.param("confirm_range", confirm.confirm_range, confirm.confirm_range);
+  pnh.param("reject_radius", confirm.reject_radius, confirm.reject_radius);
   pnh.param("fixed_frame", fixed_frame_, fixed_frame_);
   pnh.param("min_inlier_views", min_inlier_views_, min_inlier_views_);
   pnh.param("max_spread_fraction", max_spread_fraction_, max_spread_fraction_);
@@ -69,6 +75,8 @@ void TriangulationNodelet::onInit() {
     if (lidar.min_fixes < 1 || lidar.min_fixes > lidar.window || !(lidar.agreement > 0.0))
       throw std::invalid_argument("need 1 <= min_lidar_fixes <= lidar_fix_window, agreement > 0");
     p.estimator = wildos::estimatorFromString(estimator.c_str());
+    if (confirm.confirm_misses > 0)  // validates confirm
+      confirmation_ = std::make_unique<wildos::EstimateConfirmation>(confirm);
     triangulator_ = std::make_unique<wildos::GoalTriangulator>(p);  // validates p
   } catch (const std::invalid_argument& e) {
     NODELET_FATAL("triangulation parameters refused (%s); this nodelet will not triangulate", e.what());
@@ -79,6 +87,13 @@ void TriangulationNodelet::onInit() {
                "%zu views, %zu LiDAR points; a goal after %d inlier views or %zu agreeing LiDAR fixes",
                wildos::toString(p.estimator), p.N_p, p.d_min, p.d_max, p.min_view_distance,
                p.max_views, p.min_lidar_points, min_inlier_views_, lidar.min_fixes);
+  if (confirmation_)
+    NODELET_INFO("triangulation: a goal is forgotten after %zu vision maps viewing it from %.1f-%.1f m "
+                 "without an object mask, and none within %.1f m of it is published again",
+                 confirm.confirm_misses, confirm.confirm_min_range, confirm.confirm_range,
+                 confirm.reject_radius);
+  else
+    NODELET_INFO("triangulation: goals are not confirmed up close (confirm_misses 0)");
 
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
@@ -102,6 +117,7 @@ void TriangulationNodelet::onCloud(const sensor_msgs::PointCloud2::ConstPtr& clo
 
 bool TriangulationNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (confirmation_) confirmation_->clear();  // a fresh start: rejected places too
   resetLocked("~reset called");
   return true;
 }
@@ -111,9 +127,11 @@ void TriangulationNodelet::resetLocked(const std::string& why) {
   triangulator_->reset();
   lidar_.clear();
   source_.clear();
+  published_goal_.reset();
+  if (confirmation_) confirmation_->restart();  // rejected places stay rejected
   NODELET_INFO("triangulation reset (%s): every view and LiDAR fix forgotten", why.c_str());
   auto none = boost::make_shared<std_msgs::String>();
-  none->data = "none";  // the planner keeps its last goal; rviz and tests see the reset
+  none->data = "none";  // the planner drops its goal estimate and plans on g0 again
   source_pub_.publish(none);
   visualization_msgs::Marker gone;
   gone.header.frame_id = fixed_frame_;
@@ -126,7 +144,10 @@ void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr&
   std::lock_guard<std::mutex> lock(mutex_);
   if (!triangulator_) return;
   const auto t0 = std::chrono::steady_clock::now();
-  if (query_ && *query_ != msg->query) resetLocked("new query '" + msg->query + "'");
+  if (query_ && *query_ != msg->query) {
+    if (confirmation_) confirmation_->clear();  // another object may well be there
+    resetLocked("new query '" + msg->query + "'");
+  }
   query_ = msg->query;
   if (msg->header.frame_id != fixed_frame_) {
     NODELET_ERROR_THROTTLE(kThrottle, "vision maps with poses in frame '%s', not the fixed frame '%s'; "
@@ -134,14 +155,21 @@ void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr&
     return;
   }
   std::vector<std::string> errors;
-  const std::vector<MaskedView> views = maskedViews(*msg, static_cast<uint8_t>(mask_threshold_), errors);
+  // Every usable camera, those not seeing the object too: they confirm or reject the goal.
+  const std::vector<MaskedView> cameras = cameraViews(*msg, static_cast<uint8_t>(mask_threshold_), errors);
   for (const std::string& e : errors)
     if (throttle_.due(e)) NODELET_ERROR("vision maps: %s; skipping that camera", e.c_str());
-  if (views.empty()) return;
+  std::vector<MaskedView> views;  // the cameras that see the object
+  std::copy_if(cameras.begin(), cameras.end(), std::back_inserter(views),
+               [](const MaskedView& v) { return !v.pixels.empty(); });
   try {  // an exception escaping a callback would take the whole manager down
-    const bool kept = triangulate(views, msg->header.stamp.toSec());
-    const bool fixed = localiseWithLidar(views, msg->header.stamp);
-    if (kept || fixed) publish(msg->header);
+    std::optional<Eigen::Vector3d> fix;
+    if (!views.empty()) {
+      const bool kept = triangulate(views, msg->header.stamp.toSec());
+      fix = localiseWithLidar(views, msg->header.stamp);
+      if (kept || fix) publish(msg->header);
+    }
+    confirmEstimate(cameras, fix);
   } catch (const std::exception& e) {
     NODELET_ERROR_THROTTLE(kThrottle, "triangulation failed on these vision maps (%s); skipping them", e.what());
   }
@@ -163,8 +191,9 @@ bool TriangulationNodelet::triangulate(const std::vector<MaskedView>& views, dou
   return kept;
 }
 
-bool TriangulationNodelet::localiseWithLidar(const std::vector<MaskedView>& views, const ros::Time& stamp) {
-  if (!cloud_ || std::abs((cloud_->header.stamp - stamp).toSec()) > max_cloud_age_) return false;
+std::optional<Eigen::Vector3d> TriangulationNodelet::localiseWithLidar(const std::vector<MaskedView>& views,
+                                                                      const ros::Time& stamp) {
+  if (!cloud_ || std::abs((cloud_->header.stamp - stamp).toSec()) > max_cloud_age_) return std::nullopt;
   Eigen::Isometry3d T_fixed_cloud;
   try {  // at the cloud's stamp, without waiting: the simulated clock may be frozen
     T_fixed_cloud = tf2::transformToEigen(
@@ -172,14 +201,14 @@ bool TriangulationNodelet::localiseWithLidar(const std::vector<MaskedView>& view
   } catch (const tf2::TransformException& e) {
     NODELET_WARN_THROTTLE(kThrottle, "no transform of the LiDAR cloud into '%s' (%s); no LiDAR fix",
                           fixed_frame_.c_str(), e.what());
-    return false;
+    return std::nullopt;
   }
   std::string why;
   const auto points = cloudPoints(*cloud_, T_fixed_cloud, why);
   if (!points) {
     NODELET_ERROR_THROTTLE(kThrottle, "LiDAR cloud refused (%s); no LiDAR fix", why.c_str());
     cloud_.reset();
-    return false;
+    return std::nullopt;
   }
   std::optional<wildos::LidarFix> best;
   for (const MaskedView& v : views) {
@@ -190,9 +219,41 @@ bool TriangulationNodelet::localiseWithLidar(const std::vector<MaskedView>& view
       NODELET_ERROR_THROTTLE(kThrottle, "LiDAR fix with %s refused (%s)", v.name.c_str(), e.what());
     }
   }
-  if (!best) return false;
+  if (!best) return std::nullopt;
   lidar_.add(best->point);
-  return true;
+  return best->point;
+}
+
+void TriangulationNodelet::confirmEstimate(const std::vector<MaskedView>& cameras,
+                                           const std::optional<Eigen::Vector3d>& lidar_fix) {
+  if (!confirmation_ || !published_goal_) return;
+  const Eigen::Vector3d goal = *published_goal_;
+  const wildos::EstimateConfirmationParams& cp = confirmation_->params();
+  if (lidar_fix && (*lidar_fix - goal).head<2>().norm() <= cp.reject_radius) {
+    confirmation_->confirm();  // masked LiDAR points at the goal: the object is there
+    return;
+  }
+  std::vector<wildos::CameraSight> sights;
+  sights.reserve(cameras.size());
+  for (const MaskedView& c : cameras) {
+    try {
+      sights.push_back({wildos::PinholeCamera(c.K, c.T_world_optical, static_cast<int>(c.height),
+                                              static_cast<int>(c.width)),
+                        c.pixels.size()});
+    } catch (const std::invalid_argument& e) {
+      if (throttle_.due(c.name + e.what()))
+        NODELET_ERROR("%s cannot confirm the goal estimate (%s)", c.name.c_str(), e.what());
+    }
+  }
+  const wildos::ConfirmationResult result = confirmation_->update(goal, sights);
+  if (result == wildos::ConfirmationResult::kMiss)
+    NODELET_INFO_THROTTLE(2.0, "goal estimate at (%.1f, %.1f) in view from %.0f-%.0f m without an object "
+                          "mask (%zu of %zu misses before it is forgotten)", goal.x(), goal.y(),
+                          cp.confirm_min_range, cp.confirm_range, confirmation_->misses(), cp.confirm_misses);
+  if (result != wildos::ConfirmationResult::kRejected) return;
+  NODELET_WARN("goal estimate at (%.1f, %.1f) not confirmed: no object mask on %zu views from %.0f-%.0f m; "
+               "forgotten", goal.x(), goal.y(), cp.confirm_misses, cp.confirm_min_range, cp.confirm_range);
+  resetLocked("goal estimate not confirmed");
 }
 
 bool TriangulationNodelet::triangulationUsable(const Eigen::Vector3d& estimate,
@@ -234,6 +295,13 @@ void TriangulationNodelet::publish(const std_msgs::Header& stamp_header) {
     source = "triangulation";
   }
   if (!goal || !goal->allFinite() || !covariance.allFinite()) return;
+  if (confirmation_ && confirmation_->isRejected(*goal)) {  // the wrong thing again: the planner keeps g0
+    NODELET_INFO_THROTTLE(kThrottle, "goal estimate from %s at (%.1f, %.1f) is within %.1f m of a rejected "
+                          "one; not published", source.c_str(), goal->x(), goal->y(),
+                          confirmation_->params().reject_radius);
+    return;
+  }
+  published_goal_ = goal;
   if (source != source_) {
     NODELET_INFO("goal estimate from %s: (%.1f, %.1f, %.1f) on %zu %s", source.c_str(), goal->x(),
                  goal->y(), goal->z(), support, source == "lidar" ? "agreeing LiDAR fixes" : "inlier views");

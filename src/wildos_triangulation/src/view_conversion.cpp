@@ -1,5 +1,6 @@
 #include "wildos_triangulation/view_conversion.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -54,7 +55,7 @@ Eigen::Matrix3d intrinsics(const sensor_msgs::CameraInfo& info) {
   return K;
 }
 
-std::vector<MaskedView> maskedViews(const wildos_msgs::VisionMaps& msg, uint8_t threshold,
+std::vector<MaskedView> cameraViews(const wildos_msgs::VisionMaps& msg, uint8_t threshold,
                                     std::vector<std::string>& errors) {
   std::vector<MaskedView> views;
   for (size_t i = 0; i < msg.cameras.size(); ++i) {
@@ -69,13 +70,14 @@ std::vector<MaskedView> maskedViews(const wildos_msgs::VisionMaps& msg, uint8_t 
       errors.push_back(view.name + ": " + why);
       continue;
     }
-    if (pixels->empty()) continue;  // the object is not in this image
     const auto pose = toIsometry(c.camera_pose, why);
     if (!pose) {
       errors.push_back(view.name + ": " + why);
       continue;
     }
     view.K = intrinsics(c.camera_info);
+    view.width = c.camera_info.width;
+    view.height = c.camera_info.height;
     view.T_world_optical = *pose;
     view.pixels = std::move(*pixels);
     try {
@@ -86,6 +88,15 @@ std::vector<MaskedView> maskedViews(const wildos_msgs::VisionMaps& msg, uint8_t 
     }
     views.push_back(std::move(view));
   }
+  return views;
+}
+
+std::vector<MaskedView> maskedViews(const wildos_msgs::VisionMaps& msg, uint8_t threshold,
+                                    std::vector<std::string>& errors) {
+  std::vector<MaskedView> views = cameraViews(msg, threshold, errors);
+  views.erase(std::remove_if(views.begin(), views.end(),
+                             [](const MaskedView& v) { return v.pixels.empty(); }),  // object not in it
+              views.end());
   return views;
 }
 

@@ -1,7 +1,9 @@
 // Bad input reaches the triangulation nodelet: each is refused with a log line, no
 // goal comes of it and the manager survives; then good synthetic views of a far
 // object give a triangulated goal, a near one with LiDAR points a LiDAR goal, and
-// a new query or ~reset forget them.
+// a new query or ~reset forget them. Then a goal on the wrong thing (cameras close to
+// it see no mask) is forgotten, the planner beside the nodelet plans on g0 again, and
+// the same place is not published again.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -14,6 +16,8 @@
 #include <std_msgs/String.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/static_transform_broadcaster.h>
+#include <wildos_msgs/NavGraph.h>
+#include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/VisionMaps.h>
 #include <Eigen/Geometry>
 
@@ -27,11 +31,11 @@ Eigen::Matrix3d K() {
   return k;
 }
 
-// A camera at (x, 0, 1) looking along world +y (optical x = world x, y = -world z).
-Eigen::Isometry3d cameraAt(double x) {
+// A camera at (x, y, 1) looking along world +y (optical x = world x, y = -world z).
+Eigen::Isometry3d cameraAt(double x, double y = 0.0) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
-  T.translation() = Eigen::Vector3d(x, 0, 1);
+  T.translation() = Eigen::Vector3d(x, y, 1);
   return T;
 }
 
@@ -87,6 +91,10 @@ class TriangulationBadInput : public ::testing::Test {
         "goal_estimate", 10, [this](const geometry_msgs::PoseStamped::ConstPtr& g) { goal_ = g; ++goals_; });
     source_sub_ = nh_.subscribe<std_msgs::String>(
         "goal_estimate/source", 10, [this](const std_msgs::String::ConstPtr& s) { source_ = s->data; });
+    prior_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("prior_goal", 1, true);
+    graph_pub_ = nh_.advertise<wildos_msgs::NavGraph>("nav_graph", 10);
+    status_sub_ = nh_.subscribe<wildos_msgs::PlannerStatus>(
+        "planner_status", 10, [this](const wildos_msgs::PlannerStatus::ConstPtr& s) { status_ = s; });
     // The LiDAR 0.6 m above the fixed frame's origin: the cloud goes through TF.
     geometry_msgs::TransformStamped t;
     t.header.frame_id = "map";
@@ -123,6 +131,20 @@ class TriangulationBadInput : public ::testing::Test {
       ros::WallDuration(0.005).sleep();
     }
   }
+  // A one-node graph to the planner: its status says which goal it plans on.
+  std::string plannedGoalSource() {
+    wildos_msgs::NavGraph g;
+    g.header.stamp = stamp_;
+    g.header.frame_id = "map";
+    g.nodes.resize(1);
+    g.nodes[0].id = 1;
+    g.nodes[0].explored_radius = 5.0;
+    status_.reset();
+    graph_pub_.publish(g);
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(5.0);
+    while (ros::ok() && !status_ && ros::WallTime::now() < deadline) spin(0.05);
+    return status_ ? status_->goal_source : "no status";
+  }
   bool managerAlive() {
     ros::V_string nodes;
     ros::master::getNodes(nodes);
@@ -131,7 +153,9 @@ class TriangulationBadInput : public ::testing::Test {
 
   ros::NodeHandle nh_;
   ros::Publisher maps_pub_, cloud_pub_;
-  ros::Subscriber goal_sub_, source_sub_;
+  ros::Subscriber goal_sub_, source_sub_, status_sub_;
+  ros::Publisher prior_pub_, graph_pub_;
+  wildos_msgs::PlannerStatus::ConstPtr status_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   geometry_msgs::PoseStamped::ConstPtr goal_;
   size_t goals_ = 0;
@@ -232,6 +256,65 @@ TEST_F(TriangulationBadInput, RefusesBadInputThenTriangulatesAndLocalisesWithLid
   EXPECT_TRUE(ros::service::call("triangulation/reset", srv));
   spin(0.3);
   EXPECT_EQ(source_, "none");
+  EXPECT_TRUE(managerAlive());
+}
+
+// The mask fires on something that is not the object: a good triangulation of it, but
+// cameras 3-7 m from it see no mask. It is forgotten after confirm_misses (4) vision
+// maps, the planner plans on g0 again, and views of the same thing give no goal again.
+TEST_F(TriangulationBadInput, AGoalWithoutAMaskUpCloseIsForgottenAndNotPublishedAgain) {
+  geometry_msgs::PoseStamped g0;
+  g0.header.frame_id = "map";
+  g0.pose.position.y = -100.0;
+  g0.pose.orientation.w = 1.0;
+  prior_pub_.publish(g0);
+  spin(0.5);  // the latched g0 reaches the planner
+
+  const Eigen::Vector3d wrong(5.0, 40.0, 1.5);  // the thing the mask fires on
+  for (int i = 0; i <= 5; ++i) {
+    tick();
+    send({view(cameraAt(4.0 * i), board(wrong))}, "red sign");
+  }
+  ASSERT_TRUE(goal_) << "no goal estimate after six views";
+  EXPECT_EQ(source_, "triangulation");
+  const Eigen::Vector3d goal(goal_->pose.position.x, goal_->pose.position.y, goal_->pose.position.z);
+  EXPECT_LT((goal - wrong).head<2>().norm(), 3.0);
+  EXPECT_EQ(plannedGoalSource(), "estimate");
+  ASSERT_TRUE(status_);
+  EXPECT_NEAR(status_->goal.x, goal.x(), 1e-3);
+
+  // Up close the cameras view the goal and see no mask (an all-zero mask).
+  auto empty = [](wildos_msgs::CameraVisionMaps c) {
+    std::fill(c.object_mask.data.begin(), c.object_mask.data.end(), 0);
+    return c;
+  };
+  for (int i = 0; i < 3; ++i) {
+    tick();
+    send({empty(view(cameraAt(goal.x(), goal.y() - 7.0 + i), board(wrong)))}, "red sign");
+  }
+  EXPECT_EQ(source_, "triangulation") << "forgotten before confirm_misses";
+  tick();
+  send({empty(view(cameraAt(goal.x(), goal.y() - 4.0), board(wrong)))}, "red sign");
+  EXPECT_EQ(source_, "none") << "not forgotten after confirm_misses views without its mask";
+  EXPECT_EQ(plannedGoalSource(), "g0");
+
+  // The same thing seen again from afar: a goal there is not published again.
+  const size_t goals_before = goals_;
+  for (int i = 0; i <= 5; ++i) {
+    tick();
+    send({view(cameraAt(4.0 * i, -10.0), board(wrong))}, "red sign");
+  }
+  EXPECT_EQ(goals_, goals_before);
+  EXPECT_EQ(source_, "none");
+  EXPECT_EQ(plannedGoalSource(), "g0");
+
+  // Another query may well be there: it is accepted again.
+  for (int i = 0; i <= 5; ++i) {
+    tick();
+    send({view(cameraAt(4.0 * i, -20.0), board(wrong))}, "golf cart");
+  }
+  EXPECT_GT(goals_, goals_before);
+  EXPECT_EQ(source_, "triangulation");
   EXPECT_TRUE(managerAlive());
 }
 

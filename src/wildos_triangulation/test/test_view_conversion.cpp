@@ -131,6 +131,25 @@ TEST(MaskedViews, KeepCamerasThatSeeTheObjectAndSkipOthersQuietly) {
   EXPECT_TRUE(views[0].T_world_optical.translation().isApprox(Eigen::Vector3d(0, 0, 0.7)));
 }
 
+// The estimate's confirmation needs the cameras that do not see the object too.
+TEST(CameraViews, KeepCamerasWithAnEmptyMaskButNotThoseWithoutAMask) {
+  wildos_msgs::VisionMaps msg;
+  msg.cameras.push_back(camera());
+  msg.cameras.push_back(camera());
+  msg.cameras.back().object_mask = sensor_msgs::Image();  // no query: no mask
+  msg.cameras.push_back(camera());
+  msg.cameras.back().object_mask = mono8(64, 48);  // the object is not in this image
+  std::vector<std::string> errors;
+  const auto views = cameraViews(msg, 128, errors);
+  EXPECT_TRUE(errors.empty());
+  ASSERT_EQ(views.size(), 2u);
+  EXPECT_EQ(views[0].pixels.size(), 2u);
+  EXPECT_TRUE(views[1].pixels.empty());
+  EXPECT_EQ(views[1].width, 64u);
+  EXPECT_EQ(views[1].height, 48u);
+  EXPECT_TRUE(views[1].T_world_optical.translation().isApprox(Eigen::Vector3d(0, 0, 0.7)));
+}
+
 TEST(MaskedViews, RefuseBadCamerasOneByOneWithAReason) {
   wildos_msgs::VisionMaps msg;
   msg.cameras.push_back(camera());

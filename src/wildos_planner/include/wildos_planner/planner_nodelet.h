@@ -16,6 +16,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
+#include <std_msgs/String.h>
 #include <std_srvs/Empty.h>
 #include <wildos_msgs/NavGraph.h>
 #include <wildos_msgs/PlannerStatus.h>
@@ -36,6 +37,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   void onScoredGraph(const wildos_msgs::ScoredNavGraph::ConstPtr& scored);
   void onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& goal);
   void onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& goal);
+  // "none" (the triangulation reset, e.g. its goal was not the object): back to g0.
+  void onGoalEstimateSource(const std_msgs::String::ConstPtr& source);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void plan(const wildos_msgs::NavGraph& graph,
             const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins);
@@ -58,7 +61,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::set<wildos::NodeId> blacklist_;
   std::vector<Eigen::Vector2d> blacklisted_regions_;
 
-  ros::Subscriber graph_sub_, prior_sub_, estimate_sub_;
+  ros::Subscriber graph_sub_, prior_sub_, estimate_sub_, estimate_source_sub_;
   ros::Publisher path_pub_, local_goal_pub_, status_pub_, marker_pub_;
   ros::ServiceServer reset_srv_;
 };

@@ -2,7 +2,8 @@
 // Algorithms 6-7). Feeds the object masks of the vision maps to GoalTriangulator,
 // replaces the estimate by a LiDAR fix once the object is inside LiDAR range, and
 // publishes the goal the planner drives to (goal_estimate) with its spread and
-// the rviz views. Resets on a new query and on ~reset.
+// the rviz views. Resets on a new query and on ~reset, and when cameras close to the
+// published goal see no object mask (EstimateConfirmation): a mask on the wrong thing.
 #pragma once
 
 #include <memory>
@@ -18,6 +19,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <wildos_msgs/VisionMaps.h>
 
+#include "wildos_core/triangulation/estimate_confirmation.h"
 #include "wildos_core/triangulation/goal_triangulator.h"
 #include "wildos_triangulation/lidar_fix_consensus.h"
 #include "wildos_triangulation/log_throttle.h"
@@ -36,14 +38,20 @@ class TriangulationNodelet : public nodelet::Nodelet {
   void resetLocked(const std::string& why);
   // Adds the views; true when one was kept.
   bool triangulate(const std::vector<MaskedView>& views, double stamp);
-  // One LiDAR fix from the view with the most points in its mask; true when one was made.
-  bool localiseWithLidar(const std::vector<MaskedView>& views, const ros::Time& stamp);
+  // One LiDAR fix from the view with the most points in its mask, when one was made.
+  std::optional<Eigen::Vector3d> localiseWithLidar(const std::vector<MaskedView>& views,
+                                                   const ros::Time& stamp);
+  // The published goal against every camera of this set (empty masks too); resets
+  // the triangulation when it is rejected. A LiDAR fix near the goal confirms it.
+  void confirmEstimate(const std::vector<MaskedView>& cameras,
+                       const std::optional<Eigen::Vector3d>& lidar_fix);
   void publish(const std_msgs::Header& header);
   // Whether the triangulated estimate is good enough to drive to (see the yaml).
   bool triangulationUsable(const Eigen::Vector3d& estimate, const Eigen::Matrix3d& spread) const;
 
   std::unique_ptr<wildos::GoalTriangulator> triangulator_;
   LidarFixConsensus lidar_;
+  std::unique_ptr<wildos::EstimateConfirmation> confirmation_;  // none: confirm_misses 0
   std::string fixed_frame_ = "map";
   int min_inlier_views_ = 3;
   double max_spread_fraction_ = 0.5;
@@ -56,6 +64,7 @@ class TriangulationNodelet : public nodelet::Nodelet {
   std::optional<std::string> query_;           // of the last vision maps
   sensor_msgs::PointCloud2::ConstPtr cloud_;   // the latest, transformed when needed
   std::string source_;                         // what the published goal came from
+  std::optional<Eigen::Vector3d> published_goal_;  // the last one, until a reset
   LogThrottle throttle_{5.0};                  // per camera and reason
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;

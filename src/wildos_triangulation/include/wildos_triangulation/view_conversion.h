@@ -17,12 +17,14 @@
 
 namespace wildos_triangulation {
 
-// One camera that sees the object: what GoalTriangulator::addView takes.
+// One camera with its object mask: what GoalTriangulator::addView takes (when the
+// mask is not empty) and EstimateConfirmation needs (empty masks too).
 struct MaskedView {
   std::string name;  // the optical frame, for log lines
   Eigen::Matrix3d K;
   Eigen::Isometry3d T_world_optical;
-  wildos::MaskPixels pixels;  // never empty
+  uint32_t width = 0, height = 0;  // of the image
+  wildos::MaskPixels pixels;  // never empty from maskedViews; may be from cameraViews
 };
 
 // The pixels (u = column, v = row) of a mono8 / 8UC1 image whose value is at least
@@ -42,6 +44,11 @@ Eigen::Matrix3d intrinsics(const sensor_msgs::CameraInfo& info);
 // image: no query) or with no object pixel is skipped silently; a bad one (mask
 // encoding or size, pose, K) is skipped with one line in `errors` naming it.
 std::vector<MaskedView> maskedViews(const wildos_msgs::VisionMaps& msg, uint8_t threshold,
+                                    std::vector<std::string>& errors);
+
+// As maskedViews, but a camera whose mask has no object pixel is kept (with no
+// pixels): that it does not see the object is what confirms or rejects an estimate.
+std::vector<MaskedView> cameraViews(const wildos_msgs::VisionMaps& msg, uint8_t threshold,
                                     std::vector<std::string>& errors);
 
 }  // namespace wildos_triangulation
