@@ -66,11 +66,22 @@ TEST(EstimateConfirmation, AnEstimateWhoseMaskIsThereIsKept) {
   EXPECT_EQ(c.update(kEstimate, two), ConfirmationResult::kSeen);
 }
 
+TEST(EstimateConfirmation, ARobotStandingOnTheEstimateCountsAMissUnlessSomeCameraSeesTheObject) {
+  EstimateConfirmation c;
+  // 1 m from the estimate, facing away: too close for the band, but the robot is there.
+  EXPECT_EQ(c.update(kEstimate, sight(19.0, 0, false)), ConfirmationResult::kMiss);
+  std::vector<CameraSight> seen = sight(19.0, 0, false);
+  seen.push_back(CameraSight{cameraAt(19.0), 40});  // another camera of the rig sees the mask
+  EXPECT_EQ(c.update(kEstimate, seen), ConfirmationResult::kSeen);
+  EXPECT_EQ(c.misses(), 0u);
+  for (int i = 0; i < 3; ++i) c.update(kEstimate, sight(19.0, 0, false));
+  EXPECT_EQ(c.update(kEstimate, sight(19.0, 0, false)), ConfirmationResult::kRejected);
+}
+
 TEST(EstimateConfirmation, ViewsOutsideTheBandOrBehindTheCameraNeverCount) {
   EstimateConfirmation c;
   for (int i = 0; i < 10; ++i) {
     EXPECT_EQ(c.update(kEstimate, sight(5.0, 0)), ConfirmationResult::kNotViewed);          // 15 m
-    EXPECT_EQ(c.update(kEstimate, sight(19.0, 0)), ConfirmationResult::kNotViewed);         // 1 m
     EXPECT_EQ(c.update(kEstimate, sight(15.0, 0, false)), ConfirmationResult::kNotViewed);  // behind
     EXPECT_EQ(c.update(Eigen::Vector3d(6.0, 20.0, 1.0), sight(15.0, 0)),
               ConfirmationResult::kNotViewed);  // beside the image (at 5 m, 6 m to the side)

@@ -39,10 +39,21 @@ ConfirmationResult EstimateConfirmation::update(const Eigen::Vector3d& estimate,
   if (!estimate.allFinite()) return ConfirmationResult::kNotViewed;
   if (misses_ > 0 && (estimate - counted_at_).head<2>().norm() > params_.reject_radius)
     misses_ = 0;  // misses of another place say nothing about this one
-  bool viewed = false;
+  bool viewed = false, any_mask = false, standing_on_it = false;
   for (const CameraSight& c : cameras) {
+    any_mask = any_mask || c.mask_pixels > 0;
+    standing_on_it = standing_on_it || (estimate - c.camera.position()).head<2>().norm() < params_.confirm_min_range;
     if (!views(c.camera, estimate)) continue;
     if (c.mask_pixels > 0) {
+      misses_ = 0;
+      return ConfirmationResult::kSeen;
+    }
+    viewed = true;
+  }
+  // A robot that reached the estimate and sees the object in no camera is not at it
+  // (it may have come too close too fast for the views from 2-8 m to count).
+  if (standing_on_it) {
+    if (any_mask) {
       misses_ = 0;
       return ConfirmationResult::kSeen;
     }

@@ -431,8 +431,15 @@ void SimNode::publishCameras(const ros::Time& stamp) {
     std_msgs::Header header;
     header.stamp = stamp;
     header.frame_id = pubs.frame;
-    pubs.image.publish(toImage(header, f.width, f.height, "rgb8", f.rgb, 3));
-    pubs.info.publish(cameraInfo(header, sim_->rig().camera(i)));
+    const sensor_msgs::ImageConstPtr image = toImage(header, f.width, f.height, "rgb8", f.rgb, 3);
+    const auto info = boost::make_shared<sensor_msgs::CameraInfo>(cameraInfo(header, sim_->rig().camera(i)));
+    pubs.image.publish(image);
+    pubs.info.publish(info);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      last_camera_set_.resize(cameras_.size());
+      last_camera_set_[i] = {image, info};
+    }
     if (!ground_truth_) continue;
     pubs.depth.publish(toImage(header, f.width, f.height, "32FC1", f.depth, 1));
     pubs.label.publish(toImage(header, f.width, f.height, "mono8", f.label, 1));
@@ -489,9 +496,18 @@ void SimNode::waitForAcks(const ros::Time& stamp) {
         return;
       }
     }
-    // The stack may still be starting, or a message was lost: offer the map again.
+    // The stack may still be starting, or a message was lost: offer the map again, and
+    // the camera set to a vision model that has not answered it (it may have subscribed
+    // after the set went out), so that the answer is the same whenever it came up.
     if (ros::WallTime::now() > next_offer) {
       map_pub_.publish(last_map_);
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!vision_ack_.answered(camera_stamp_))
+        for (size_t i = 0; i < last_camera_set_.size(); ++i) {
+          if (!last_camera_set_[i].first) continue;
+          cameras_[i].info.publish(last_camera_set_[i].second);  // the info first: the model needs it for the image
+          cameras_[i].image.publish(last_camera_set_[i].first);
+        }
       next_offer = ros::WallTime::now() + ros::WallDuration(1.0);
     }
     ros::WallDuration(0.001).sleep();
