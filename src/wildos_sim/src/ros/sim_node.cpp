@@ -334,6 +334,8 @@ class SimNode {
   Ack graph_ack_{"navigation graph"}, goal_ack_{"local goal"}, vision_ack_{"vision maps"};
   double camera_stamp_ = -1.0;  // the latest camera set, which the vision maps must answer
   ros::Subscriber vision_sub_, query_sub_, estimate_sub_, status_sub_;
+  // The latest camera images and infos, offered again while the vision maps are awaited.
+  std::vector<std::pair<sensor_msgs::ImageConstPtr, sensor_msgs::CameraInfoConstPtr>> last_camera_set_;
   ros::Publisher query_pub_;
   std::string query_;  // the latest query heard (or published)
   std::unique_ptr<GoalEstimateTrack> track_;
