@@ -39,6 +39,7 @@
     <!-- One inference per rendered camera set (the simulator renders at the paper's 1.4 Hz),
          so that lockstep missions do not depend on the machine's speed. -->
     <arg name="explorfm_rate" value="0"/>
+    <arg name="explorfm_slop" value="0"/>  <!-- the simulator stamps the three cameras alike -->
     <!-- ExploRFM-Lite was trained on 256 x 144 renders; the maps come back at camera size. -->
     <arg name="explorfm_input_width" value="$(arg explorfm_input_width)"/>
     <arg name="explorfm_input_height" value="$(arg explorfm_input_height)"/>

@@ -26,6 +26,7 @@
   <arg name="query" default=""             doc="initial text query; later ones on the 'query' topic"/>
   <arg name="cameras" default="[camera_left, camera_front, camera_right]" doc="namespaces of image_raw + camera_info"/>
   <arg name="explorfm_rate" default="1.4"  doc="[Hz] inference rate (paper 1.4 Hz); 0: every synchronised camera set"/>
+  <arg name="explorfm_slop" default="0.1"  doc="[s] max spread of the three cameras' stamps in a set; 0: identical stamps (ExactTime)"/>
   <arg name="explorfm_input_width" default="0"  doc="[px] model input; 0: the camera's"/>
   <arg name="explorfm_input_height" default="0"/>
   <arg name="scoring_config" default="$(find wildos_scoring)/config/scoring.yaml"/>
@@ -63,6 +64,7 @@
     <param name="text_encoder_path" value="$(arg text_encoder_path)"/>
     <param name="query" value="$(arg query)"/>
     <param name="rate" value="$(arg explorfm_rate)"/>
+    <param name="slop" value="$(arg explorfm_slop)"/>
     <param name="input_width" value="$(arg explorfm_input_width)"/>
     <param name="input_height" value="$(arg explorfm_input_height)"/>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>

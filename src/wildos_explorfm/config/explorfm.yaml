@@ -7,7 +7,7 @@ input_width: 0              # model input W x H [px]; 0 = the camera's (paper: 9
 input_height: 0
 check_ranges: true          # refuse outputs outside [0, 1] (publish nothing rather than garbage)
 cameras: [camera_left, camera_front, camera_right]   # namespaces of image_raw + camera_info
-slop: 0.1                   # [s] ApproximateTime: max spread of stamps in one synchronised set
+slop: 0.1                   # [s] ApproximateTime: max spread of stamps in one synchronised set; 0: ExactTime
 queue_size: 3
 rate: 1.4                   # [Hz] inference rate (paper: 1.4 Hz); <= 0: every synchronised set
 fixed_frame: map            # frame of the camera poses in VisionMaps

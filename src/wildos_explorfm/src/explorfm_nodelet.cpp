@@ -84,10 +84,18 @@ void ExploRFMNodelet::onInit() {
         cameras[i] + "/camera_info", 1, [this, i](const sensor_msgs::CameraInfo::ConstPtr& m) { onInfo(i, m); }));
     overlay_pubs_.push_back(nh.advertise<Image>("explorfm/" + cameras[i] + "/overlay", 1));
   }
-  sync_ = std::make_unique<message_filters::Synchronizer<SyncPolicy>>(SyncPolicy(queue_size), *image_subs_[0],
-                                                                      *image_subs_[1], *image_subs_[2]);
-  sync_->getPolicy()->setMaxIntervalDuration(ros::Duration(slop));
-  sync_->registerCallback(&ExploRFMNodelet::onImages, this);
+  // slop 0: cameras stamped alike (a simulator, a hardware trigger). ExactTime hands a set
+  // on as soon as it is complete; ApproximateTime may hold it until later images arrive.
+  if (slop <= 0.0) {
+    exact_sync_ = std::make_unique<message_filters::Synchronizer<ExactSyncPolicy>>(
+        ExactSyncPolicy(queue_size), *image_subs_[0], *image_subs_[1], *image_subs_[2]);
+    exact_sync_->registerCallback(&ExploRFMNodelet::onImages, this);
+  } else {
+    sync_ = std::make_unique<message_filters::Synchronizer<SyncPolicy>>(SyncPolicy(queue_size), *image_subs_[0],
+                                                                        *image_subs_[1], *image_subs_[2]);
+    sync_->getPolicy()->setMaxIntervalDuration(ros::Duration(slop));
+    sync_->registerCallback(&ExploRFMNodelet::onImages, this);
+  }
   query_sub_ = nh.subscribe("query", 1, &ExploRFMNodelet::onQuery, this);
   if (!query.empty()) setQuery(query);
   // rate <= 0: every synchronised set, as it comes (no clock involved).

@@ -11,6 +11,7 @@
 
 #include <message_filters/subscriber.h>
 #include <message_filters/sync_policies/approximate_time.h>
+#include <message_filters/sync_policies/exact_time.h>
 #include <message_filters/synchronizer.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
@@ -33,6 +34,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
  private:
   using Image = sensor_msgs::Image;
   using SyncPolicy = message_filters::sync_policies::ApproximateTime<Image, Image, Image>;
+  using ExactSyncPolicy = message_filters::sync_policies::ExactTime<Image, Image, Image>;
 
   void onInit() override;
   void onImages(const Image::ConstPtr& a, const Image::ConstPtr& b, const Image::ConstPtr& c);
@@ -59,6 +61,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::vector<std::unique_ptr<message_filters::Subscriber<Image>>> image_subs_;
   std::unique_ptr<message_filters::Synchronizer<SyncPolicy>> sync_;
+  std::unique_ptr<message_filters::Synchronizer<ExactSyncPolicy>> exact_sync_;  // slop 0
   std::vector<ros::Subscriber> info_subs_;
   ros::Subscriber query_sub_;
   ros::Timer timer_;
