@@ -1,5 +1,8 @@
 <!-- The WildOS demo: an object search you can watch. The simulator (object_search, the
-     paper's Q1: from an alley out onto a road and ~150 m to a sign), the whole stack in one
+     paper's Q1: a robot in an alley between buildings, four objects around a road; by
+     default it looks for the garbage container behind the first building, the object the
+     default model finds best; query:="red sign with a logo" is the world's own goal,
+     ~150 m up the road), the whole stack in one
      nodelet manager (navigation graph, ExploRFM, frontier scoring, goal triangulation,
      scored-graph planner) and, with rviz:=true, rviz. Real time by default.
        roslaunch wildos demo.launch rviz:=true
@@ -8,7 +11,7 @@
      simulator's exact vision maps instead. It is mission.launch with other defaults. -->
 <launch>
   <arg name="world" default="object_search" doc="a name in wildos_sim/worlds or a path to a .yaml world"/>
-  <arg name="query" default=""             doc="the object to find, named as in the world (empty: the world's goal object, the sign)"/>
+  <arg name="query" default="garbage container" doc="the object to find, named as in the world (empty: the world's goal object, the sign)"/>
   <arg name="seed" default="1"             doc="the simulator's seed (g0's direction for a query, the local planner)"/>
   <arg name="vision" default="explorfm"    doc="explorfm: the model on the rendered cameras | oracle: the simulator's truth"/>
   <arg name="lockstep" default="false"     doc="false: real time, to watch; true: time waits for the stack (reproducible)"/>
