@@ -32,7 +32,8 @@ def main():
         lines = [""] * vocab_size
         for tok, i in ref["vocab"].items():
             lines[i] = tok
-        # Unused ids get unique placeholders so the line numbers stay the ids.
+        # Ids without a token get a line of their own ([unused-N], as BERT's vocab names
+        # such rows), so that line n of vocab.txt is still id n.
         vocab_text = "\n".join(t if t else f"[unused-{i}]" for i, t in enumerate(lines)) + "\n"
         space, dim = "tiny-minilm", 16
         tokenizer = minilm.WordPiece.__new__(minilm.WordPiece)
