@@ -5,7 +5,8 @@ each in its own ROS master, then a Markdown table and a memory-vs-distance plot.
 
 Usage: dense_vs_sparse.py --wildos ROOT/wildos --out DIR
          [--runs fence_corridor,dead_end,procedural_off_road] [--planners vanilla_graphnav,octomap_frontier]
-         [--seed 1] [--procedural-size 500] [--procedural-goal-distance 450] [--wall-limit 3600]
+         [--seed 1] [--procedural-size 500] [--procedural-goal-distance 450]
+         [--procedural-time-limit 2400] [--wall-limit 3600]
 Writes DIR/<world>_<planner>/{results.json,memory.csv,mission.png}, DIR/table.md and
 DIR/memory_vs_distance.png (through the memory_plot tool of wildos_octomap).
 """
@@ -25,13 +26,14 @@ def in_workspace(root, cmd):
     return ["bash", "-c", f"cd {ws} && source devel/setup.bash && exec {cmd}"]
 
 
-def run_mission(root, world, planner, seed, out, size, goal_distance, wall_limit):
+def run_mission(root, world, planner, seed, out, size, goal_distance, time_limit, wall_limit):
     os.makedirs(out, exist_ok=True)
     port = 11900 + random.randrange(400)
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", ROS_HOME=os.path.join(out, "ros"),
                ROSCONSOLE_STDOUT_LINE_BUFFERED="1", PATH="/usr/bin:/bin:" + os.environ.get("PATH", ""))
     cmd = (f"roslaunch -p {port} wildos_octomap comparison_mission.launch world:={world} planner:={planner} "
-           f"seed:={seed} out_dir:={out} procedural_size:={size} procedural_goal_distance:={goal_distance}")
+           f"seed:={seed} out_dir:={out} procedural_size:={size} procedural_goal_distance:={goal_distance} "
+           f"procedural_time_limit:={time_limit}")
     print(f"== {world} / {planner} -> {out}", flush=True)
     with open(os.path.join(out, "mission.log"), "w") as log:
         proc = subprocess.Popen(in_workspace(root, cmd), env=env, stdout=log, stderr=subprocess.STDOUT,
@@ -70,6 +72,8 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--procedural-size", type=float, default=500.0)
     ap.add_argument("--procedural-goal-distance", type=float, default=450.0)
+    ap.add_argument("--procedural-time-limit", type=float, default=2400.0,
+                    help="[s] simulated; the graph needed ~1,600 s for a 1 km drive")
     ap.add_argument("--wall-limit", type=float, default=3600.0, help="[s] per mission")
     ap.add_argument("--table-only", action="store_true", help="re-read DIR, run nothing")
     args = ap.parse_args()
@@ -83,7 +87,7 @@ def main():
                 result = json.load(open(path)) if os.path.exists(path) else None
             else:
                 result = run_mission(root, world, planner, args.seed, out, args.procedural_size,
-                                     args.procedural_goal_distance, args.wall_limit)
+                                     args.procedural_goal_distance, args.procedural_time_limit, args.wall_limit)
             rows.append((world, planner, result, read_memory(os.path.join(out, "memory.csv"))))
 
     lines = ["| world | planner | outcome | path length [m] | time [s] | driven (recorded) [m] | "
