@@ -4,9 +4,13 @@
 Losses and optimiser per the paper's table (Sec. V-B, Table I F): BCE for f_trav, weighted
 BCE (positive weight 4) for f_front, Adam, batch 8; the learning rate is 1e-3 rather than the
 paper's 5e-5, since these heads start from scratch on a few hundred frames; the language head
-is fitted to the MiniLM embeddings of the patch's class or object name (a softmax over
-the names, as CLIP-style heads are). The backbone is frozen, so its features are computed
-once. tau_sim is calibrated on the validation frames and written into the file.
+is fitted to the MiniLM embeddings of the patch's class or object name: a softmax over the
+names, as CLIP-style heads are, which only separates the names, plus a cosine term that puts
+each feature on its name's embedding, so that a paraphrase never trained on ("trash bin")
+scores what MiniLM says it is similar to. The learning rate decays on a cosine schedule (a
+constant one let the language loss jump late in training). The backbone is frozen, so its
+features are computed once. tau_sim is calibrated on the validation frames and written into
+the file.
 """
 import argparse
 import json
@@ -37,7 +41,11 @@ def losses(model, feats, trav, front, labels, name_emb, weights, size):
     lang = F.normalize(lang, dim=1)
     logits = torch.einsum("bdhw,kd->bkhw", lang, name_emb) / TEMPERATURE
     l_lang = F.cross_entropy(logits, labels, weight=weights)
-    return l_trav, l_front, l_lang
+    # 1 - cos(feature, its name's embedding), with the same class weights as the softmax.
+    cos = torch.einsum("bdhw,bdhw->bhw", lang, name_emb[labels].permute(0, 3, 1, 2))
+    w = weights[labels]
+    l_align = ((1.0 - cos) * w).sum() / w.sum()
+    return l_trav, l_front, l_lang, l_align
 
 
 @torch.no_grad()
@@ -94,20 +102,23 @@ def main():
 
     params = [p for p in model.parameters() if p.requires_grad]
     opt = torch.optim.Adam(params, lr=a.lr)
+    steps = a.epochs * -(-len(train) // a.batch)
+    schedule = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=steps)
     model.train()
     for epoch in range(a.epochs):
         perm = torch.randperm(len(train))
-        total = [0.0, 0.0, 0.0]
+        total = [0.0, 0.0, 0.0, 0.0]
         for s in range(0, len(train), a.batch):
             b = perm[s:s + a.batch]
             parts = losses(model, feats[b], train.trav[b], train.front[b], labels[b], name_emb, weights, size)
             opt.zero_grad()
             sum(parts).backward()
             opt.step()
+            schedule.step()
             total = [x + p.item() * len(b) for x, p in zip(total, parts)]
         n = len(train)
         print(f"epoch {epoch + 1}/{a.epochs}: BCE trav {total[0] / n:.4f}, wBCE front {total[1] / n:.4f}, "
-              f"lang {total[2] / n:.4f} ({time.time() - t0:.0f} s)", flush=True)
+              f"lang {total[2] / n:.4f}, align {total[3] / n:.4f} ({time.time() - t0:.0f} s)", flush=True)
 
     model.eval()
     tau_sim, f1 = calibrate_tau_sim(model, val_feats, val, ids, names, name_emb)
