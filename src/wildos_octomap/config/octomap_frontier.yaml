@@ -2,10 +2,11 @@
 planner_plugin: wildos_octomap/OctomapFrontierPlanner
 cloud_topic: lidar/points  # PointCloud2, any frame tf2 knows (resolved in the stack's namespace)
 # Returns with these values in the cloud's float field "label" are untraversable
-# ground (the simulator's LiDAR labels water 7 and bush 8): marked as obstacles.
+# ground (the simulator's LiDAR labels water 7, bush 8, and 17 the ground beyond the
+# world's extent, where the world ends): marked as obstacles.
 # The WildOS stack knows the same through its traversability local map; [] makes
 # the baseline purely geometric (it then drives into ponds and bushes).
-untraversable_labels: [7, 8]
+untraversable_labels: [7, 8, 17]
 # OcTree
 resolution: 0.1           # [m] like the local map
 max_range: 20.0           # [m] beams are inserted up to here (the LiDAR sees 50 m)

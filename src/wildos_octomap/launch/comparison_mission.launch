@@ -18,7 +18,8 @@
     <arg name="procedural_goal_distance" value="$(arg procedural_goal_distance)"/>
     <arg name="procedural_time_limit" value="$(arg procedural_time_limit)"/>
     <arg name="stuck_timeout" value="$(arg stuck_timeout)"/>
-    <arg name="cameras" value="false" doc="neither planner reads images"/>
+    <!-- Only scored_graph reads the (oracle) vision maps; the others need no images. -->
+    <arg name="cameras" value="$(eval planner == 'scored_graph')"/>
   </include>
   <node pkg="wildos_octomap" type="mission_recorder.py" name="mission_recorder" output="screen">
     <param name="out_file" value="$(arg out_dir)/memory.csv"/>

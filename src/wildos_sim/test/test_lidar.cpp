@@ -109,6 +109,29 @@ TEST(Lidar, GroundAtTheDepressionAngle) {
   }
 }
 
+TEST(Lidar, GroundBeyondTheExtentIsLabelledOutside) {
+  World w;
+  w.min = Vec2(-10, -10);
+  w.max = Vec2(10, 10);
+  const Rig rig(w, oddRings());
+  std::vector<LidarPoint> pts;
+  rig.lidar.scan(wildos::Pose2D{}, pts);
+  int inside = 0, outside = 0;
+  for (const LidarPoint& p : pts) {
+    const bool beyond = std::abs(p.x) > 10.05 || std::abs(p.y) > 10.05;
+    const bool within = std::abs(p.x) < 9.95 && std::abs(p.y) < 9.95;
+    if (beyond) {
+      EXPECT_EQ(p.label, kLabelOutside);
+      ++outside;
+    } else if (within) {
+      EXPECT_EQ(p.label, static_cast<uint8_t>(GroundClass::kGrass));
+      ++inside;
+    }
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 1000);
+}
+
 TEST(Lidar, RangeLimits) {
   World w = field();
   w.obstacles.push_back(wallAlongY(60.0, 5.0));  // beyond max_range

@@ -65,7 +65,7 @@ void Lidar::scan(const wildos::Pose2D& robot, std::vector<LidarPoint>& points) c
         int ix, iy;
         p.label = static_cast<uint8_t>(raster_.cellOf(hit.point.head<2>(), ix, iy)
                                            ? raster_.ground(ix, iy)
-                                           : world_.default_ground);
+                                           : kLabelOutside);
       }
       points.push_back(p);
     }

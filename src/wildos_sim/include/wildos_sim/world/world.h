@@ -103,6 +103,9 @@ struct World {
 constexpr uint8_t kLabelObstacleBase = static_cast<uint8_t>(GroundClass::kCount);
 constexpr uint8_t obstacleLabel(ObstacleKind k) { return kLabelObstacleBase + static_cast<uint8_t>(k); }
 constexpr uint8_t kLabelSky = kLabelObstacleBase + static_cast<uint8_t>(ObstacleKind::kCount);
+// LiDAR ground returns beyond the extent: the world ends there (the local map's unknown),
+// so a map built from the cloud must not take that ground for free space.
+constexpr uint8_t kLabelOutside = kLabelSky + 1;
 // Display colours of ground classes (RGB in [0, 1]).
 Eigen::Vector3f groundColour(GroundClass c);
 
