@@ -63,9 +63,8 @@ void Lidar::scan(const wildos::Pose2D& robot, std::vector<LidarPoint>& points) c
         p.label = obstacleLabel(world_.obstacles[hit.obstacle].kind);
       } else {
         int ix, iy;
-        p.label = static_cast<uint8_t>(raster_.cellOf(hit.point.head<2>(), ix, iy)
-                                           ? raster_.ground(ix, iy)
-                                           : kLabelOutside);
+        p.label = raster_.cellOf(hit.point.head<2>(), ix, iy) ? static_cast<uint8_t>(raster_.ground(ix, iy))
+                                                              : kLabelOutside;
       }
       points.push_back(p);
     }
