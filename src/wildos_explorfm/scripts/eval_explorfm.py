@@ -32,6 +32,13 @@ def f1(pred, truth):
     return 2 * tp / max(1, 2 * tp + (pred & ~truth).sum().item() + (~pred & truth).sum().item())
 
 
+def near_object_frames(d, max_depth):
+    """For each goal object of the frames, the frames that show it within max_depth metres."""
+    return {obj: [i for i, m in enumerate(d.meta) if m["object"] == obj and d.obj[i].any()
+                  and d.depth[i][d.obj[i]].median().item() <= max_depth]
+            for obj in sorted({m["object"] for m in d.meta})}
+
+
 @torch.no_grad()
 def run(model, rgb, batch=6):
     outs = [model(rgb[i:i + batch]) for i in range(0, rgb.shape[0], batch)]
@@ -65,10 +72,7 @@ def main():
         r = {"frames": len(d), "traversability_iou": iou(t > a.tau_trav, d.trav > 0.5),
              "frontier_f1": f1(f > a.tau_front, d.front > 0.5), "objects": {}}
         if encoder is not None:
-            for obj in sorted({m["object"] for m in d.meta}):
-                # Frames that show this object within max_depth.
-                sel = [i for i, m in enumerate(d.meta) if m["object"] == obj and d.obj[i].any()
-                       and d.depth[i][d.obj[i]].median().item() <= a.max_depth]
+            for obj, sel in near_object_frames(d, a.max_depth).items():
                 if not sel:
                     continue
                 res = {"frames": len(sel)}

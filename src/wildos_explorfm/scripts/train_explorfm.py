@@ -9,8 +9,8 @@ names, as CLIP-style heads are, which only separates the names, plus a cosine te
 each feature on its name's embedding, so that a paraphrase never trained on ("trash bin")
 scores what MiniLM says it is similar to. The learning rate decays on a cosine schedule (a
 constant one let the language loss jump late in training). The backbone is frozen, so its
-features are computed once. tau_sim is calibrated on the validation frames and written into
-the file.
+features are computed once. tau_sim is calibrated on the validation frames
+(calibrate_tau_sim.py) and written into the file.
 """
 import argparse
 import json
@@ -19,6 +19,7 @@ import time
 import torch
 import torch.nn.functional as F
 
+import calibrate_tau_sim
 import explorfm_data
 import explorfm_lite
 import minilm
@@ -46,28 +47,6 @@ def losses(model, feats, trav, front, labels, name_emb, weights, size):
     w = weights[labels]
     l_align = ((1.0 - cos) * w).sum() / w.sum()
     return l_trav, l_front, l_lang, l_align
-
-
-@torch.no_grad()
-def calibrate_tau_sim(model, feats, frames, ids, names, name_emb):
-    """The tau_sim that gives the best F1 of object patches, over the objects in the frames."""
-    lang = F.normalize(model.lang_head(feats), dim=1)
-    labels = frames.patch_labels(ids, explorfm_lite.LanguageHead.LANG_STRIDE)
-    best = (0.0, 0.3)
-    for tau in [i / 100 for i in range(5, 95, 5)]:
-        tp = fp = fn = 0
-        for k, i in enumerate(ids):
-            if i < 64 or not (labels == k).any():
-                continue
-            pred = torch.einsum("bdhw,d->bhw", lang, name_emb[k]) > tau
-            truth = labels == k
-            tp += (pred & truth).sum().item()
-            fp += (pred & ~truth).sum().item()
-            fn += (~pred & truth).sum().item()
-        f1 = 2 * tp / max(1, 2 * tp + fp + fn)
-        if f1 > best[0]:
-            best = (f1, tau)
-    return best[1], best[0]
 
 
 def main():
@@ -121,8 +100,10 @@ def main():
               f"lang {total[2] / n:.4f}, align {total[3] / n:.4f} ({time.time() - t0:.0f} s)", flush=True)
 
     model.eval()
-    tau_sim, f1 = calibrate_tau_sim(model, val_feats, val, ids, names, name_emb)
-    print(f"tau_sim {tau_sim:.2f} (object patch F1 {f1:.2f} on val)")
+    with torch.no_grad():
+        _, _, val_lang = model.heads(val_feats, size)
+    tau_sim, score = calibrate_tau_sim.best_tau(val_lang, val, encoder)
+    print(f"tau_sim {tau_sim:.2f} (mean object IoU within {calibrate_tau_sim.MAX_DEPTH:.0f} m {score:.2f} on val)")
     meta = explorfm_lite.metadata(minilm.SPACE, minilm.DIM, tau_sim)
     explorfm_lite.export(model, a.out, meta, example_hw=size)
     print(f"wrote {a.out} ({json.dumps(meta)}) after {time.time() - t0:.0f} s")
