@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp rosgraph_msgs std_msgs geometry_msgs nav_msgs sensor_msgs tf2_ros wildos_msgs wildos_core)
+  roscpp rosgraph_msgs std_msgs geometry_msgs nav_msgs sensor_msgs tf2_ros tf2_eigen wildos_msgs wildos_core)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(ompl REQUIRED)
@@ -53,7 +53,8 @@ target_link_libraries(wildos_sim_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} yaml
 target_compile_definitions(wildos_sim_core PUBLIC
   WILDOS_SIM_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
 
-add_executable(sim_node src/ros/sim_node.cpp src/ros/oracle_vision_publisher.cpp)
+add_executable(sim_node src/ros/sim_node.cpp src/ros/oracle_vision_publisher.cpp src/ros/lockstep.cpp
+  src/ros/mission_output.cpp src/ros/world_from_params.cpp)
 target_link_libraries(sim_node wildos_sim_core ${catkin_LIBRARIES})
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 

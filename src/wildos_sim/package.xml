@@ -13,6 +13,7 @@
   <depend>nav_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
   <depend>wildos_msgs</depend>
   <depend>wildos_core</depend>
   <depend>eigen</depend>

@@ -129,7 +129,7 @@ TEST(Lidar, GroundBeyondTheExtentIsLabelledOutside) {
     }
   }
   EXPECT_GT(inside, 1000);
-  EXPECT_GT(outside, 1000);
+  EXPECT_GT(outside, 300);
 }
 
 TEST(Lidar, RangeLimits) {

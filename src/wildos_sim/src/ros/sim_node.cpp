@@ -9,19 +9,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <optional>
-#include <fstream>
-#include <iomanip>
-#include <map>
 #include <mutex>
-#include <sstream>
+#include <optional>
 
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
-#include <opencv2/imgcodecs.hpp>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -31,6 +26,7 @@
 #include <geometry_msgs/Twist.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <wildos_msgs/NavGraph.h>
@@ -39,12 +35,12 @@
 
 #include "wildos_core/synthetic/synthetic_scene.h"
 #include "wildos_sim/mission/goal_estimate_track.h"
-#include "wildos_sim/mission/mission_picture.h"
 #include "wildos_sim/mission/simulation.h"
-#include "wildos_sim/world/procedural.h"
-#include "wildos_sim/world/world_loader.h"
+#include "lockstep.h"
+#include "mission_output.h"
 #include "oracle_vision_publisher.h"
 #include "ros_images.h"
+#include "world_from_params.h"
 
 using namespace wildos_sim;
 
@@ -52,27 +48,10 @@ namespace {
 
 geometry_msgs::TransformStamped toTransform(const Eigen::Isometry3d& t, const std::string& parent,
                                             const std::string& child, const ros::Time& stamp) {
-  geometry_msgs::TransformStamped out;
+  geometry_msgs::TransformStamped out = tf2::eigenToTransform(t);
   out.header.stamp = stamp;
   out.header.frame_id = parent;
   out.child_frame_id = child;
-  out.transform.translation.x = t.translation().x();
-  out.transform.translation.y = t.translation().y();
-  out.transform.translation.z = t.translation().z();
-  const Eigen::Quaterniond q(t.rotation());
-  out.transform.rotation.x = q.x();
-  out.transform.rotation.y = q.y();
-  out.transform.rotation.z = q.z();
-  out.transform.rotation.w = q.w();
-  return out;
-}
-
-std::string jsonEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) out += c;
-  }
   return out;
 }
 
@@ -90,12 +69,13 @@ class SimNode {
   SimNode() : pnh_("~") {}
 
   int run() {
-    std::string world_file, out_dir, planner_name;
-    pnh_.param<std::string>("world", world_file, "");
+    std::string out_dir, planner_name;
     pnh_.param<std::string>("out_dir", out_dir, "");
     pnh_.param<std::string>("planner", planner_name, "");
     pnh_.param("lockstep", lockstep_, true);
-    pnh_.param("ack_timeout", ack_timeout_, 30.0);
+    double ack_timeout = 30.0;
+    pnh_.param("ack_timeout", ack_timeout, ack_timeout);
+    lockstep_wait_ = std::make_unique<Lockstep>(ack_timeout);
     pnh_.param("realtime_factor", realtime_factor_, 1.0);
     pnh_.param("progress_period", progress_period_, 10.0);
     pnh_.param<std::string>("fixed_frame", fixed_frame_, "map");
@@ -119,36 +99,10 @@ class SimNode {
 
     World world;
     try {
-      // "procedural_off_road" / "procedural_urban": a world generated from ~seed.
-      if (world_file.rfind("procedural_", 0) == 0) {
-        ProceduralSpec spec;
-        spec.kind = world_file == "procedural_urban" ? ProceduralSpec::Kind::kUrban
-                                                     : ProceduralSpec::Kind::kOffRoad;
-        spec.seed = static_cast<uint32_t>(seed);
-        double side = spec.size.x();
-        pnh_.param("procedural_size", side, side);
-        spec.size = Vec2(side, side);
-        pnh_.param("procedural_goal_distance", spec.goal_distance, spec.goal_distance);
-        pnh_.param("procedural_prior_goal_error", spec.prior_goal_error, 10.0);
-        pnh_.param("procedural_time_limit", spec.time_limit, spec.time_limit);  // [s] long drives
-        world = generateWorld(spec);
-      } else {
-        world = loadWorld(world_file);
-      }
+      world = worldFromParams(pnh_, static_cast<uint32_t>(seed));
     } catch (const std::exception& e) {
-      ROS_FATAL("wildos_sim: cannot load the world: %s", e.what());
+      ROS_FATAL("wildos_sim: cannot make the world: %s", e.what());
       return 1;
-    }
-    // Another object of the world as the goal (./wildos mission --query): g0 moves with it.
-    std::string goal_object;
-    pnh_.param<std::string>("goal_object", goal_object, "");
-    if (!goal_object.empty()) {
-      try {
-        setGoalObject(world, goal_object, static_cast<uint32_t>(seed));
-      } catch (const std::invalid_argument& e) {
-        ROS_FATAL("wildos_sim: ~goal_object: %s", e.what());
-        return 1;
-      }
     }
     ROS_INFO("wildos_sim: world '%s' (%.0f x %.0f m, %zu obstacles), goal '%s' at (%.1f, %.1f), "
              "g0 (%.1f, %.1f), %s",
@@ -204,15 +158,13 @@ class SimNode {
         return 1;
       }
     }
-    // Lockstep: each local map must be answered by a graph and by a local goal
-    // stamped with the map's stamp (or later) before time moves on; with a vision
-    // model (oracle off), the latest camera set by its vision maps as well.
-    pnh_.param("wait_for_graph", graph_ack_.wanted, true);
-    pnh_.param("wait_for_local_goal", goal_ack_.wanted, true);
-    pnh_.param("wait_for_vision_maps", vision_ack_.wanted, config.cameras && oracle_level == "off");
+    // Lockstep: the vision maps are waited for only from a vision model (oracle off).
+    pnh_.param("wait_for_graph", lockstep_wait_->graph.wanted, true);
+    pnh_.param("wait_for_local_goal", lockstep_wait_->local_goal.wanted, true);
+    pnh_.param("wait_for_vision_maps", lockstep_wait_->vision_maps.wanted, config.cameras && oracle_level == "off");
     goal_sub_ = nh_.subscribe("local_goal", 1, &SimNode::onLocalGoal, this);
     graph_sub_ = nh_.subscribe("nav_graph", 1, &SimNode::onGraph, this);
-    if (vision_ack_.wanted) vision_sub_ = nh_.subscribe("vision_maps", 1, &SimNode::onVisionMaps, this);
+    if (lockstep_wait_->vision_maps.wanted) vision_sub_ = nh_.subscribe("vision_maps", 1, &SimNode::onVisionMaps, this);
     // The operator's text query: the name of the mission's goal object (latched), unless
     // someone else (a test, an operator) publishes it. The oracle vision and the rendered
     // object mask follow the latest query heard, as a vision model would.
@@ -251,7 +203,7 @@ class SimNode {
   void onLocalGoal(const geometry_msgs::PoseStamped::ConstPtr& goal) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_goal_ = Vec2(goal->pose.position.x, goal->pose.position.y);
-    goal_ack_.heard(goal->header.stamp);
+    lockstep_wait_->local_goal.heard(goal->header.stamp);
   }
   void onCommand(const geometry_msgs::Twist::ConstPtr& cmd) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -265,11 +217,11 @@ class SimNode {
   void onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
     std::lock_guard<std::mutex> lock(mutex_);
     graph_ = graph;
-    graph_ack_.heard(graph->header.stamp);
+    lockstep_wait_->graph.heard(graph->header.stamp);
   }
   void onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& maps) {
     std::lock_guard<std::mutex> lock(mutex_);
-    vision_ack_.heard(maps->header.stamp);
+    lockstep_wait_->vision_maps.heard(maps->header.stamp);
   }
   void onQuery(const std_msgs::String::ConstPtr& query) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -306,14 +258,14 @@ class SimNode {
   void publishLocalMap(const ros::Time& stamp);
   void publishCameras(const ros::Time& stamp);
   void publishLidar(const ros::Time& stamp);
-  void waitForAcks(const ros::Time& stamp);
+  void offerSensorsAgain(bool cameras);
   void finish(const std::string& out_dir, const std::string& planner, int seed);
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<Simulation> sim_;
   bool lockstep_ = true, ground_truth_ = true;
   std::unique_ptr<OracleVisionPublisher> oracle_;
-  double ack_timeout_ = 30.0, realtime_factor_ = 1.0, progress_period_ = 10.0;
+  double realtime_factor_ = 1.0, progress_period_ = 10.0;
   std::string fixed_frame_;
   ros::Publisher clock_pub_, map_pub_, odom_pub_, g0_pub_, path_pub_, cloud_pub_, outcome_pub_;
   std::vector<CameraPubs> cameras_;
@@ -322,17 +274,7 @@ class SimNode {
   std::optional<VelocityCommand> pending_command_;
   double graph_update_ms_ = 0.0;
   int graph_updates_ = 0;
-  // One answer the lockstep waits for: the latest stamp heard, and whether the stage
-  // stayed silent past ack_timeout (then it is not waited for until it speaks again).
-  struct Ack {
-    const char* what;
-    bool wanted = true, silent = false;
-    double stamp = -1.0;  // sim seconds
-    void heard(const ros::Time& t) { stamp = std::max(stamp, t.toSec()); silent = false; }
-    bool answered(double t) const { return !wanted || silent || stamp >= t - 1e-6; }
-  };
-  Ack graph_ack_{"navigation graph"}, goal_ack_{"local goal"}, vision_ack_{"vision maps"};
-  double camera_stamp_ = -1.0;  // the latest camera set, which the vision maps must answer
+  std::unique_ptr<Lockstep> lockstep_wait_;  // its Acks are guarded by mutex_
   ros::Subscriber vision_sub_, query_sub_, estimate_sub_, status_sub_;
   // The latest camera images and infos, offered again while the vision maps are awaited.
   std::vector<std::pair<sensor_msgs::ImageConstPtr, sensor_msgs::CameraInfoConstPtr>> last_camera_set_;
@@ -475,44 +417,17 @@ void SimNode::publishLidar(const ros::Time& stamp) {
   cloud_pub_.publish(cloud);
 }
 
-void SimNode::waitForAcks(const ros::Time& stamp) {
-  const double t = stamp.toSec();
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(ack_timeout_);
-  ros::WallTime next_offer = ros::WallTime::now() + ros::WallDuration(1.0);
-  while (ros::ok()) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      const std::vector<std::pair<Ack*, double>> acks{
-          {&graph_ack_, t}, {&goal_ack_, t}, {&vision_ack_, camera_stamp_}};
-      bool all = true;
-      for (const auto& [ack, due] : acks) all = all && ack->answered(due);
-      if (all) return;
-      if (ros::WallTime::now() > deadline) {
-        for (const auto& [ack, due] : acks) {
-          if (ack->answered(due)) continue;
-          ROS_WARN("wildos_sim: no %s answered the sensors of t = %.2f s within %.0f s; "
-                   "time goes on without waiting for it until it publishes again",
-                   ack->what, due, ack_timeout_);
-          ack->silent = true;
-        }
-        return;
-      }
-    }
-    // The stack may still be starting, or a message was lost: offer the map again, and
-    // the camera set to a vision model that has not answered it (it may have subscribed
-    // after the set went out), so that the answer is the same whenever it came up.
-    if (ros::WallTime::now() > next_offer) {
-      map_pub_.publish(last_map_);
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (!vision_ack_.answered(camera_stamp_))
-        for (size_t i = 0; i < last_camera_set_.size(); ++i) {
-          if (!last_camera_set_[i].first) continue;
-          cameras_[i].info.publish(last_camera_set_[i].second);  // the info first: the model needs it for the image
-          cameras_[i].image.publish(last_camera_set_[i].first);
-        }
-      next_offer = ros::WallTime::now() + ros::WallDuration(1.0);
-    }
-    ros::WallDuration(0.001).sleep();
+// The stack may still be starting, or a message was lost: the map again, and the camera
+// set to a vision model that has not answered it, so that the answer is the same whenever
+// the model came up.
+void SimNode::offerSensorsAgain(bool cameras) {
+  map_pub_.publish(last_map_);
+  if (!cameras) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (size_t i = 0; i < last_camera_set_.size(); ++i) {
+    if (!last_camera_set_[i].first) continue;
+    cameras_[i].info.publish(last_camera_set_[i].second);  // the info first: the model needs it for the image
+    cameras_[i].image.publish(last_camera_set_[i].first);
   }
 }
 
@@ -570,12 +485,13 @@ void SimNode::loop() {
     if (due.cameras) {
       publishCameras(stamp);
       std::lock_guard<std::mutex> lock(mutex_);
-      camera_stamp_ = stamp.toSec();
+      lockstep_wait_->camera_stamp = stamp.toSec();
     }
     if (due.lidar) publishLidar(stamp);
     if (due.local_map) {
       publishLocalMap(stamp);
-      if (lockstep_) waitForAcks(stamp);
+      if (lockstep_)
+        lockstep_wait_->wait(stamp, mutex_, [this](bool cameras) { offerSensorsAgain(cameras); });
     }
     if (!lockstep_) {  // real time: hold each step to its share of the wall clock
       const ros::WallTime target =
@@ -608,61 +524,17 @@ void SimNode::finish(const std::string& out_dir, const std::string& planner, int
   outcome.data = outcomeName(r.outcome);
   outcome_pub_.publish(outcome);
   if (out_dir.empty()) return;
-  std::string query;
+  MissionLabels labels;
+  labels.planner = planner;
+  labels.seed = seed;
+  wildos_msgs::NavGraph::ConstPtr graph;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    query = query_;
+    labels.query = query_;
+    labels.navgraph_update_ms = graph_update_ms_;
+    graph = graph_;
   }
-  const Mission& mission = sim_->world().mission;
-  std::ofstream json(out_dir + "/results.json");
-  json << std::setprecision(6) << "{\n"
-       << "  \"world\": \"" << sim_->world().name << "\",\n"
-       << "  \"planner\": \"" << planner << "\",\n"
-       << "  \"seed\": " << seed << ",\n"
-       << "  \"query\": \"" << jsonEscape(query) << "\",\n"
-       << "  \"goal_object\": \"" << jsonEscape(mission.goal_object) << "\",\n"
-       << "  \"prior_goal\": [" << mission.prior_goal.x() << ", " << mission.prior_goal.y() << "],\n"
-       << "  \"success\": " << (r.outcome == MissionOutcome::kSuccess ? "true" : "false") << ",\n"
-       << "  \"outcome\": \"" << outcomeName(r.outcome) << "\",\n"
-       << "  \"time_s\": " << r.time_s << ",\n"
-       << "  \"path_length_m\": " << r.path_length_m << ",\n"
-       << "  \"shortest_path_m\": " << (std::isfinite(r.shortest_path_m) ? r.shortest_path_m : -1.0) << ",\n"
-       << "  \"spl\": " << r.spl << ",\n"
-       << "  \"distance_to_goal_m\": " << r.distance_to_goal_m << ",\n"
-       << "  \"stops\": " << r.stops << ",\n"
-       << "  \"reversals\": " << r.reversals << ",\n"
-       << "  \"compute_ms\": {\"local_map\": " << r.times.local_map_ms
-       << ", \"cameras\": " << r.times.cameras_ms << ", \"lidar\": " << r.times.lidar_ms
-       << ", \"local_planner\": " << r.times.local_planner_ms
-       << ", \"navgraph_update\": " << graph_update_ms_ << "},\n"
-       << "  \"triangulation\": ";
-  track_->writeJson(json);
-  json << "\n}\n";
-  MissionDrawing drawing;
-  drawing.trajectory = sim_->trajectory();
-  for (const GoalEstimateTrack::Estimate& e : track_->estimates()) drawing.estimate_trail.push_back(e.position);
-  if (const auto last = track_->last()) drawing.estimate = last->position;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (graph_) {
-      std::map<uint32_t, Vec2> at;
-      for (const auto& n : graph_->nodes) {
-        const Vec2 p(n.position.x, n.position.y);
-        at[n.id] = p;
-        (n.is_frontier ? drawing.graph.frontier_nodes : drawing.graph.free_nodes).push_back(p);
-      }
-      for (const auto& e : graph_->edges)
-        if (at.count(e.source) && at.count(e.target))
-          drawing.graph.edges.emplace_back(at[e.source], at[e.target]);
-    }
-  }
-  std::ostringstream caption;
-  caption << sim_->world().name << " | " << planner << " | '" << query << "' | seed " << seed << " | "
-          << outcomeName(r.outcome) << " after " << std::fixed << std::setprecision(1) << r.time_s
-          << " s, " << r.path_length_m << " m, SPL " << std::setprecision(2) << r.spl;
-  drawing.caption = caption.str();
-  cv::imwrite(out_dir + "/mission.png", drawMission(sim_->world(), sim_->raster(), drawing));
-  ROS_INFO("wildos_sim: wrote %s/results.json and %s/mission.png", out_dir.c_str(), out_dir.c_str());
+  writeMissionOutput(out_dir, *sim_, *track_, labels, graph);
 }
 
 int main(int argc, char** argv) {
