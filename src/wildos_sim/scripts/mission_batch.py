@@ -3,6 +3,7 @@
 
 Usage: mission_batch.py --wildos PATH --out DIR --worlds a,b --planners p,q --seeds 1,2,3
                         [--queries "orange flag,golf cart"] [--planner-params YAML --label NAME]
+                        [--table-only]
 A label names the rows of a planner variant (e.g. "vanilla_graphnav + commitment"). Queries
 name objects of the world (each a row); without them each world's own goal object is searched.
 When the missions triangulated a goal, the table adds the goal estimates' errors.
@@ -56,6 +57,15 @@ def fmt_some(values, digits=1):
     return text if len(have) == len(values) else f"{text} ({len(have)}/{len(values)})"
 
 
+def run_mission(args, world, planner, seed, query, out):
+    print(f"== {world} / {planner} / {query or 'the world goal'} / seed {seed}", flush=True)
+    subprocess.run([args.wildos, 'mission', '--world', world, '--planner', planner,
+                    '--seed', str(seed), '--out', out,
+                    '--planner-params', args.planner_params,
+                    '--vision', args.vision, '--query', query], check=False,
+                   env=dict(os.environ, WILDOS_SKIP_BUILD='1'))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--wildos', required=True)
@@ -67,6 +77,7 @@ def main():
     ap.add_argument('--label', default='')
     ap.add_argument('--vision', default='none')
     ap.add_argument('--queries', default='', help='comma-separated object names; empty: the world\'s goal')
+    ap.add_argument('--table-only', action='store_true', help='re-read the missions in --out, run none')
     args = ap.parse_args()
     worlds = args.worlds.split(',')
     planners = args.planners.split(',')
@@ -80,12 +91,8 @@ def main():
                 for seed in seeds:
                     tag = f"{world}_{planner}_{slug(query)}_{seed}" if query else f"{world}_{planner}_{seed}"
                     out = os.path.join(args.out, tag)
-                    print(f"== {world} / {planner} / {query or 'the world goal'} / seed {seed}", flush=True)
-                    subprocess.run([args.wildos, 'mission', '--world', world, '--planner', planner,
-                                    '--seed', str(seed), '--out', out,
-                                    '--planner-params', args.planner_params,
-                                    '--vision', args.vision, '--query', query], check=False,
-                                   env=dict(os.environ, WILDOS_SKIP_BUILD='1'))
+                    if not args.table_only:
+                        run_mission(args, world, planner, seed, query, out)
                     path = os.path.join(out, 'results.json')
                     if os.path.exists(path):
                         with open(path) as f:
