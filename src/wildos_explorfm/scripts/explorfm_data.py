@@ -11,6 +11,7 @@ STRIDE = 16
 # The oracle widens the truth's 2-3 px frontier band by a disc of 3 % of the image width
 # (a model's stride-16 output is a blob, and the scorer opens F_vis); train on the same.
 FRONTIER_RADIUS = 0.03
+FIRST_OBJECT_ID = 64  # render_dataset's kFirstObjectId: goal objects' semantic ids
 OBJECT_PATCH_FRACTION = 0.25  # a patch this much covered by the object is labelled the object
 
 
@@ -72,6 +73,6 @@ class Frames:
         counts = torch.stack(counts, 1)  # [N,K,h,w]
         labels = counts.argmax(1)
         for k, i in enumerate(ids):
-            if i >= 64:  # goal objects (render_dataset's kFirstObjectId)
+            if i >= FIRST_OBJECT_ID:
                 labels = torch.where(counts[:, k] >= OBJECT_PATCH_FRACTION, torch.full_like(labels, k), labels)
         return labels

@@ -70,7 +70,7 @@ def main():
     ids = sorted(names)
     encoder = minilm.SentenceEncoder()
     name_emb = encoder.encode([names[i] for i in ids])
-    weights = torch.tensor([OBJECT_WEIGHT if i >= 64 else 1.0 for i in ids])
+    weights = torch.tensor([OBJECT_WEIGHT if i >= explorfm_data.FIRST_OBJECT_ID else 1.0 for i in ids])
     model = explorfm_lite.ExploRFMLite(explorfm_lite.load_backbone(), text_dim=minilm.DIM)
     feats = backbone_features(model, train.rgb)
     val_feats = backbone_features(model, val.rgb)
@@ -103,7 +103,7 @@ def main():
     with torch.no_grad():
         _, _, val_lang = model.heads(val_feats, size)
     tau_sim, score = calibrate_tau_sim.best_tau(val_lang, val, encoder)
-    print(f"tau_sim {tau_sim:.2f} (mean object IoU within {calibrate_tau_sim.MAX_DEPTH:.0f} m {score:.2f} on val)")
+    print(f"tau_sim {tau_sim:.2f} (mean object-mask IoU {score:.3f} on val)")
     meta = explorfm_lite.metadata(minilm.SPACE, minilm.DIM, tau_sim)
     explorfm_lite.export(model, a.out, meta, example_hw=size)
     print(f"wrote {a.out} ({json.dumps(meta)}) after {time.time() - t0:.0f} s")
