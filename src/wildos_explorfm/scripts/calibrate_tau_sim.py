@@ -33,9 +33,10 @@ def best_tau(feats, frames, encoder, taus=TAUS):
     """(tau, mean IoU): the lowest tau whose mean over the goal objects of the object-mask
     IoU over all frames is within NEAR_BEST of the best."""
     size = tuple(frames.rgb.shape[-2:])
-    objects = {name: i for i, name in frames.names.items() if i >= explorfm_data.FIRST_OBJECT_ID}
+    objects = {name: i for i, name in frames.names.items()
+               if i >= explorfm_data.FIRST_OBJECT_ID and (frames.sem == i).any()}
     if not objects:
-        raise SystemExit("calibrate_tau_sim: no goal object in the frames")
+        raise SystemExit("calibrate_tau_sim: no goal object is seen in the frames")
     queries = {name: encoder.encode([name])[0] for name in objects}
     scores = []
     for tau in taus:
