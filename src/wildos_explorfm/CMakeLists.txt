@@ -84,6 +84,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("python" "test_export_radio" "rosunit-test_export_radio.xml" COMMAND
     "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_export_radio.py --gtest_output=xml:${RADIO_EXPORT_XML}")
 
+  # tau_sim's calibration on made-up features.
+  set(CALIBRATE_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_calibrate_tau_sim.xml)
+  catkin_run_tests_target("python" "test_calibrate_tau_sim" "rosunit-test_calibrate_tau_sim.xml" COMMAND
+    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_calibrate_tau_sim.py --gtest_output=xml:${CALIBRATE_XML}")
+
   catkin_add_gtest(test_explorfm test/test_explorfm.cpp)
   target_link_libraries(test_explorfm wildos_explorfm_core gtest_main)
   target_compile_definitions(test_explorfm PRIVATE TEST_MODELS="${TEST_MODELS}")
