@@ -55,9 +55,7 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()
     torch.set_num_threads(a.threads)
-    extra = {"explorfm.json": ""}
-    model = torch.jit.load(a.model, _extra_files=extra)
-    meta = json.loads(extra["explorfm.json"])
+    model, meta = eval_explorfm.load_model(a.model)
     if meta["text_space"] != minilm.SPACE:
         raise SystemExit(f"calibrate_tau_sim: text space {meta['text_space']}, only {minilm.SPACE} runs here")
     frames = explorfm_data.Frames(a.data)

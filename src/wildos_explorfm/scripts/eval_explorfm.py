@@ -32,6 +32,13 @@ def f1(pred, truth):
     return 2 * tp / max(1, 2 * tp + (pred & ~truth).sum().item() + (~pred & truth).sum().item())
 
 
+def load_model(path):
+    """The TorchScript model and its metadata, as the C++ side reads them."""
+    extra = {"explorfm.json": ""}
+    model = torch.jit.load(path, _extra_files=extra)
+    return model, json.loads(extra["explorfm.json"])
+
+
 def near_object_frames(d, max_depth):
     """For each goal object of the frames, the frames that show it within max_depth metres."""
     return {obj: [i for i, m in enumerate(d.meta) if m["object"] == obj and d.obj[i].any()
@@ -60,9 +67,7 @@ def main():
     ap.add_argument("--threads", type=int, default=2)
     a = ap.parse_args()
     torch.set_num_threads(a.threads)
-    extra = {"explorfm.json": ""}
-    model = torch.jit.load(a.model, _extra_files=extra)
-    meta = json.loads(extra["explorfm.json"])
+    model, meta = load_model(a.model)
     encoder = minilm.SentenceEncoder() if meta["text_space"] == minilm.SPACE else None
     report = {"model": a.model, "metadata": meta, "sets": {}}
     for folder in a.data:
