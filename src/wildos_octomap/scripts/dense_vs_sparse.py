@@ -7,8 +7,9 @@ Usage: dense_vs_sparse.py --wildos ROOT/wildos --out DIR
          [--runs fence_corridor,dead_end,procedural_off_road] [--planners vanilla_graphnav,octomap_frontier]
          [--seed 1] [--procedural-size 500] [--procedural-goal-distance 450]
          [--procedural-time-limit 2400] [--wall-limit 3600]
-Writes DIR/<world>_<planner>/{results.json,memory.csv,mission.png}, DIR/table.md and
-DIR/memory_vs_distance.png (through the memory_plot tool of wildos_octomap).
+Writes DIR/<world>_<planner>/{results.json,memory.csv,mission.png}, DIR/table.md,
+DIR/memory_vs_distance.png and DIR/step_time_vs_distance.png (the memory_plot tool of
+wildos_octomap).
 """
 import argparse
 import csv
@@ -116,9 +117,11 @@ def main():
         csv_path = os.path.join(args.out, f"{world}_{planner}", "memory.csv")
         if os.path.exists(csv_path):
             series.append(f"{world}/{planner}={csv_path}")
-    if series:
-        png = os.path.join(args.out, "memory_vs_distance.png")
-        subprocess.run(in_workspace(root, "rosrun wildos_octomap memory_plot " + png + " " + " ".join(series)),
+    for flag, name in (("", "memory_vs_distance.png"), ("--step-time ", "step_time_vs_distance.png")):
+        if not series:
+            break
+        png = os.path.join(args.out, name)
+        subprocess.run(in_workspace(root, f"rosrun wildos_octomap memory_plot {flag}{png} " + " ".join(series)),
                        check=False)
         print(f"plot: {png}")
 

@@ -1,6 +1,8 @@
-// memory_plot OUT.png LABEL=memory.csv [...]: map memory against distance driven
-// (log scale), from mission_recorder.py's CSVs: the navigation graph's bytes
-// (solid) and the OcTree's (dashed) of each mission.
+// memory_plot [--step-time] OUT.png LABEL=memory.csv [...]: map memory against distance
+// driven (log scale), from mission_recorder.py's CSVs: the navigation graph's bytes (solid)
+// and the OcTree's (dashed) of each mission. --step-time: the compute per step instead,
+// averaged over 10 m driven: graph update (+ graph planning, when the graph plans) against
+// OcTree scan insertion + frontier extraction + planning.
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -19,7 +21,23 @@ struct Series {
   std::vector<double> driven, graph, octree;
 };
 
-bool readCsv(const std::string& path, Series& s) {
+double column(const std::vector<double>& v, std::map<std::string, size_t>& col, const char* name) {
+  return col.count(name) ? v[col[name]] : 0.0;
+}
+
+// Mean of the values within `window` metres driven before each row.
+std::vector<double> runningMean(const std::vector<double>& driven, const std::vector<double>& v, double window) {
+  std::vector<double> out(v.size());
+  double sum = 0.0;
+  for (size_t k = 0, first = 0; k < v.size(); ++k) {
+    sum += v[k];
+    while (driven[k] - driven[first] > window) sum -= v[first++];
+    out[k] = sum / static_cast<double>(k - first + 1);
+  }
+  return out;
+}
+
+bool readCsv(const std::string& path, bool step_time, Series& s) {
   std::ifstream in(path);
   std::string line;
   if (!std::getline(in, line)) return false;
@@ -37,8 +55,20 @@ bool readCsv(const std::string& path, Series& s) {
     while (std::getline(ss, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
     if (v.size() < col.size()) continue;
     s.driven.push_back(v[col["driven_m"]]);
-    s.graph.push_back(v[col["graph_bytes"]]);
-    s.octree.push_back(v[col["octree_bytes"]]);
+    const bool dense = v[col["octree_bytes"]] > 0;  // an OcTree mission: the planner is the OcTree's
+    if (!step_time) {
+      s.graph.push_back(v[col["graph_bytes"]]);
+      s.octree.push_back(v[col["octree_bytes"]]);
+    } else {
+      s.graph.push_back(column(v, col, "navgraph_update_ms") + (dense ? 0.0 : column(v, col, "planner_ms")));
+      s.octree.push_back(dense ? column(v, col, "octomap_insert_ms") + column(v, col, "octomap_frontier_ms") +
+                                     column(v, col, "octomap_plan_ms")
+                               : 0.0);
+    }
+  }
+  if (step_time) {
+    s.graph = runningMean(s.driven, s.graph, 10.0);
+    s.octree = runningMean(s.driven, s.octree, 10.0);
   }
   return !s.driven.empty();
 }
@@ -55,18 +85,21 @@ void dashed(cv::Mat& img, cv::Point a, cv::Point b, const cv::Scalar& c, int& ph
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::cerr << "usage: memory_plot OUT.png LABEL=memory.csv [...]\n";
+  const bool step_time = argc > 1 && std::string(argv[1]) == "--step-time";
+  const int first = step_time ? 2 : 1;
+  if (argc < first + 2) {
+    std::cerr << "usage: memory_plot [--step-time] OUT.png LABEL=memory.csv [...]\n";
     return 2;
   }
+  const std::string out = argv[first];
   std::vector<Series> all;
-  double max_x = 1.0, min_y = 1e9, max_y = 1.0;
-  for (int i = 2; i < argc; ++i) {
+  double max_x = 1.0, min_y = 1e9, max_y = step_time ? 1e-3 : 1.0;
+  for (int i = first + 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const size_t eq = arg.find('=');
     Series s;
     s.label = eq == std::string::npos ? arg : arg.substr(0, eq);
-    if (!readCsv(eq == std::string::npos ? arg : arg.substr(eq + 1), s)) {
+    if (!readCsv(eq == std::string::npos ? arg : arg.substr(eq + 1), step_time, s)) {
       std::cerr << "memory_plot: no rows in " << arg << "\n";
       continue;
     }
@@ -83,21 +116,26 @@ int main(int argc, char** argv) {
   if (all.empty()) return 1;
   const int W = 1200, H = 700, L = 110, R = 400, T = 50, B = 70;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  // From 1 kB: an empty tree's few hundred bytes at the start would only stretch the axis.
-  const double y0 = std::max(3.0, std::floor(std::log10(std::max(1.0, min_y)))), y1 = std::ceil(std::log10(max_y));
+  // Memory from 1 kB: an empty tree's few hundred bytes at the start would only stretch the
+  // axis; step time from 0.1 ms.
+  const double y0 = step_time ? std::max(-1.0, std::floor(std::log10(min_y)))
+                              : std::max(3.0, std::floor(std::log10(std::max(1.0, min_y))));
+  const double y1 = std::ceil(std::log10(max_y));
   const double step_x = std::pow(10.0, std::floor(std::log10(max_x))) / (max_x / std::pow(10.0, std::floor(std::log10(max_x))) < 3 ? 2 : 1);
   const double x1 = std::ceil(max_x / step_x) * step_x;
-  auto px = [&](double x, double bytes) {
-    bytes = std::max(bytes, std::pow(10.0, y0));
+  auto px = [&](double x, double value) {
+    value = std::max(value, std::pow(10.0, y0));
     return cv::Point(L + static_cast<int>((W - L - R) * x / x1),
-                     H - B - static_cast<int>((H - T - B) * (std::log10(bytes) - y0) / std::max(1.0, y1 - y0)));
+                     H - B - static_cast<int>((H - T - B) * (std::log10(value) - y0) / std::max(1.0, y1 - y0)));
   };
   const cv::Scalar grey(200, 200, 200), black(0, 0, 0);
-  const char* units[] = {"1 B", "10 B", "100 B", "1 kB", "10 kB", "100 kB", "1 MB", "10 MB", "100 MB", "1 GB", "10 GB"};
+  const char* bytes[] = {"1 B", "10 B", "100 B", "1 kB", "10 kB", "100 kB", "1 MB", "10 MB", "100 MB", "1 GB", "10 GB"};
+  const char* ms[] = {"0.1 ms", "1 ms", "10 ms", "100 ms", "1 s", "10 s", "100 s"};
   for (double e = y0; e <= y1; e += 1.0) {
     cv::line(img, px(0, std::pow(10, e)), px(x1, std::pow(10, e)), grey, 1);
-    const int u = static_cast<int>(e);
-    cv::putText(img, u >= 0 && u <= 10 ? units[u] : "?", px(0, std::pow(10, e)) + cv::Point(-95, 5),
+    const int u = static_cast<int>(e) + (step_time ? 1 : 0);
+    const int n = step_time ? 7 : 11;
+    cv::putText(img, u >= 0 && u < n ? (step_time ? ms : bytes)[u] : "?", px(0, std::pow(10, e)) + cv::Point(-95, 5),
                 cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
   }
   for (double x = 0; x <= x1 + 1e-9; x += step_x) {
@@ -107,7 +145,9 @@ int main(int argc, char** argv) {
   }
   cv::putText(img, "distance driven [m]", cv::Point(L + (W - L - R) / 2 - 80, H - 20), cv::FONT_HERSHEY_SIMPLEX,
               0.6, black, 1, cv::LINE_AA);
-  cv::putText(img, "map memory: navigation graph (solid) vs OcTree (dashed), log scale", cv::Point(L, 30),
+  cv::putText(img, step_time ? "compute per step, mean over 10 m: navigation graph (solid) vs OcTree (dashed), log scale"
+                            : "map memory: navigation graph (solid) vs OcTree (dashed), log scale",
+              cv::Point(L, 30),
               cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1, cv::LINE_AA);
   const cv::Scalar colours[] = {{200, 80, 20}, {30, 30, 220}, {40, 160, 40}, {160, 40, 160}, {0, 140, 200}, {90, 90, 90}};
   int legend_y = T + 10;
@@ -137,8 +177,8 @@ int main(int argc, char** argv) {
     }
   }
   cv::rectangle(img, px(0, std::pow(10, y1)), px(x1, std::pow(10, y0)), black, 1);
-  if (!cv::imwrite(argv[1], img)) {
-    std::cerr << "memory_plot: cannot write " << argv[1] << "\n";
+  if (!cv::imwrite(out, img)) {
+    std::cerr << "memory_plot: cannot write " << out << "\n";
     return 1;
   }
   return 0;
