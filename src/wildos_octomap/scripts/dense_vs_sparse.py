@@ -102,12 +102,12 @@ def main():
         else:  # graph update + graph planning, per step
             step = mean([m["navgraph_update_ms"] for m in mem]) + mean([m["planner_ms"] for m in mem])
         graph_kb = mem[-1]["graph_bytes"] / 1e3 if mem else float("nan")
-        octree_mb = mem[-1]["octree_bytes"] / 1e6 if mem and mem[-1]["octree_bytes"] > 0 else float("nan")
+        octree_mb = f'{mem[-1]["octree_bytes"] / 1e6:.2f}' if mem and mem[-1]["octree_bytes"] > 0 else "—"
         outcome = r["outcome"] if r else "stopped (wall-clock limit)"
         length = f"{r['path_length_m']:.1f}" if r else "—"
         time_s = f"{r['time_s']:.1f}" if r else "—"
         lines.append(f"| {world} | {planner} | {outcome} | {length} | {time_s} | {driven:.0f} | {step:.1f} | "
-                     f"{graph_kb:.1f} | {octree_mb:.2f} |")
+                     f"{graph_kb:.1f} | {octree_mb} |")
     table = "\n".join(lines)
     print(table)
     with open(os.path.join(args.out, "table.md"), "w") as f:
