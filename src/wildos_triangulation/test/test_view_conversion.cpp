@@ -113,13 +113,23 @@ TEST(CameraPose, RefusesNaNAndNonUnitQuaternions) {
   EXPECT_FALSE(toIsometry(geometry_msgs::Pose(), why).has_value());  // all-zero quaternion
 }
 
-TEST(MaskedViews, KeepCamerasThatSeeTheObjectAndSkipOthersQuietly) {
+namespace {
+
+// Three cameras: one sees the object, one has no mask (no query), one an empty mask.
+wildos_msgs::VisionMaps seenUnqueriedAndUnseen() {
   wildos_msgs::VisionMaps msg;
   msg.cameras.push_back(camera());
   msg.cameras.push_back(camera());
-  msg.cameras.back().object_mask = sensor_msgs::Image();  // no query: no mask
+  msg.cameras.back().object_mask = sensor_msgs::Image();
   msg.cameras.push_back(camera());
-  msg.cameras.back().object_mask = mono8(64, 48);  // the object is not in this image
+  msg.cameras.back().object_mask = mono8(64, 48);
+  return msg;
+}
+
+}  // namespace
+
+TEST(MaskedViews, KeepCamerasThatSeeTheObjectAndSkipOthersQuietly) {
+  const wildos_msgs::VisionMaps msg = seenUnqueriedAndUnseen();
   std::vector<std::string> errors;
   const auto views = maskedViews(msg, 128, errors);
   EXPECT_TRUE(errors.empty());
@@ -133,12 +143,7 @@ TEST(MaskedViews, KeepCamerasThatSeeTheObjectAndSkipOthersQuietly) {
 
 // The estimate's confirmation needs the cameras that do not see the object too.
 TEST(CameraViews, KeepCamerasWithAnEmptyMaskButNotThoseWithoutAMask) {
-  wildos_msgs::VisionMaps msg;
-  msg.cameras.push_back(camera());
-  msg.cameras.push_back(camera());
-  msg.cameras.back().object_mask = sensor_msgs::Image();  // no query: no mask
-  msg.cameras.push_back(camera());
-  msg.cameras.back().object_mask = mono8(64, 48);  // the object is not in this image
+  const wildos_msgs::VisionMaps msg = seenUnqueriedAndUnseen();
   std::vector<std::string> errors;
   const auto views = cameraViews(msg, 128, errors);
   EXPECT_TRUE(errors.empty());
