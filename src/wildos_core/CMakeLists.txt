@@ -32,6 +32,7 @@ add_library(wildos_core
   src/planning/planning_graph.cpp
   src/planning/coarse_grid.cpp
   src/planning/scored_graph_planner.cpp
+  src/planning/prior_goal_search.cpp
   src/lrn/lrn_heading_selector.cpp
   src/triangulation/triangulation_params.cpp
   src/triangulation/triangulation_view.cpp
@@ -88,7 +89,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map
-                planning_graph coarse_grid scored_graph_planner lrn_heading_selector
+                planning_graph coarse_grid scored_graph_planner prior_goal_search lrn_heading_selector
                 triangulation_view robust_ray_intersection lidar_localisation goal_triangulator
                 reference_goal_triangulator estimate_confirmation
                 pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer

@@ -151,7 +151,7 @@ TEST(ScoredGraphPlanner, ReachesTheGoalExactlyThroughANodeWithinTheGoalRadius) {
   PlanningGraph g;
   g.addNode(0, {0, 0}, 0.0f, false);
   g.addNode(1, {5, 0}, 0.0f, false);
-  g.addNode(2, {10, 0}, 0.0f, false);
+  g.addNode(2, {10, 0}, 1.5f, false);  // free 1.5 m around it: the goal 2 m off joins
   g.addNode(3, {0, 5}, 0.0f, true, at(0, 6));
   g.addEdge(0, 1, 5.0f);
   g.addEdge(1, 2, 5.0f);
@@ -176,13 +176,40 @@ TEST(ScoredGraphPlanner, ReachesTheGoalExactlyThroughANodeWithinTheGoalRadius) {
   // its frontier edge would be cheaper (a point next to the goal, z(1) < 1).
   PlanningGraph f;
   f.addNode(0, {0, 0}, 0.0f, false);
-  f.addNode(1, {5, 0}, 0.0f, true, at(7.6, 0.1));
+  f.addNode(1, {5, 0}, 2.0f, true, at(7.6, 0.1));
   f.addEdge(0, 1, 5.0f);
   f.setScores(1, std::vector<float>(16, 1.0f), 1.0f);
   const PlanResult near = planner.plan(f, {0, 0}, {7.5, 0.5});
   ASSERT_LT(edgeOf(near, 1)->cost, 2.55);
   EXPECT_EQ(near.status, PlanStatus::kExactSolution);
   EXPECT_NEAR(near.cost, 5.0 + std::hypot(2.5, 0.5), 1e-9);
+}
+
+TEST(ScoredGraphPlanner, ANodeJoinsTheGoalOnlyWhereItsFreeDiscReachesNearIt) {
+  // The node stands 1.2 m from a wall (its free disc 1.2 m); the goal is 2.7 m away,
+  // behind the wall. Joined directly, the robot would be sent at the wall; instead the
+  // frontier leads round it.
+  PlanningGraph g;
+  g.addNode(0, {0, 0}, 3.0f, false);
+  g.addNode(1, {0, 4.5}, 1.2f, false);
+  g.addNode(2, {9, 3}, 1.0f, true, at(10, 3));
+  g.addEdge(0, 1, 4.5f);
+  g.addEdge(0, 2, 9.5f);
+  const Eigen::Vector2d behind_wall(0, 7.2);
+  ScoredGraphPlanner planner;
+  const PlanResult r = planner.plan(g, {0, 0}, behind_wall);
+  EXPECT_EQ(r.status, PlanStatus::kApproximateSolution);
+  EXPECT_EQ(r.chosen_frontier, NodeId(2));
+  // With a free disc that reaches within 1 m of the goal (an object's centre beside
+  // open ground), the node joins it.
+  PlanningGraph open = g;
+  open.addNode(3, {0.5, 4.5}, 1.8f, false);
+  open.addEdge(0, 3, 4.6f);
+  EXPECT_EQ(planner.plan(open, {0, 0}, {0.5, 7.2}).status, PlanStatus::kExactSolution);
+  // +inf clearance: every node within goal_radius joins (the behaviour before).
+  ScoredGraphPlannerParams any;
+  any.goal_join_clearance = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(ScoredGraphPlanner(any).plan(g, {0, 0}, behind_wall).status, PlanStatus::kExactSolution);
 }
 
 TEST(ScoredGraphPlanner, KeepsExploringTowardAGoalInsideExploredSpace) {
@@ -440,7 +467,8 @@ TEST(ScoredGraphPlanner, AgreesWithANaiveDijkstraOnRandomGraphs) {
     for (int i = 0; i < n; ++i) {
       const PlanningNode& v = g.node(i);
       if (black.count(v.id)) continue;
-      if ((v.position - goal).norm() <= params.goal_radius) {
+      const double d = (v.position - goal).norm();
+      if (d <= params.goal_radius && d <= v.explored_radius + params.goal_join_clearance) {
         aux[i] = (v.position - goal).norm();
         aux_exact[i] = true;
       } else if (v.is_frontier) {
@@ -601,7 +629,7 @@ TEST(ScoredGraphPlanner, CommitmentLetsGoOfAFrontierThatIsGoneOrBlacklisted) {
   ASSERT_EQ(exact.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
   const Eigen::Vector2d near_goal(0.5, 14.5);  // 4 m from A, 3 m from A's point
   f.graph.setScores(1, std::vector<float>(16, 1.0f), 1.0f);
-  f.graph.addNode(9, {2.5, 14.5}, 0.0f, false);
+  f.graph.addNode(9, {2.5, 14.5}, 1.5f, false);
   f.graph.addEdge(5, 9, 9.0f);
   const double via_9 = 10.0 + 9.0 + 2.0;
   const double via_a = 20.0 + zPaper(1.0) * 3.0;
@@ -624,6 +652,8 @@ TEST(ScoredGraphPlanner, RejectsParametersOutsideTheirDomain) {
   EXPECT_THROW(ScoredGraphPlanner(bad([](auto& p) { p.epsilon = -1.0; })), std::invalid_argument);
   EXPECT_THROW(ScoredGraphPlanner(bad([](auto& p) { p.s_def = 1.5; })), std::invalid_argument);
   EXPECT_THROW(ScoredGraphPlanner(bad([](auto& p) { p.constant_z = 0.0; })), std::invalid_argument);
+  EXPECT_THROW(ScoredGraphPlanner(bad([](auto& p) { p.goal_join_clearance = -0.1; })),
+               std::invalid_argument);
   EXPECT_THROW(ScoredGraphPlanner(bad([](auto& p) { p.commitment.cost_ratio = 0.9; })),
                std::invalid_argument);
   EXPECT_THROW(ScoredGraphPlanner(bad([](auto& p) { p.coarse_grid.cell_size = 0.0; })),

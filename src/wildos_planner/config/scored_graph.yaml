@@ -6,7 +6,8 @@ epsilon: 0.001          # 0 = the authors' (a zero score is an infinite cost)
 N_bins: 16              # N_bins: heading bins of a frontier's score
 s_def: 0.3              # s_def: score of a frontier never seen by a camera
 d_local: 5.0            # d_local [m]: local goal along the path
-goal_radius: 3.0        # [m] nodes this close to the goal join it directly
+goal_radius: 3.0        # [m] nodes this close to the goal join it directly ...
+goal_join_clearance: 1.0  # [m] ... if it lies within their explored radius plus this
 d_reach: 0.5            # d_reach [m]: goal reached
 max_start_distance: 10.0  # [m] the robot must be this close to some node
 coarse_cell_size: 1.0   # [m] cells of the unexplored grid for d~
@@ -19,3 +20,9 @@ progress_distance: 1.0  # [m]
 blacklist_radius: 5.0   # [m] frontier nodes this close to a failed one go too
 max_planning_time: 0.5  # [s]
 max_goal_distance: 10000.0  # [m] a farther goal is refused (wrong frame or unit)
+# Search around g0 when it is reached (or out of reach) without a goal estimate (PlannerNodelet; not in the paper)
+prior_goal_search: true
+search_radius: 25.0           # [m] how far from g0 the object may be
+search_spacing: 10.0          # [m] between rings and between waypoints on a ring
+search_reach_radius: 2.0      # [m] a waypoint this close is visited
+search_waypoint_timeout: 40.0 # [s] without progress_distance of approach: given up

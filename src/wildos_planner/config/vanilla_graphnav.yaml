@@ -5,7 +5,8 @@ epsilon: 0.001          # 0 = the authors' (a zero score is an infinite cost)
 N_bins: 16              # N_bins: heading bins of a frontier's score
 s_def: 0.3              # s_def: score of a frontier never seen by a camera
 d_local: 5.0            # d_local [m]: local goal along the path
-goal_radius: 3.0        # [m] nodes this close to the goal join it directly
+goal_radius: 3.0        # [m] nodes this close to the goal join it directly ...
+goal_join_clearance: 1.0  # [m] ... if it lies within their explored radius plus this
 d_reach: 0.5            # d_reach [m]: goal reached
 max_start_distance: 10.0  # [m] the robot must be this close to some node
 coarse_cell_size: 1.0   # [m] cells of the unexplored grid for d~

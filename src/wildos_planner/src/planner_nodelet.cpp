@@ -56,6 +56,19 @@ void PlannerNodelet::onInit() {
   pnh.param("progress_distance", progress_distance_, progress_distance_);
   pnh.param("blacklist_radius", blacklist_radius_, blacklist_radius_);
   pnh.param("max_goal_distance", max_goal_distance_, max_goal_distance_);
+  pnh.param("prior_goal_search", search_enabled_, search_enabled_);
+  wildos::PriorGoalSearchParams search;
+  pnh.param("search_radius", search.search_radius, search.search_radius);
+  pnh.param("search_spacing", search.spacing, search.spacing);
+  pnh.param("search_reach_radius", search.reach_radius, search.reach_radius);
+  pnh.param("search_waypoint_timeout", search.waypoint_timeout, search.waypoint_timeout);
+  search.progress_distance = progress_distance_;
+  try {
+    search_.emplace(search);
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR("%s; searching around g0 is off", e.what());
+    search_enabled_ = false;
+  }
   try {
     planner_ = loader_.createInstance(planner_name_);
     planner_->initialize(planner_name_, pnh);
@@ -94,6 +107,11 @@ void PlannerNodelet::onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& goa
   }
   std::lock_guard<std::mutex> lock(mutex_);
   prior_goal_ = g;
+  if (search_ && search_->active() && (search_->centre() - g).norm() > progress_distance_) {
+    NODELET_INFO("new g0 (%.1f, %.1f): the search around the old one ends", g.x(), g.y());
+    search_->stop();
+    search_ended_ = false;
+  }
 }
 
 void PlannerNodelet::onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& goal) {
@@ -120,7 +138,9 @@ bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Respons
   blacklist_.clear();
   blacklisted_regions_.clear();
   progress_time_ = ros::Time();
-  NODELET_INFO("planner reset: blacklist cleared");
+  if (search_) search_->stop();
+  search_ended_ = false;
+  NODELET_INFO("planner reset: blacklist cleared, no search around g0");
   return true;
 }
 
@@ -159,7 +179,8 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   }
   PlanningProblem problem;
   problem.goal_is_estimate = goal_estimate_.has_value();
-  problem.goal = goal_estimate_ ? *goal_estimate_ : *prior_goal_;
+  const double t = graph.header.stamp.toSec();
+  problem.goal = goal_estimate_ ? *goal_estimate_ : priorGoalOrWaypoint(robot, t);
   problem.robot = robot;
   try {
     problem.graph = toPlanningGraph(graph, n_bins);
@@ -183,8 +204,6 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   problem.blacklist.assign(blacklist_.begin(), blacklist_.end());
   problem.blacklisted_regions = blacklisted_regions_;
   problem.blacklist_radius = blacklist_radius_;
-  status.goal_source = problem.goal_is_estimate ? "estimate" : "g0";
-  status.goal = point(problem.goal);
 
   PlannerStatus result = PlannerStatus::kInvalidProblem;
   if (!finite(robot)) {
@@ -195,10 +214,13 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
                            problem.goal.x(), problem.goal.y(), (problem.goal - robot).norm() / 1e3,
                            max_goal_distance_ / 1e3);
   } else {
-    planner_->setProblem(problem);
-    const auto deadline = t0 + std::chrono::duration<double>(max_planning_time_);
-    result = planner_->solve([deadline] { return std::chrono::steady_clock::now() > deadline; });
+    result = solve(problem, max_planning_time_);
+    if (!problem.goal_is_estimate) result = searchAroundPriorGoal(problem, result, t);
   }
+  status.goal_source = problem.goal_is_estimate                         ? "estimate"
+                       : search_ && search_->active() && !search_ended_ ? "g0_search"
+                                                                         : "g0";
+  status.goal = point(problem.goal);
   const PlannerData data = planner_->plannerData();
   status.status = statusName(result);
   status.cost = data.cost;
@@ -233,6 +255,43 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data);
   path_pub_.publish(boost::make_shared<nav_msgs::Path>(std::move(path)));
   publish(std::move(status), local_goal);
+}
+
+PlannerStatus PlannerNodelet::solve(const PlanningProblem& problem, double max_time) {
+  planner_->setProblem(problem);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_time);
+  return planner_->solve([deadline] { return std::chrono::steady_clock::now() > deadline; });
+}
+
+Eigen::Vector2d PlannerNodelet::priorGoalOrWaypoint(const Eigen::Vector2d& robot, double t) {
+  if (!search_ || !search_->active()) return *prior_goal_;
+  if (const auto waypoint = search_->update(robot, t)) return *waypoint;
+  if (!search_ended_)
+    NODELET_INFO("search around g0 ended (%zu waypoints visited, %zu out of reach) without the "
+                 "object; back to g0", search_->visited(), search_->givenUp());
+  search_ended_ = true;
+  return *prior_goal_;
+}
+
+PlannerStatus PlannerNodelet::searchAroundPriorGoal(PlanningProblem& problem, PlannerStatus result, double t) {
+  if (!search_enabled_ || search_ended_) return result;
+  const bool out_of_reach = result == PlannerStatus::kExhausted || result == PlannerStatus::kNoSolution;
+  if (result != PlannerStatus::kGoalReached && !out_of_reach) return result;
+  if (!search_->active()) {
+    // Far from g0, no frontier may be a passing state of the graph: only near it is g0 out of reach.
+    if (out_of_reach && (problem.robot - *prior_goal_).norm() > search_->params().search_radius)
+      return result;
+    search_ended_ = false;
+    search_->start(*prior_goal_);
+    NODELET_INFO("g0 (%.1f, %.1f) %s without a goal estimate: searching %zu waypoints within %.0f m "
+                 "of it", prior_goal_->x(), prior_goal_->y(),
+                 result == PlannerStatus::kGoalReached ? "reached" : "out of reach",
+                 search_->pending().size(), search_->params().search_radius);
+  } else if (result != PlannerStatus::kGoalReached) {
+    search_->giveUpCurrent();  // nothing leads there
+  }
+  problem.goal = priorGoalOrWaypoint(problem.robot, t);
+  return solve(problem, max_planning_time_);
 }
 
 // When the robot has not moved progress_distance within progress_timeout, the
@@ -293,9 +352,12 @@ void PlannerNodelet::publishMarkers(const std_msgs::Header& header, const Planne
     edges.points.push_back(point(e.position, 0.2));
     edges.points.push_back(point(goal, 0.2));
   }
+  Marker search = make("g0_search", Marker::POINTS, 0.6, 1.0f, 0.2f, 0.8f);
+  if (search_ && search_->active())
+    for (const Eigen::Vector2d& w : search_->pending()) search.points.push_back(point(w, 0.3));
   Marker chosen = make("chosen_frontier", Marker::SPHERE, 1.0, 1.0f, 0.8f, 0.0f);
   chosen.pose.position = point(data.chosen_frontier_position, 0.5);
-  for (Marker* m : {&path, &edges}) {
+  for (Marker* m : {&path, &edges, &search}) {
     if (m->points.empty()) m->action = Marker::DELETE;
     out.markers.push_back(*m);
   }

@@ -12,6 +12,7 @@ void ScoredGraphPlannerPlugin::initialize(const std::string&, const ros::NodeHan
   nh.param("s_def", p.s_def, p.s_def);
   nh.param("d_local", p.d_local, p.d_local);
   nh.param("goal_radius", p.goal_radius, p.goal_radius);
+  nh.param("goal_join_clearance", p.goal_join_clearance, p.goal_join_clearance);
   nh.param("d_reach", p.d_reach, p.d_reach);
   nh.param("max_start_distance", p.max_start_distance, p.max_start_distance);
   nh.param("coarse_cell_size", p.coarse_grid.cell_size, p.coarse_grid.cell_size);

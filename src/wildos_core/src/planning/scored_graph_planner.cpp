@@ -93,6 +93,7 @@ ScoredGraphPlanner::ScoredGraphPlanner(const ScoredGraphPlannerParams& params)
   require(params.d_local >= 0.0 && std::isfinite(params.d_local), "d_local must be >= 0");
   require(params.goal_radius >= 0.0 && std::isfinite(params.goal_radius),
           "goal_radius must be >= 0");
+  require(params.goal_join_clearance >= 0.0, "goal_join_clearance must be >= 0");  // +inf allowed
   require(params.d_reach >= 0.0 && std::isfinite(params.d_reach), "d_reach must be >= 0");
   require(params.max_start_distance > 0.0, "max_start_distance must be > 0");
   require(!params.constant_z || (*params.constant_z > 0.0 && std::isfinite(*params.constant_z)),
@@ -124,8 +125,10 @@ void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::V
   near_goal_.clear();
   graph.nodesWithin(goal, params_.goal_radius, near_goal_);
   for (NodeIndex i : near_goal_) {
-    if (isBlacklisted(graph.node(i).id)) continue;
-    exit_cost_[i] = (graph.node(i).position - goal).norm();
+    const PlanningNode& v = graph.node(i);
+    const double d = (v.position - goal).norm();
+    if (isBlacklisted(v.id) || d > v.explored_radius + params_.goal_join_clearance) continue;
+    exit_cost_[i] = d;
     exact_exit_[i] = 1;
   }
   const std::vector<NodeIndex>& frontiers = graph.frontierIndices();
@@ -147,7 +150,7 @@ void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::V
     e.cost = e.blacklisted || std::isinf(e.z) || std::isinf(e.safe_distance)
                  ? kInf
                  : e.z * e.safe_distance;
-    // A frontier node within goal_radius already joins the goal exactly.
+    // A frontier node that joins the goal directly keeps that exact exit.
     if (!exact_exit_[i]) exit_cost_[i] = e.cost;
     result.frontier_edges.push_back(e);
   }

@@ -3,7 +3,8 @@
 // there is one and the prior goal g0 otherwise, and publishes the global path,
 // the local goal (for any local planner: the move_base_simple/goal convention),
 // its status and rviz markers. Frontiers the robot makes no progress toward are
-// blacklisted after a timeout.
+// blacklisted after a timeout. With ~prior_goal_search, a g0 reached (or out of
+// reach) without a goal estimate starts a search on rings around it.
 #pragma once
 
 #include <memory>
@@ -22,6 +23,7 @@
 #include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/ScoredNavGraph.h>
 
+#include "wildos_core/planning/prior_goal_search.h"
 #include "wildos_planner/global_planner.h"
 
 namespace wildos_planner {
@@ -42,6 +44,12 @@ class PlannerNodelet : public nodelet::Nodelet {
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void plan(const wildos_msgs::NavGraph& graph,
             const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins);
+  PlannerStatus solve(const PlanningProblem& problem, double max_time);
+  // Where to drive without an estimate: the search's waypoint while it runs, else g0.
+  Eigen::Vector2d priorGoalOrWaypoint(const Eigen::Vector2d& robot, double t);
+  // After planning toward g0 or a waypoint: starts the search when g0 is reached or
+  // out of reach, gives up a waypoint that cannot be planned to, and plans again.
+  PlannerStatus searchAroundPriorGoal(PlanningProblem& problem, PlannerStatus result, double t);
   void updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot, const ros::Time& now);
   void publishMarkers(const std_msgs::Header& header, const PlannerData& data);
   void publish(wildos_msgs::PlannerStatus status, const geometry_msgs::PoseStamped& local_goal);
@@ -52,6 +60,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   double max_planning_time_ = 0.5;
   double progress_timeout_ = 20.0, progress_distance_ = 1.0, blacklist_radius_ = 5.0;
   double max_goal_distance_ = 10000.0;  // [m] farther goals are refused as a frame or unit error
+  bool search_enabled_ = false;
+  std::optional<wildos::PriorGoalSearch> search_;
+  bool search_ended_ = false;  // its end has been logged
 
   std::mutex mutex_;
   std::optional<Eigen::Vector2d> prior_goal_, goal_estimate_;

@@ -61,7 +61,12 @@ struct ScoredGraphPlannerParams {
   int n_bins = PlanningGraph::kDefaultNumBins;  // N_bins: must match the graph's
   double s_def = 0.3;                // s_def: score of an unscored frontier (or of a NaN score)
   double d_local = 5.0;              // d_local [m]: local goal distance along the path
-  double goal_radius = 3.0;          // [m] nodes this close to the goal join it directly
+  double goal_radius = 3.0;          // [m] nodes this close to the goal join it directly ...
+  // ... when the goal also lies within their explored (free) disc plus this much: beyond
+  // it there may be a wall between them (a goal 2.7 m from a node, across a wall 1.5 m
+  // thick, held the robot at the wall). 1 m leaves room for the half-width of an object
+  // whose centre is the goal; +inf joins every node within goal_radius.
+  double goal_join_clearance = 1.0;  // [m]
   double d_reach = 0.5;              // d_reach [m]: goal acceptance radius
   double max_start_distance = 10.0;  // [m] (r_max): farther from every node = no start
   CoarseGridParams coarse_grid;      // 1 m cells, 10 m margin
@@ -72,7 +77,7 @@ struct ScoredGraphPlannerParams {
 };
 
 enum class PlanStatus {
-  kExactSolution,        // the path reaches the goal through a node within goal_radius
+  kExactSolution,        // the path reaches the goal through a node that joins it
   kApproximateSolution,  // the path ends at a frontier node
   kGoalReached,          // the robot is within d_reach of the goal
   kNoSolution,           // neither the goal nor any frontier can be reached

@@ -1,0 +1,54 @@
+// Watches the search around g0 on test/worlds/hidden_object.yaml: the planner's goal
+// source goes g0 -> g0_search -> estimate (the object is seen only during the
+// search), the search's waypoints lie within its radius of g0, and the mission succeeds.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+#include <wildos_msgs/PlannerStatus.h>
+
+namespace {
+
+struct Watch {
+  std::string outcome;
+  std::vector<std::string> sources;  // each change of the planner's goal source
+  double farthest_waypoint = 0.0;    // from g0
+  void onOutcome(const std_msgs::String::ConstPtr& m) { outcome = m->data; }
+  void onStatus(const wildos_msgs::PlannerStatus::ConstPtr& s) {
+    if (sources.empty() || sources.back() != s->goal_source) sources.push_back(s->goal_source);
+    if (s->goal_source == "g0_search")
+      farthest_waypoint = std::max(farthest_waypoint, std::hypot(s->goal.x - 0.0, s->goal.y - 40.0));
+  }
+};
+
+TEST(PriorGoalSearchMission, SearchesAroundG0UntilTheHiddenObjectIsSeenThenReachesIt) {
+  ros::NodeHandle nh;
+  Watch watch;
+  auto a = nh.subscribe("sim/outcome", 1, &Watch::onOutcome, &watch);
+  auto b = nh.subscribe("planner_status", 100, &Watch::onStatus, &watch);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(380.0);
+  while (ros::ok() && watch.outcome.empty() && ros::WallTime::now() < deadline) {
+    ros::spinOnce();
+    ros::WallDuration(0.005).sleep();
+  }
+  std::string sources;
+  for (const std::string& s : watch.sources) sources += s + " ";
+  ROS_INFO("search mission: %s; goal sources: %s", watch.outcome.c_str(), sources.c_str());
+  EXPECT_EQ(watch.outcome, "success");
+  ASSERT_GE(watch.sources.size(), 3u) << sources;
+  EXPECT_EQ(watch.sources[0], "g0");
+  EXPECT_EQ(watch.sources[1], "g0_search") << "the object was seen before the search: " << sources;
+  EXPECT_EQ(watch.sources.back(), "estimate");
+  EXPECT_LE(watch.farthest_waypoint, 25.0 + 1e-3);  // search_radius
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_prior_goal_search_mission");
+  return RUN_ALL_TESTS();
+}
