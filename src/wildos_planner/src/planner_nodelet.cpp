@@ -252,7 +252,7 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   status.blacklisted.assign(blacklist_.begin(), blacklist_.end());
   status.planning_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data);
+  if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data, problem.goal);
   path_pub_.publish(boost::make_shared<nav_msgs::Path>(std::move(path)));
   publish(std::move(status), local_goal);
 }
@@ -325,7 +325,8 @@ void PlannerNodelet::updateBlacklist(const PlannerData& data, const Eigen::Vecto
   progress_time_ = now;
 }
 
-void PlannerNodelet::publishMarkers(const std_msgs::Header& header, const PlannerData& data) {
+void PlannerNodelet::publishMarkers(const std_msgs::Header& header, const PlannerData& data,
+                                   const Eigen::Vector2d& goal) {
   using visualization_msgs::Marker;
   visualization_msgs::MarkerArray out;
   auto make = [&](const std::string& ns, int type, double scale, float r, float g, float b) {
@@ -346,7 +347,6 @@ void PlannerNodelet::publishMarkers(const std_msgs::Header& header, const Planne
   Marker path = make("global_path", Marker::LINE_STRIP, 0.25, 0.1f, 0.9f, 0.2f);
   for (const Eigen::Vector2d& p : planner_->solutionPath()) path.points.push_back(point(p, 0.3));
   Marker edges = make("goal_edges", Marker::LINE_LIST, 0.03, 0.8f, 0.5f, 0.9f);
-  const Eigen::Vector2d goal = goal_estimate_ ? *goal_estimate_ : prior_goal_.value_or(Eigen::Vector2d::Zero());
   for (const auto& e : data.goal_edges) {
     if (!std::isfinite(e.cost)) continue;
     edges.points.push_back(point(e.position, 0.2));

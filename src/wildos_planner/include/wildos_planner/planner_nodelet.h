@@ -51,7 +51,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   // out of reach, gives up a waypoint that cannot be planned to, and plans again.
   PlannerStatus searchAroundPriorGoal(PlanningProblem& problem, PlannerStatus result, double t);
   void updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot, const ros::Time& now);
-  void publishMarkers(const std_msgs::Header& header, const PlannerData& data);
+  void publishMarkers(const std_msgs::Header& header, const PlannerData& data, const Eigen::Vector2d& goal);
   void publish(wildos_msgs::PlannerStatus status, const geometry_msgs::PoseStamped& local_goal);
 
   pluginlib::ClassLoader<GlobalPlanner> loader_;
