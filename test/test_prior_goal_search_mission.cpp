@@ -10,6 +10,8 @@
 #include <std_msgs/String.h>
 #include <wildos_msgs/PlannerStatus.h>
 
+#include "spin_until.h"
+
 namespace {
 
 struct Watch {
@@ -29,11 +31,7 @@ TEST(PriorGoalSearchMission, SearchesAroundG0UntilTheHiddenObjectIsSeenThenReach
   Watch watch;
   auto a = nh.subscribe("sim/outcome", 1, &Watch::onOutcome, &watch);
   auto b = nh.subscribe("planner_status", 100, &Watch::onStatus, &watch);
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(380.0);
-  while (ros::ok() && watch.outcome.empty() && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    ros::WallDuration(0.005).sleep();
-  }
+  spinUntil([&] { return !watch.outcome.empty(); }, 380.0);
   std::string sources;
   for (const std::string& s : watch.sources) sources += s + " ";
   ROS_INFO("search mission: %s; goal sources: %s", watch.outcome.c_str(), sources.c_str());

@@ -10,6 +10,8 @@
 #include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/ScoredNavGraph.h>
 
+#include "spin_until.h"
+
 namespace {
 
 struct Watch {
@@ -40,11 +42,7 @@ TEST(ScoredMission, SucceedsOnScoresFromTheCameras) {
   auto a = nh.subscribe("sim/outcome", 1, &Watch::onOutcome, &watch);
   auto b = nh.subscribe("scored_nav_graph", 10, &Watch::onScored, &watch);
   auto c = nh.subscribe("planner_status", 10, &Watch::onStatus, &watch);
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(280.0);
-  while (ros::ok() && watch.outcome.empty() && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    ros::WallDuration(0.005).sleep();
-  }
+  spinUntil([&] { return !watch.outcome.empty(); }, 280.0);
   EXPECT_EQ(watch.outcome, "success");
   ASSERT_GT(watch.scored_graphs, 50u);
   EXPECT_EQ(watch.bad_scores, 0u);

@@ -13,6 +13,8 @@
 #include <tf2_ros/transform_listener.h>
 #include <wildos_msgs/NavGraph.h>
 
+#include "spin_until.h"
+
 namespace {
 
 struct Watch {
@@ -38,11 +40,7 @@ class SimMission : public ::testing::Test {
     auto a = nh.subscribe("sim/outcome", 1, &Watch::onOutcome, &watch_);
     auto b = nh.subscribe("nav_graph", 1, &Watch::onGraph, &watch_);
     auto c = nh.subscribe("odom", 100, &Watch::onOdom, &watch_);
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(280.0);
-    while (ros::ok() && watch_.outcome.empty() && ros::WallTime::now() < deadline) {
-      ros::spinOnce();
-      ros::WallDuration(0.005).sleep();
-    }
+    spinUntil([] { return !watch_.outcome.empty(); }, 280.0);
     for (int i = 0; i < 100; ++i) {
       ros::spinOnce();
       ros::WallDuration(0.01).sleep();
