@@ -3,6 +3,7 @@
 // rejected place is refused later, another place is not.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "wildos_core/triangulation/estimate_confirmation.h"
@@ -121,6 +122,22 @@ TEST(EstimateConfirmation, MissesOfAnotherPlaceDoNotCount) {
   EXPECT_EQ(c.misses(), 0u);
 }
 
+TEST(EstimateConfirmation, AnEstimateUnderTheRobotIsUnderfootWhateverTheMasksShow) {
+  EstimateConfirmation c;  // footprint_radius 0.3 m
+  // The rig (the cameras' mean position) stands 0.2 m from the estimate, a mask in view.
+  std::vector<CameraSight> rig = sight(19.8, 40);
+  rig.push_back(CameraSight{cameraAt(20.2, false), 0});
+  EXPECT_TRUE(c.underfoot(kEstimate, rig));
+  // 1 m off it is not underfoot: the confirmation decides, and the mask keeps it.
+  EXPECT_FALSE(c.underfoot(kEstimate, sight(19.0, 40)));
+  EXPECT_FALSE(c.underfoot(kEstimate, {}));
+  c.reject(kEstimate);
+  EXPECT_TRUE(c.isRejected(kEstimate + Eigen::Vector3d(1.0, 1.0, 0.0)));
+  EstimateConfirmationParams off;
+  off.footprint_radius = 0.0;
+  EXPECT_FALSE(EstimateConfirmation(off).underfoot(kEstimate, rig));
+}
+
 TEST(EstimateConfirmation, RefusesBadParameters) {
   EstimateConfirmationParams p;
   p.confirm_min_range = 9.0;  // above confirm_range
@@ -130,6 +147,9 @@ TEST(EstimateConfirmation, RefusesBadParameters) {
   EXPECT_THROW(EstimateConfirmation{p}, std::invalid_argument);
   p = {};
   p.reject_radius = -1.0;
+  EXPECT_THROW(EstimateConfirmation{p}, std::invalid_argument);
+  p = {};
+  p.footprint_radius = NAN;
   EXPECT_THROW(EstimateConfirmation{p}, std::invalid_argument);
   EXPECT_NO_THROW(EstimateConfirmation{});
 }

@@ -59,6 +59,7 @@ void TriangulationNodelet::onInit() {
   pnh.param("confirm_min_range", confirm.confirm_min_range, confirm.confirm_min_range);
   pnh.param("confirm_range", confirm.confirm_range, confirm.confirm_range);
   pnh.param("reject_radius", confirm.reject_radius, confirm.reject_radius);
+  pnh.param("footprint_radius", confirm.footprint_radius, confirm.footprint_radius);
   pnh.param("fixed_frame", fixed_frame_, fixed_frame_);
   pnh.param("min_inlier_views", min_inlier_views_, min_inlier_views_);
   pnh.param("max_spread_fraction", max_spread_fraction_, max_spread_fraction_);
@@ -229,10 +230,6 @@ void TriangulationNodelet::confirmEstimate(const std::vector<MaskedView>& camera
   if (!confirmation_ || !published_goal_) return;
   const Eigen::Vector3d goal = *published_goal_;
   const wildos::EstimateConfirmationParams& cp = confirmation_->params();
-  if (lidar_fix && (*lidar_fix - goal).head<2>().norm() <= cp.reject_radius) {
-    confirmation_->confirm();  // masked LiDAR points at the goal: the object is there
-    return;
-  }
   std::vector<wildos::CameraSight> sights;
   sights.reserve(cameras.size());
   for (const MaskedView& c : cameras) {
@@ -244,6 +241,17 @@ void TriangulationNodelet::confirmEstimate(const std::vector<MaskedView>& camera
       if (throttle_.due(c.name + e.what()))
         NODELET_ERROR("%s cannot confirm the goal estimate (%s)", c.name.c_str(), e.what());
     }
+  }
+  if (confirmation_->underfoot(goal, sights)) {
+    confirmation_->reject(goal);
+    NODELET_WARN("goal estimate at (%.1f, %.1f) lies under the robot: no object is there; forgotten",
+                 goal.x(), goal.y());
+    resetLocked("goal estimate under the robot");
+    return;
+  }
+  if (lidar_fix && (*lidar_fix - goal).head<2>().norm() <= cp.reject_radius) {
+    confirmation_->confirm();  // masked LiDAR points at the goal: the object is there
+    return;
   }
   const wildos::ConfirmationResult result = confirmation_->update(goal, sights);
   if (result == wildos::ConfirmationResult::kMiss)

@@ -12,6 +12,8 @@ void validate(const EstimateConfirmationParams& p) {
   if (p.confirm_misses < 1) throw std::invalid_argument("confirm_misses is below 1");
   if (!std::isfinite(p.reject_radius) || !(p.reject_radius >= 0.0))
     throw std::invalid_argument("reject_radius is negative or not finite");
+  if (!std::isfinite(p.footprint_radius) || !(p.footprint_radius >= 0.0))
+    throw std::invalid_argument("footprint_radius is negative or not finite");
 }
 
 const char* toString(ConfirmationResult result) {
@@ -62,9 +64,22 @@ ConfirmationResult EstimateConfirmation::update(const Eigen::Vector3d& estimate,
   if (!viewed) return ConfirmationResult::kNotViewed;
   if (misses_ == 0) counted_at_ = estimate;
   if (++misses_ < params_.confirm_misses) return ConfirmationResult::kMiss;
+  reject(estimate);
+  return ConfirmationResult::kRejected;
+}
+
+bool EstimateConfirmation::underfoot(const Eigen::Vector3d& estimate,
+                                     const std::vector<CameraSight>& cameras) const {
+  if (cameras.empty() || params_.footprint_radius <= 0.0 || !estimate.allFinite()) return false;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const CameraSight& c : cameras) centre += c.camera.position();
+  centre /= static_cast<double>(cameras.size());
+  return (estimate - centre).head<2>().norm() < params_.footprint_radius;
+}
+
+void EstimateConfirmation::reject(const Eigen::Vector3d& estimate) {
   rejected_.push_back(estimate);
   misses_ = 0;
-  return ConfirmationResult::kRejected;
 }
 
 void EstimateConfirmation::clear() {

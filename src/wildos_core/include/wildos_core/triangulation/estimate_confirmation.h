@@ -21,10 +21,15 @@ struct EstimateConfirmationParams {
   double confirm_range = 8.0;      // [m] farther, a missing mask proves little
   size_t confirm_misses = 4;       // consecutive sets without the mask that reject
   double reject_radius = 5.0;      // [m] (ground plane) estimates this close to a rejected one are refused
+  // [m] (ground plane) an estimate this close to the cameras' mean position lies under the
+  // robot: no solid object is there, whatever the masks show (a mask that keeps firing on
+  // the grass ahead held a robot standing on a false estimate; standing still, it made no
+  // new views to move the estimate with). 0 turns the test off.
+  double footprint_radius = 0.3;
 };
 
 // Throws std::invalid_argument unless 0 <= confirm_min_range < confirm_range (finite),
-// confirm_misses >= 1 and reject_radius >= 0 (finite).
+// confirm_misses >= 1, and reject_radius and footprint_radius >= 0 (finite).
 void validate(const EstimateConfirmationParams& params);
 
 // One camera of a vision-maps set and how many object-mask pixels it has.
@@ -49,6 +54,11 @@ class EstimateConfirmation {
   // One vision-maps set against the current estimate (fixed frame). An estimate more
   // than reject_radius from the one the misses were counted on starts a new count.
   ConfirmationResult update(const Eigen::Vector3d& estimate, const std::vector<CameraSight>& cameras);
+  // Whether the estimate lies under the robot (within footprint_radius of the cameras'
+  // mean position, ground plane).
+  bool underfoot(const Eigen::Vector3d& estimate, const std::vector<CameraSight>& cameras) const;
+  // Rejects the estimate outright (e.g. it is underfoot).
+  void reject(const Eigen::Vector3d& estimate);
   // The object was found at the estimate otherwise (a LiDAR fix): the count restarts.
   void confirm() { misses_ = 0; }
   // A new estimate is to come (a reset): the count restarts, rejected places stay.
