@@ -4,6 +4,11 @@ Frozen EfficientNet-Lite0 (ImageNet) cut at stride 16 (112 channels) stands in f
 C-RADIO-v3-B; the two heads are the paper's (Sec. V-B): four [ConvTranspose k2 s2 ->
 Conv 3x3 -> ReLU] blocks and a sigmoid; a small language head maps the patch features
 into the MiniLM text space at stride 4. Input RGB in [0, 1], NCHW; normalisation is inside.
+
+Unlike RADIO's, this backbone's stride-16 features are too coarse for edges and for thin or
+far things (a flag pole, the far end of a road), so the Lite heads also take the backbone's
+own stride-8 and stride-4 features, concatenated before the Conv of their first two blocks
+(U-Net skips; SkipHead, SkipLanguageHead). Head keeps the paper's shape for export_radio.py.
 """
 import json
 
@@ -14,6 +19,10 @@ import torch.nn.functional as F
 STRIDE = 16
 BACKBONE_CHANNELS = 112
 LAST_STRIDE16_BLOCK = 10  # EfficientNet-Lite0 blocks 0..10 end at 112 ch, stride 16
+# The blocks whose outputs the Lite heads take: the last at stride 4 (24 ch), at stride 8
+# (40 ch) and at stride 16 (112 ch).
+TAPS = (2, 4, LAST_STRIDE16_BLOCK)
+SKIP_CHANNELS = (40, 24)  # stride 8, stride 4: what the first two blocks of a head add
 
 
 def load_backbone():
@@ -24,7 +33,8 @@ def load_backbone():
 
 
 class Stride16(nn.Module):
-    """The stem and the blocks of EfficientNet-Lite0 up to stride 16."""
+    """The stem and the blocks of EfficientNet-Lite0 up to stride 16; returns the outputs of
+    the TAPS blocks (stride 4, 8, 16)."""
 
     def __init__(self, net):
         super().__init__()
@@ -33,9 +43,12 @@ class Stride16(nn.Module):
 
     def forward(self, x):
         x = self.stem(x)
-        for b in self.blocks:
+        taps = []
+        for i, b in enumerate(self.blocks):
             x = b(x)  # no drop-connect: the backbone is frozen, always in eval
-        return x
+            if i in TAPS:
+                taps.append(x)
+        return tuple(taps)
 
 
 class Head(nn.Module):
@@ -57,22 +70,60 @@ class Head(nn.Module):
         return torch.sigmoid(y)
 
 
-class LanguageHead(nn.Module):
-    """F_lang: patch features into the text space at stride 4 (two [DeConv k2 s2 -> Conv 3x3
-    -> ReLU] blocks, then 1x1). A 1x1 head at stride 16 misses objects smaller than a patch,
-    which is what a far object is at these image sizes."""
+class SkipBlocks(nn.Module):
+    """[DeConv k2 s2 -> (concat the backbone's features of that stride) -> Conv 3x3 -> ReLU]
+    per width; the first len(SKIP_CHANNELS) blocks take a skip (stride 8, then 4)."""
+
+    def __init__(self, widths, c_in=BACKBONE_CHANNELS):
+        super().__init__()
+        self.up, self.conv, c = nn.ModuleList(), nn.ModuleList(), c_in
+        for k, w in enumerate(widths):
+            skip = SKIP_CHANNELS[k] if k < len(SKIP_CHANNELS) else 0
+            self.up.append(nn.ConvTranspose2d(c, w, 2, 2))
+            self.conv.append(nn.Conv2d(w + skip, w, 3, padding=1))
+            c = w
+        self.width = c
+
+    def forward(self, taps):
+        s4, s8, y = taps
+        skips = (s8, s4)
+        for k, (up, conv) in enumerate(zip(self.up, self.conv)):
+            y = up(y)
+            if k < len(skips):
+                s = skips[k]
+                # The backbone pads odd sizes up: 2 ceil(H/16) may exceed ceil(H/8) by one.
+                y = torch.cat([y[:, :, : s.shape[2], : s.shape[3]], s], 1)
+            y = F.relu(conv(y))
+        return y
+
+
+class SkipHead(nn.Module):
+    """f_trav / f_front of the Lite model: the paper's four blocks with skips, 1x1, sigmoid."""
+
+    def __init__(self, widths=(64, 32, 16, 8)):
+        super().__init__()
+        self.blocks = SkipBlocks(widths)
+        self.out = nn.Conv2d(self.blocks.width, 1, 1)
+
+    def forward(self, taps, size):
+        y = F.interpolate(self.out(self.blocks(taps)), size=size, mode="bilinear", align_corners=False)
+        return torch.sigmoid(y)
+
+
+class SkipLanguageHead(nn.Module):
+    """F_lang of the Lite model: two blocks with skips to stride 4, then 1x1 into the text
+    space. A 1x1 head at stride 16 misses objects smaller than a patch, which is what a far
+    object is at these image sizes."""
 
     LANG_STRIDE = 4
 
-    def __init__(self, c_in=BACKBONE_CHANNELS, text_dim=384, width=128):
+    def __init__(self, text_dim=384, width=128):
         super().__init__()
-        self.blocks = nn.Sequential(
-            nn.ConvTranspose2d(c_in, width, 2, 2), nn.Conv2d(width, width, 3, padding=1), nn.ReLU(inplace=True),
-            nn.ConvTranspose2d(width, width, 2, 2), nn.Conv2d(width, width, 3, padding=1), nn.ReLU(inplace=True))
+        self.blocks = SkipBlocks((width, width))
         self.out = nn.Conv2d(width, text_dim, 1)
 
-    def forward(self, f):
-        return self.out(self.blocks(f))
+    def forward(self, taps):
+        return self.out(self.blocks(taps))
 
 
 class ExploRFMLite(nn.Module):
@@ -84,9 +135,9 @@ class ExploRFMLite(nn.Module):
         # EfficientNet-Lite's input normalisation: (x - 0.5) / 0.5.
         self.register_buffer("mean", torch.tensor([0.5, 0.5, 0.5]).view(1, 3, 1, 1))
         self.register_buffer("std", torch.tensor([0.5, 0.5, 0.5]).view(1, 3, 1, 1))
-        self.trav_head = Head()
-        self.front_head = Head()
-        self.lang_head = LanguageHead(text_dim=text_dim)
+        self.trav_head = SkipHead()
+        self.front_head = SkipHead()
+        self.lang_head = SkipLanguageHead(text_dim=text_dim)
 
     def features(self, x):
         return self.backbone((x - self.mean) / self.std)
@@ -103,7 +154,7 @@ class ExploRFMLite(nn.Module):
         return self
 
 
-def metadata(text_space, text_dim, tau_sim, backbone="efficientnet-lite0-s16"):
+def metadata(text_space, text_dim, tau_sim, backbone="efficientnet-lite0-s16-skips"):
     return {"contract": "explorfm-v1", "backbone": backbone, "stride": STRIDE, "D": text_dim,
             "text_space": text_space, "tau_sim": float(tau_sim)}
 

@@ -30,7 +30,9 @@ OBJECT_WEIGHT = 5.0  # object patches are rare and are what queries ask for
 
 @torch.no_grad()
 def backbone_features(model, rgb, batch=16):
-    return torch.cat([model.features(rgb[i:i + batch]) for i in range(0, rgb.shape[0], batch)])
+    """The backbone's taps (stride 4, 8, 16) of every frame, computed once."""
+    parts = [model.features(rgb[i:i + batch]) for i in range(0, rgb.shape[0], batch)]
+    return tuple(torch.cat(level) for level in zip(*parts))
 
 
 def losses(model, feats, trav, front, labels, name_emb, weights, size):
@@ -54,7 +56,7 @@ def main():
     ap.add_argument("--train", required=True, help="render_dataset folder")
     ap.add_argument("--val", required=True, help="render_dataset folder for tau_sim and the report")
     ap.add_argument("--out", required=True, help="TorchScript file to write")
-    ap.add_argument("--epochs", type=int, default=30)
+    ap.add_argument("--epochs", type=int, default=24)
     ap.add_argument("--batch", type=int, default=8)
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--seed", type=int, default=0)
@@ -74,10 +76,10 @@ def main():
     model = explorfm_lite.ExploRFMLite(explorfm_lite.load_backbone(), text_dim=minilm.DIM)
     feats = backbone_features(model, train.rgb)
     val_feats = backbone_features(model, val.rgb)
-    labels = train.patch_labels(ids, explorfm_lite.LanguageHead.LANG_STRIDE)
+    labels = train.patch_labels(ids, explorfm_lite.SkipLanguageHead.LANG_STRIDE)
     size = tuple(train.rgb.shape[-2:])
     print(f"data: {len(train)} train / {len(val)} val frames {size}, {len(ids)} names, features "
-          f"{tuple(feats.shape)} in {time.time() - t0:.0f} s", flush=True)
+          f"{[tuple(f.shape) for f in feats]} in {time.time() - t0:.0f} s", flush=True)
 
     params = [p for p in model.parameters() if p.requires_grad]
     opt = torch.optim.Adam(params, lr=a.lr)
@@ -89,7 +91,8 @@ def main():
         total = [0.0, 0.0, 0.0, 0.0]
         for s in range(0, len(train), a.batch):
             b = perm[s:s + a.batch]
-            parts = losses(model, feats[b], train.trav[b], train.front[b], labels[b], name_emb, weights, size)
+            parts = losses(model, tuple(f[b] for f in feats), train.trav[b], train.front[b], labels[b],
+                           name_emb, weights, size)
             opt.zero_grad()
             sum(parts).backward()
             opt.step()
