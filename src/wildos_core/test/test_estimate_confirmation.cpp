@@ -131,8 +131,7 @@ TEST(EstimateConfirmation, AnEstimateUnderTheRobotIsUnderfootWhateverTheMasksSho
   // 1 m off it is not underfoot: the confirmation decides, and the mask keeps it.
   EXPECT_FALSE(c.underfoot(kEstimate, sight(19.0, 40)));
   EXPECT_FALSE(c.underfoot(kEstimate, {}));
-  c.reject(kEstimate);
-  EXPECT_TRUE(c.isRejected(kEstimate + Eigen::Vector3d(1.0, 1.0, 0.0)));
+  EXPECT_FALSE(c.isRejected(kEstimate));  // underfoot is not a rejected place
   EstimateConfirmationParams off;
   off.footprint_radius = 0.0;
   EXPECT_FALSE(EstimateConfirmation(off).underfoot(kEstimate, rig));

@@ -39,7 +39,7 @@ confirm_min_range: 2.0   # [m] closer, the object may fill or leave the image
 confirm_range: 8.0       # [m] farther, a missing mask proves little
 confirm_misses: 4        # consecutive vision maps; 0 disables the confirmation
 reject_radius: 5.0       # [m] on the ground plane
-footprint_radius: 0.3    # [m] a goal this close to the cameras' mean position is under the robot: forgotten at once
+footprint_radius: 0.3    # [m] a goal this close to the cameras' mean position is under the robot: its views are forgotten (the place is not rejected)
 
 # Inputs
 fixed_frame: map         # the VisionMaps poses' frame; the LiDAR cloud is transformed into it

@@ -243,9 +243,9 @@ void TriangulationNodelet::confirmEstimate(const std::vector<MaskedView>& camera
     }
   }
   if (confirmation_->underfoot(goal, sights)) {
-    confirmation_->reject(goal);
-    NODELET_WARN("goal estimate at (%.1f, %.1f) lies under the robot: no object is there; forgotten",
-                 goal.x(), goal.y());
+    confirmation_->restart();
+    NODELET_WARN("goal estimate at (%.1f, %.1f) lies under the robot: no object is there; its views "
+                 "are forgotten (the place is not rejected)", goal.x(), goal.y());
     resetLocked("goal estimate under the robot");
     return;
   }

@@ -64,7 +64,8 @@ ConfirmationResult EstimateConfirmation::update(const Eigen::Vector3d& estimate,
   if (!viewed) return ConfirmationResult::kNotViewed;
   if (misses_ == 0) counted_at_ = estimate;
   if (++misses_ < params_.confirm_misses) return ConfirmationResult::kMiss;
-  reject(estimate);
+  rejected_.push_back(estimate);
+  misses_ = 0;
   return ConfirmationResult::kRejected;
 }
 
@@ -77,10 +78,6 @@ bool EstimateConfirmation::underfoot(const Eigen::Vector3d& estimate,
   return (estimate - centre).head<2>().norm() < params_.footprint_radius;
 }
 
-void EstimateConfirmation::reject(const Eigen::Vector3d& estimate) {
-  rejected_.push_back(estimate);
-  misses_ = 0;
-}
 
 void EstimateConfirmation::clear() {
   misses_ = 0;

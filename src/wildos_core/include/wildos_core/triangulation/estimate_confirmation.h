@@ -24,7 +24,8 @@ struct EstimateConfirmationParams {
   // [m] (ground plane) an estimate this close to the cameras' mean position lies under the
   // robot: no solid object is there, whatever the masks show (a mask that keeps firing on
   // the grass ahead held a robot standing on a false estimate; standing still, it made no
-  // new views to move the estimate with). 0 turns the test off.
+  // new views to move the estimate with). Only that point is wrong, the object may stand
+  // a metre away: the place is not rejected. 0 turns the test off.
   double footprint_radius = 0.3;
 };
 
@@ -57,8 +58,6 @@ class EstimateConfirmation {
   // Whether the estimate lies under the robot (within footprint_radius of the cameras'
   // mean position, ground plane).
   bool underfoot(const Eigen::Vector3d& estimate, const std::vector<CameraSight>& cameras) const;
-  // Rejects the estimate outright (e.g. it is underfoot).
-  void reject(const Eigen::Vector3d& estimate);
   // The object was found at the estimate otherwise (a LiDAR fix): the count restarts.
   void confirm() { misses_ = 0; }
   // A new estimate is to come (a reset): the count restarts, rejected places stay.
