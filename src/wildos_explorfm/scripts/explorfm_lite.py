@@ -92,7 +92,8 @@ class SkipBlocks(nn.Module):
             if k < len(skips):
                 s = skips[k]
                 # The backbone pads odd sizes up: 2 ceil(H/16) may exceed ceil(H/8) by one.
-                y = torch.cat([y[:, :, : s.shape[2], : s.shape[3]], s], 1)
+                # Resampled, not sliced: a traced slice keeps the example's size as a constant.
+                y = torch.cat([F.interpolate(y, size=(s.shape[2], s.shape[3]), mode="nearest"), s], 1)
             y = F.relu(conv(y))
         return y
 
