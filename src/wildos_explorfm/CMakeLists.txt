@@ -89,9 +89,15 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("python" "test_calibrate_tau_sim" "rosunit-test_calibrate_tau_sim.xml" COMMAND
     "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_calibrate_tau_sim.py --gtest_output=xml:${CALIBRATE_XML}")
 
+  # The inference form (no ConvTranspose2d) against the training form it replaces.
+  set(INFERENCE_FORM_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_inference_form.xml)
+  catkin_run_tests_target("python" "test_inference_form" "rosunit-test_inference_form.xml" COMMAND
+    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_inference_form.py --gtest_output=xml:${INFERENCE_FORM_XML}")
+
   catkin_add_gtest(test_explorfm test/test_explorfm.cpp)
   target_link_libraries(test_explorfm wildos_explorfm_core gtest_main)
-  target_compile_definitions(test_explorfm PRIVATE TEST_MODELS="${TEST_MODELS}")
+  target_compile_definitions(test_explorfm PRIVATE TEST_MODELS="${TEST_MODELS}"
+    SHIPPED_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
   add_dependencies(test_explorfm explorfm_test_models)
 
   catkin_add_gtest(test_text_encoder test/test_text_encoder.cpp)

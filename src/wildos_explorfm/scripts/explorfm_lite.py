@@ -160,11 +160,42 @@ def metadata(text_space, text_dim, tau_sim, backbone="efficientnet-lite0-s16-ski
             "text_space": text_space, "tau_sim": float(tau_sim)}
 
 
+class PixelShuffleUp(nn.Module):
+    """ConvTranspose2d(k 2, s 2) as a 1x1 Conv to 4 C_out channels and a pixel shuffle: the
+    same map, but libtorch's CPU ConvTranspose2d is a slow reference kernel (a third of the
+    model's time at 270 x 480)."""
+
+    def __init__(self, deconv):
+        super().__init__()
+        c_in, c_out = deconv.in_channels, deconv.out_channels
+        self.conv = nn.Conv2d(c_in, 4 * c_out, 1)
+        with torch.no_grad():
+            # y[o, 2i+a, 2j+b] = sum_c x[c, i, j] W[c, o, a, b] + bias[o]; pixel_shuffle reads
+            # channel 4 o + 2 a + b into (o, 2i+a, 2j+b).
+            self.conv.weight.copy_(deconv.weight.permute(1, 2, 3, 0).reshape(4 * c_out, c_in, 1, 1))
+            self.conv.bias.copy_(deconv.bias.repeat_interleave(4))
+
+    def forward(self, x):
+        return F.pixel_shuffle(self.conv(x), 2)
+
+
+def inference_form(model):
+    """A copy of the trained model with every k2 s2 ConvTranspose2d replaced by a
+    PixelShuffleUp of the same weights."""
+    import copy
+    model = copy.deepcopy(model).eval()
+    for parent in list(model.modules()):
+        for name, child in parent.named_children():
+            if isinstance(child, nn.ConvTranspose2d) and child.kernel_size == (2, 2) and child.stride == (2, 2):
+                setattr(parent, name, PixelShuffleUp(child))
+    return model
+
+
 def export(model, path, meta, example_hw=(144, 256)):
-    """torch.jit.trace (EfficientNet-Lite does not script) with the metadata inside the file."""
-    model = model.eval()
+    """torch.jit.trace (EfficientNet-Lite does not script) of the inference form, frozen (the
+    backbone's BatchNorms folded into its convolutions), with the metadata inside the file."""
     example = torch.rand(3, 3, *example_hw)
     with torch.no_grad():
-        traced = torch.jit.trace(model, example, check_trace=False)
+        traced = torch.jit.freeze(torch.jit.trace(inference_form(model), example, check_trace=False))
     traced.save(path, _extra_files={"explorfm.json": json.dumps(meta)})
     return traced

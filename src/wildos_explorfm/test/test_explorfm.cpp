@@ -160,3 +160,29 @@ TEST(ExploRFM, ParsesAndChecksTheMetadata) {
   EXPECT_THROW(parseModelInfo(R"({"contract":"v9","backbone":"b","stride":16,"D":3,"text_space":"s","tau_sim":0})", "x"),
                ExploRFMError);
 }
+
+// The shipped model at the missions' input size, the bench's, and one that is not a multiple of
+// 16 (a traced model may keep its example's size as a constant): sky above, grass below.
+TEST(ExploRFM, RunsTheShippedModelAtAnyInputSize) {
+  const wildos_explorfm::EmbeddingTableEncoder table(SHIPPED_MODEL_DIR "/explorfm_lite_table.json");
+  const std::vector<float> sky = table.encode("sky");
+  for (const cv::Size size : {cv::Size(256, 144), cv::Size(480, 270), cv::Size(200, 120)}) {
+    ExploRFMParams p;
+    p.model_path = SHIPPED_MODEL_DIR "/explorfm_lite.pt";
+    p.input_size = size;
+    ExploRFM model(p);
+    cv::Mat img = solid(size.width, size.height, {77, 140, 51});                         // grass green
+    img.rowRange(0, size.height / 2).setTo(cv::Scalar(140, 178, 230));                // sky blue
+    const auto out = model.infer({img});
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].traversability.size(), size);
+    EXPECT_EQ(out[0].frontiers.size(), size);
+    EXPECT_NEAR(out[0].text_feats.height, size.height / 4, 1) << size;  // the language head's stride 4
+    EXPECT_NEAR(out[0].text_feats.width, size.width / 4, 1) << size;
+    const cv::Mat cos = wildos_explorfm::cosineMap(out[0].text_feats, sky);
+    const int h = cos.rows;
+    const double top = cv::mean(cos.rowRange(0, h / 4))[0], bottom = cv::mean(cos.rowRange(3 * h / 4, h))[0];
+    EXPECT_GT(top, model.info().tau_sim) << size;
+    EXPECT_LT(bottom, top - 0.2) << size;
+  }
+}
