@@ -24,7 +24,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # ROS-free core. libtorch only in explorfm.cpp, its headers as SYSTEM (no warnings from them).
 add_library(wildos_explorfm_core src/explorfm.cpp src/minilm_encoder.cpp src/wordpiece_tokenizer.cpp src/model_info.cpp
-  src/text_encoder.cpp src/similarity.cpp)
+  src/text_encoder.cpp src/similarity.cpp src/trained_vocabulary.cpp)
 target_include_directories(wildos_explorfm_core SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 target_link_libraries(wildos_explorfm_core ${TORCH_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 
@@ -113,6 +113,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_minilm_encoder wildos_explorfm_core nlohmann_json::nlohmann_json gtest_main)
   target_compile_definitions(test_minilm_encoder PRIVATE TEST_MODELS="${TEST_MODELS}")
   add_dependencies(test_minilm_encoder explorfm_test_models)
+
+  catkin_add_gtest(test_trained_vocabulary test/test_trained_vocabulary.cpp)
+  target_link_libraries(test_trained_vocabulary wildos_explorfm_core gtest_main)
+  target_compile_definitions(test_trained_vocabulary PRIVATE SHIPPED_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
   catkin_add_gtest(test_similarity test/test_similarity.cpp)
   target_link_libraries(test_similarity wildos_explorfm_core gtest_main)

@@ -5,7 +5,8 @@ loads it (torch.jit.load + the explorfm.json metadata).
 Prints JSON: traversability IoU (T_vis > tau_trav against the safe label), frontier F1
 (F_vis > tau_front against the widened frontier truth), and the object-mask IoU of S_vis
 for each goal object within --max-depth metres, for its own name and for paraphrases
-that were never trained on; and "lawn" against grass.
+that were never trained on, as given and as read through the model's trained names
+(ExploRFMNodelet's ~read_as_trained_names); and "lawn" against grass.
 """
 import argparse
 import json
@@ -57,6 +58,26 @@ def s_vis(feats, q, tau, size):
     return F.interpolate((cos > tau).float()[:, None], size=size, mode="nearest")[:, 0] > 0.5
 
 
+class TrainedNames:
+    """Reads a query as its nearest trained name when it lies nearer to it than any two trained
+    names lie to each other (C++: TrainedVocabulary); no names, no reading."""
+
+    def __init__(self, encoder, names):
+        self.encoder, self.names = encoder, list(names)
+        self.unit = F.normalize(encoder.encode(self.names), dim=1) if len(self.names) >= 2 else None
+        if self.unit is not None:
+            cos = self.unit @ self.unit.T
+            self.snap = cos.fill_diagonal_(-1.0).max().item()
+
+    def read(self, text):
+        """(embedding, the trained name read or None)."""
+        q = F.normalize(self.encoder.encode([text])[0], dim=0)
+        if self.unit is None:
+            return q, None
+        cos, best = (self.unit @ q).max(0)
+        return (self.unit[best], self.names[best]) if cos.item() > self.snap else (q, None)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--model", required=True)
@@ -70,6 +91,13 @@ def main():
     model, meta = load_model(a.model)
     encoder = minilm.SentenceEncoder() if meta["text_space"] == minilm.SPACE else None
     report = {"model": a.model, "metadata": meta, "sets": {}}
+    trained = TrainedNames(encoder, meta.get("trained_names", ())) if encoder is not None else None
+
+    def read_iou(feats, text, truth):
+        """S_vis's IoU for a query read through the trained names, as the nodelet reads it."""
+        q, name = trained.read(text)
+        return {"text": text, "read_as": name, "iou": iou(s_vis(feats, q, meta["tau_sim"], size), truth)}
+
     for folder in a.data:
         d = explorfm_data.Frames(folder)
         t, f, feats = run(model, d.rgb)
@@ -86,6 +114,8 @@ def main():
                         continue
                     pred = s_vis(feats[sel], encoder.encode([q])[0], meta["tau_sim"], size)
                     res[label] = {"text": q, "iou": iou(pred, d.obj[sel])}
+                    if label == "paraphrase" and trained.names:
+                        res["paraphrase_read"] = read_iou(feats[sel], q, d.obj[sel])
                 r["objects"][obj] = res
             grass_id = [i for i, n in d.names.items() if n == "grass"]
             if grass_id:
@@ -93,6 +123,8 @@ def main():
                 for name, para in TERRAIN_PARAPHRASES.items():
                     pred = s_vis(feats, encoder.encode([para])[0], meta["tau_sim"], size)
                     r.setdefault("terrain", {})[para] = {"truth": name, "iou": iou(pred, truth)}
+                    if trained.names:
+                        r["terrain"][para + "_read"] = read_iou(feats, para, truth)
         report["sets"][folder] = r
     print(json.dumps(report, indent=2))
 

@@ -155,9 +155,10 @@ class ExploRFMLite(nn.Module):
         return self
 
 
-def metadata(text_space, text_dim, tau_sim, backbone="efficientnet-lite0-s16-skips"):
+def metadata(text_space, text_dim, tau_sim, trained_names, backbone="efficientnet-lite0-s16-skips"):
+    """trained_names: the language head's closed vocabulary (C++: TrainedVocabulary)."""
     return {"contract": "explorfm-v1", "backbone": backbone, "stride": STRIDE, "D": text_dim,
-            "text_space": text_space, "tau_sim": float(tau_sim)}
+            "text_space": text_space, "tau_sim": float(tau_sim), "trained_names": list(trained_names)}
 
 
 class PixelShuffleUp(nn.Module):

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Re-exports an ExploRFM-Lite file traced from the training form (ConvTranspose2d heads, as
 train_explorfm.py wrote before 2026-12-20) in the inference form of explorfm_lite.export, and
-checks that both give the same outputs at two input sizes."""
+checks that both give the same outputs at two input sizes; optionally adds the trained names
+that such files lack."""
 import argparse
 import json
 
@@ -21,10 +22,16 @@ def main():
     ap.add_argument("--model", required=True, help="the training-form file")
     ap.add_argument("--out", required=True)
     ap.add_argument("--tolerance", type=float, default=1e-4)
+    ap.add_argument("--trained-names-from", help="a training set's index.json: its names go into the "
+                    "metadata of a file that lacks them (C++: TrainedVocabulary)")
     a = ap.parse_args()
     extra = {"explorfm.json": ""}
     old = torch.jit.load(a.model, _extra_files=extra)
     meta = json.loads(extra["explorfm.json"])
+    if a.trained_names_from and "trained_names" not in meta:
+        with open(a.trained_names_from) as f:
+            names = json.load(f)["names"]
+        meta["trained_names"] = [names[k] for k in sorted(names, key=int)]
     model = explorfm_lite.ExploRFMLite(explorfm_lite.load_backbone(), text_dim=meta["D"])
     model.load_state_dict(old.state_dict())
     new = explorfm_lite.export(model, a.out, meta)

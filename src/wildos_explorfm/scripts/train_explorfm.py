@@ -107,7 +107,7 @@ def main():
         _, _, val_lang = model.heads(val_feats, size)
     tau_sim, score = calibrate_tau_sim.best_tau(val_lang, val, encoder)
     print(f"tau_sim {tau_sim:.2f} (mean object-mask IoU {score:.3f} on val)")
-    meta = explorfm_lite.metadata(minilm.SPACE, minilm.DIM, tau_sim)
+    meta = explorfm_lite.metadata(minilm.SPACE, minilm.DIM, tau_sim, [names[i] for i in ids])
     explorfm_lite.export(model, a.out, meta, example_hw=size)
     print(f"wrote {a.out} ({json.dumps(meta)}) after {time.time() - t0:.0f} s")
 

@@ -10,7 +10,7 @@ import minilm
 
 DEFAULT_PHRASES = [
     "grass", "dirt", "gravel", "asphalt", "concrete", "sand", "mulch", "water", "bush", "tree", "rock",
-    "building", "wall", "fence", "car", "sky", "water tank", "orange flag", "garbage container", "golf cart",
+    "building", "wall", "fence", "car", "object", "sky", "water tank", "orange flag", "garbage container", "golf cart",
     "sign", "red sign with a logo", "trash bin", "flag", "lawn", "water tower", "small electric car", "signboard",
     "road", "trail",
 ]

@@ -45,6 +45,8 @@ void ExploRFMNodelet::onInit() {
   pnh.param("text_encoder", encoder_type, encoder_type);
   pnh.param("text_encoder_path", encoder_path, encoder_path);
   pnh.param("query", query, query);
+  bool read_as_trained_names = true;
+  pnh.param("read_as_trained_names", read_as_trained_names, read_as_trained_names);
   p.input_size = cv::Size(input_width, input_height);
   tau_front_ = static_cast<float>(tau_front);
   if (cameras.size() != kCameras) {
@@ -68,10 +70,12 @@ void ExploRFMNodelet::onInit() {
       text_encoder_.reset();
     }
   }
+  if (text_encoder_ && read_as_trained_names) vocabulary_ = trainedVocabulary(info.trained_names);
   NODELET_INFO("ExploRFM: %s (backbone %s, stride %d, D %d, text space %s) on %s; rate %.2f Hz, slop %.3f s, "
-               "tau_sim %.3f, text encoder %s", p.model_path.c_str(), info.backbone.c_str(), info.stride,
-               info.text_dim, info.text_space.c_str(), model_->deviceName().c_str(), rate_, slop, tau_sim_,
-               text_encoder_ ? encoder_type.c_str() : "none");
+               "tau_sim %.3f, text encoder %s, queries read as %zu trained names", p.model_path.c_str(),
+               info.backbone.c_str(), info.stride, info.text_dim, info.text_space.c_str(),
+               model_->deviceName().c_str(), rate_, slop, tau_sim_, text_encoder_ ? encoder_type.c_str() : "none",
+               vocabulary_.size());
 
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
@@ -102,6 +106,27 @@ void ExploRFMNodelet::onInit() {
   if (rate_ > 0.0) timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &ExploRFMNodelet::onTimer, this);
 }
 
+// The model's trained names in the text encoder's space; a name the encoder cannot embed
+// (a table without it) is left out with a warning.
+TrainedVocabulary ExploRFMNodelet::trainedVocabulary(const std::vector<std::string>& names) const {
+  std::vector<std::string> kept;
+  std::vector<std::vector<float>> embeddings;
+  for (const auto& n : names) {
+    try {
+      embeddings.push_back(text_encoder_->encode(n));
+      kept.push_back(n);
+    } catch (const std::exception& e) {
+      NODELET_WARN("trained name '%s' left out of the query reading: %s", n.c_str(), e.what());
+    }
+  }
+  try {
+    return TrainedVocabulary(kept, embeddings);
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR("queries are used as given: the trained names are unusable (%s)", e.what());
+    return {};
+  }
+}
+
 void ExploRFMNodelet::onInfo(size_t camera, const sensor_msgs::CameraInfo::ConstPtr& info) {
   std::lock_guard<std::mutex> lock(mutex_);
   infos_[camera] = info;
@@ -121,8 +146,13 @@ void ExploRFMNodelet::setQuery(const std::string& query) {
     return;
   }
   try {
-    q_goal_ = text_encoder_->encode(query);
-    NODELET_INFO("query '%s' embedded (D = %zu)", query.c_str(), q_goal_.size());
+    const TrainedVocabulary::Reading r = vocabulary_.read(text_encoder_->encode(query));
+    q_goal_ = r.embedding;
+    if (!r.name.empty() && normalisePhrase(r.name) != normalisePhrase(query))
+      NODELET_INFO("query '%s' read as the trained name '%s' (cosine %.2f > %.2f between any two trained names)",
+                   query.c_str(), r.name.c_str(), r.cosine, vocabulary_.snapCosine());
+    else
+      NODELET_INFO("query '%s' embedded (D = %zu)", query.c_str(), q_goal_.size());
   } catch (const std::exception& e) {
     NODELET_ERROR("query '%s' cannot be embedded: %s; no object masks", query.c_str(), e.what());
   }

@@ -19,6 +19,7 @@ ModelInfo parseModelInfo(const std::string& json, const std::string& source) {
     info.text_dim = j.at("D").get<int>();
     info.text_space = j.at("text_space").get<std::string>();
     info.tau_sim = j.at("tau_sim").get<float>();
+    info.trained_names = j.value("trained_names", std::vector<std::string>{});
   } catch (const nlohmann::json::exception& e) {
     throw ExploRFMError(source + ": metadata explorfm.json lacks a field of the contract "
                         "(backbone, stride, D, text_space, tau_sim): " + e.what());

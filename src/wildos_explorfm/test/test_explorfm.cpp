@@ -155,6 +155,10 @@ TEST(ExploRFM, ParsesAndChecksTheMetadata) {
   using wildos_explorfm::parseModelInfo;
   const auto info = parseModelInfo(R"({"backbone":"b","stride":16,"D":384,"text_space":"s","tau_sim":0.3})", "x");
   EXPECT_EQ(info.text_dim, 384);
+  EXPECT_TRUE(info.trained_names.empty());  // optional: an open-vocabulary head has none
+  EXPECT_EQ(parseModelInfo(R"({"backbone":"b","stride":16,"D":3,"text_space":"s","tau_sim":0,"trained_names":["a","b"]})",
+                           "x").trained_names,
+            (std::vector<std::string>{"a", "b"}));
   EXPECT_THROW(parseModelInfo("{", "x"), ExploRFMError);
   EXPECT_THROW(parseModelInfo(R"({"backbone":"b","stride":16,"D":384})", "x"), ExploRFMError);
   EXPECT_THROW(parseModelInfo(R"({"contract":"v9","backbone":"b","stride":16,"D":3,"text_space":"s","tau_sim":0})", "x"),

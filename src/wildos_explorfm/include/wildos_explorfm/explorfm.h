@@ -26,6 +26,7 @@ struct ModelInfo {
   int text_dim = 0;        // D_l: dimension of the text space
   std::string text_space;  // name of the text encoder's space, e.g. "all-minilm-l6-v2"
   float tau_sim = 0.09f;   // tau_sim the model was calibrated for
+  std::vector<std::string> trained_names;  // a closed-vocabulary head's names (optional; trained_vocabulary.h)
 };
 
 struct ExploRFMParams {

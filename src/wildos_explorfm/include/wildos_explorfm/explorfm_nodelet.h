@@ -23,6 +23,7 @@
 
 #include "wildos_explorfm/explorfm.h"
 #include "wildos_explorfm/text_encoder.h"
+#include "wildos_explorfm/trained_vocabulary.h"
 
 namespace wildos_explorfm {
 
@@ -43,9 +44,11 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   void onTimer(const ros::TimerEvent&);
   void process(const std::vector<Image::ConstPtr>& images);
   void setQuery(const std::string& query);
+  TrainedVocabulary trainedVocabulary(const std::vector<std::string>& names) const;
 
   std::unique_ptr<ExploRFM> model_;
   std::unique_ptr<TextEncoder> text_encoder_;
+  TrainedVocabulary vocabulary_;  // empty: queries used as given
   std::string fixed_frame_;
   float tau_sim_ = 0.09f, tau_front_ = 0.6f;
   double rate_ = 1.4;

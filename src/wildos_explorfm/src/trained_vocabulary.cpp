@@ -1,0 +1,62 @@
+#include "wildos_explorfm/trained_vocabulary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace wildos_explorfm {
+
+namespace {
+
+std::vector<float> unit(std::vector<float> v) {
+  const double n = std::sqrt(std::inner_product(v.begin(), v.end(), v.begin(), 0.0));
+  if (!(n > 0.0) || !std::isfinite(n)) throw std::invalid_argument("an embedding of zero or non-finite length");
+  for (float& x : v) x = static_cast<float>(x / n);
+  return v;
+}
+
+float dot(const std::vector<float>& a, const std::vector<float>& b) {
+  return static_cast<float>(std::inner_product(a.begin(), a.end(), b.begin(), 0.0));
+}
+
+}  // namespace
+
+TrainedVocabulary::TrainedVocabulary(std::vector<std::string> names, std::vector<std::vector<float>> embeddings)
+    : names_(std::move(names)) {
+  if (names_.size() != embeddings.size())
+    throw std::invalid_argument("trained vocabulary: " + std::to_string(names_.size()) + " names but " +
+                                std::to_string(embeddings.size()) + " embeddings");
+  for (auto& e : embeddings) {
+    if (!unit_.empty() && e.size() != unit_.front().size())
+      throw std::invalid_argument("trained vocabulary: embeddings of different dimensions");
+    unit_.push_back(unit(std::move(e)));
+  }
+  snap_cosine_ = -1.0f;
+  for (size_t i = 0; i < unit_.size(); ++i)
+    for (size_t j = i + 1; j < unit_.size(); ++j) snap_cosine_ = std::max(snap_cosine_, dot(unit_[i], unit_[j]));
+  if (unit_.size() < 2) snap_cosine_ = 1.0f;  // nothing to tell apart: never snap
+}
+
+TrainedVocabulary::Reading TrainedVocabulary::read(const std::vector<float>& query) const {
+  Reading r;
+  r.embedding = unit(query);
+  if (unit_.empty()) return r;
+  if (query.size() != unit_.front().size())
+    throw std::invalid_argument("trained vocabulary: a query of D = " + std::to_string(query.size()) +
+                                ", the names have D = " + std::to_string(unit_.front().size()));
+  size_t best = 0;
+  r.cosine = std::numeric_limits<float>::lowest();
+  for (size_t i = 0; i < unit_.size(); ++i) {
+    const float c = dot(r.embedding, unit_[i]);
+    if (c > r.cosine) r.cosine = c, best = i;
+  }
+  if (r.cosine > snap_cosine_) {
+    r.embedding = unit_[best];
+    r.name = names_[best];
+  }
+  return r;
+}
+
+}  // namespace wildos_explorfm
