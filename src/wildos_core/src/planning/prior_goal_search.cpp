@@ -1,7 +1,7 @@
 #include "wildos_core/planning/prior_goal_search.h"
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 namespace wildos {
@@ -85,17 +85,11 @@ std::optional<Eigen::Vector2d> PriorGoalSearch::update(const Eigen::Vector2d& ro
     }
   }
   if (!current_ && !pending_.empty()) {
-    size_t nearest = 0;
-    double nearest_distance = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < pending_.size(); ++i) {
-      const double d = (pending_[i] - robot).norm();
-      if (d < nearest_distance) {
-        nearest = i;
-        nearest_distance = d;
-      }
-    }
-    current_ = nearest;
-    best_distance_ = nearest_distance;
+    const auto nearest = std::min_element(pending_.begin(), pending_.end(), [&](const auto& a, const auto& b) {
+      return (a - robot).squaredNorm() < (b - robot).squaredNorm();
+    });
+    current_ = static_cast<size_t>(nearest - pending_.begin());
+    best_distance_ = (*nearest - robot).norm();
     progress_time_ = t;
   }
   if (!current_) return std::nullopt;
