@@ -155,10 +155,14 @@ class ExploRFMLite(nn.Module):
         return self
 
 
-def metadata(text_space, text_dim, tau_sim, trained_names, backbone="efficientnet-lite0-s16-skips"):
-    """trained_names: the language head's closed vocabulary (C++: TrainedVocabulary)."""
-    return {"contract": "explorfm-v1", "backbone": backbone, "stride": STRIDE, "D": text_dim,
-            "text_space": text_space, "tau_sim": float(tau_sim), "trained_names": list(trained_names)}
+def metadata(text_space, text_dim, tau_sim, trained_names=(), backbone="efficientnet-lite0-s16-skips"):
+    """trained_names: a closed-vocabulary language head's names (C++: TrainedVocabulary); an
+    open-vocabulary head has none, and the file then carries no list."""
+    meta = {"contract": "explorfm-v1", "backbone": backbone, "stride": STRIDE, "D": text_dim,
+            "text_space": text_space, "tau_sim": float(tau_sim)}
+    if trained_names:
+        meta["trained_names"] = list(trained_names)
+    return meta
 
 
 class PixelShuffleUp(nn.Module):

@@ -241,7 +241,7 @@ def export(radio, adaptor, conditioner, trav_head, front_head, phrases, height, 
         check_close("explicit attention vs the model's own", eager, reference, rtol=1e-3, atol=1e-4)
         traced = torch.jit.trace(model, example, check_trace=False)
     refuse_unsupported_ops(str(traced.inlined_graph))
-    meta = metadata(text_space, dim, tau_sim, (), backbone=backbone)  # open vocabulary: no trained names
+    meta = metadata(text_space, dim, tau_sim, backbone=backbone)
     meta["stride"] = patch
     part = out + ".part"
     traced.save(part, _extra_files={"explorfm.json": json.dumps(meta)})
