@@ -10,6 +10,7 @@ far things (a flag pole, the far end of a road), so the Lite heads also take the
 own stride-8 and stride-4 features, concatenated before the Conv of their first two blocks
 (U-Net skips; SkipHead, SkipLanguageHead). Head keeps the paper's shape for export_radio.py.
 """
+import copy
 import json
 
 import torch
@@ -167,7 +168,7 @@ def metadata(text_space, text_dim, tau_sim, trained_names=(), backbone="efficien
 
 class PixelShuffleUp(nn.Module):
     """ConvTranspose2d(k 2, s 2) as a 1x1 Conv to 4 C_out channels and a pixel shuffle: the
-    same map, but libtorch's CPU ConvTranspose2d is a slow reference kernel (a third of the
+    same map, but libtorch's CPU ConvTranspose2d is a slow reference kernel (a fifth of the
     model's time at 270 x 480)."""
 
     def __init__(self, deconv):
@@ -187,7 +188,6 @@ class PixelShuffleUp(nn.Module):
 def inference_form(model):
     """A copy of the trained model with every k2 s2 ConvTranspose2d replaced by a
     PixelShuffleUp of the same weights."""
-    import copy
     model = copy.deepcopy(model).eval()
     for parent in list(model.modules()):
         for name, child in parent.named_children():
