@@ -33,10 +33,10 @@ TrainedVocabulary::TrainedVocabulary(std::vector<std::string> names, std::vector
       throw std::invalid_argument("trained vocabulary: embeddings of different dimensions");
     unit_.push_back(unit(std::move(e)));
   }
+  if (unit_.size() < 2) return;  // nothing to tell apart: snap_cosine_ stays 1, never snap
   snap_cosine_ = -1.0f;
   for (size_t i = 0; i < unit_.size(); ++i)
     for (size_t j = i + 1; j < unit_.size(); ++j) snap_cosine_ = std::max(snap_cosine_, dot(unit_[i], unit_[j]));
-  if (unit_.size() < 2) snap_cosine_ = 1.0f;  // nothing to tell apart: never snap
 }
 
 TrainedVocabulary::Reading TrainedVocabulary::read(const std::vector<float>& query) const {
@@ -50,7 +50,10 @@ TrainedVocabulary::Reading TrainedVocabulary::read(const std::vector<float>& que
   r.cosine = std::numeric_limits<float>::lowest();
   for (size_t i = 0; i < unit_.size(); ++i) {
     const float c = dot(r.embedding, unit_[i]);
-    if (c > r.cosine) r.cosine = c, best = i;
+    if (c > r.cosine) {
+      r.cosine = c;
+      best = i;
+    }
   }
   if (r.cosine > snap_cosine_) {
     r.embedding = unit_[best];
