@@ -117,6 +117,37 @@ TEST(Simulation, ObeysExternalVelocityCommandsAndStopsWhenTheyCease) {
   EXPECT_LT(sim.pose().y, 1.6);
 }
 
+// The collision guard brakes whoever commands: here an external controller that
+// drives north at full speed into a wall it has been shown. Without the guard
+// the same commands end in a collision.
+TEST(Simulation, BrakesCommandsThatWouldEndInAWall) {
+  for (bool guard : {true, false}) {
+    World w = field();
+    Obstacle wall;
+    wall.kind = ObstacleKind::kWall;
+    wall.shape = Obstacle::Shape::kPolyline;
+    wall.points = {{-19.9, 6.0}, {19.9, 6.0}};
+    wall.thickness = 0.3;
+    wall.height = 2.0;
+    w.obstacles.push_back(wall);
+    SimulationConfig config = fastConfig();
+    config.external_control = true;
+    config.collision_guard = guard;
+    Simulation sim(std::move(w), config);
+    for (int k = 0; k < 400 && sim.outcome() == MissionOutcome::kRunning; ++k) {
+      sim.setCommand({1.0, 0.0});
+      if (sim.step().local_map) sim.senseLocalMap();
+    }
+    if (guard) {
+      EXPECT_EQ(sim.outcome(), MissionOutcome::kRunning);
+      EXPECT_EQ(sim.report().guard_brakes, 1);
+      EXPECT_GT(sim.pose().y + 0.5 * config.footprint.length, 5.85 - 0.2);  // close to the wall
+    } else {
+      EXPECT_EQ(sim.outcome(), MissionOutcome::kCollision);
+    }
+  }
+}
+
 // The object mask answers the query being asked, which need not be the mission's goal.
 TEST(Simulation, MasksTheObjectTheQueryNames) {
   World w = parseWorld(R"(

@@ -83,7 +83,8 @@ Simulation::Simulation(World world, const SimulationConfig& config)
         c.time_budget *= 4.0;
         return c;
       }()),
-      follower_(config.limits, config.follower) {
+      follower_(config.limits, config.follower),
+      guard_(config.dt) {
   if (config_.lidar) lidar_ = std::make_unique<Lidar>(world_, raster_, obstacle_index_, config.lidar_config);
   wildos::Pose2D start;
   start.x = world_.mission.start.x();
@@ -209,6 +210,13 @@ Simulation::Due Simulation::step() {
       replan();
     if (follower_.hasPath() && !follower_.done()) cmd = follower_.compute(robot_.pose());
   }
+  if (config_.collision_guard) {
+    const VelocityCommand admitted = guard_.admit(robot_, cmd, rolling_map_.map());
+    const bool refused = admitted.v != cmd.v || admitted.omega != cmd.omega;
+    if (refused && !guard_braking_) ++guard_brakes_;
+    guard_braking_ = refused;
+    cmd = admitted;
+  }
   command_ = cmd;
   robot_.step(cmd.v, cmd.omega, config_.dt);
   time_ += config_.dt;
@@ -272,6 +280,7 @@ MissionReport Simulation::report() const {
   r.distance_to_goal_m = distanceToGoal();
   r.stops = stops_;
   r.reversals = reversals_.reversals();
+  r.guard_brakes = guard_brakes_;
   r.times = times_;
   return r;
 }

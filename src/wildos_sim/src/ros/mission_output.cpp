@@ -44,6 +44,7 @@ void writeResultsJson(const std::string& path, const Simulation& sim, const Goal
        << "  \"distance_to_goal_m\": " << r.distance_to_goal_m << ",\n"
        << "  \"stops\": " << r.stops << ",\n"
        << "  \"reversals\": " << r.reversals << ",\n"
+       << "  \"guard_brakes\": " << r.guard_brakes << ",\n"
        << "  \"compute_ms\": {\"local_map\": " << r.times.local_map_ms
        << ", \"cameras\": " << r.times.cameras_ms << ", \"lidar\": " << r.times.lidar_ms
        << ", \"local_planner\": " << r.times.local_planner_ms

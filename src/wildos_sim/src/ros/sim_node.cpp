@@ -91,6 +91,7 @@ class SimNode {
     pnh_.param("dt", config.dt, config.dt);
     pnh_.param("stuck_timeout", config.stuck_timeout, config.stuck_timeout);
     pnh_.param("external_control", config.external_control, config.external_control);
+    pnh_.param("collision_guard", config.collision_guard, config.collision_guard);
     config.local_planner.seed = static_cast<uint32_t>(seed) * 7919u + 17u;
     // Lockstep missions are reproducible only if the local planner stops at its
     // iteration bound, not at a wall-clock budget that depends on the machine's load.
@@ -518,8 +519,9 @@ void SimNode::loop() {
 void SimNode::finish(const std::string& out_dir, const std::string& planner, int seed) {
   const MissionReport r = sim_->report();
   ROS_INFO("wildos_sim: mission %s after %.1f s, %.1f m driven (shortest %.1f m), SPL %.2f, "
-           "%d stops",
-           outcomeName(r.outcome), r.time_s, r.path_length_m, r.shortest_path_m, r.spl, r.stops);
+           "%d stops, %d guard brakes",
+           outcomeName(r.outcome), r.time_s, r.path_length_m, r.shortest_path_m, r.spl, r.stops,
+           r.guard_brakes);
   std_msgs::String outcome;
   outcome.data = outcomeName(r.outcome);
   outcome_pub_.publish(outcome);

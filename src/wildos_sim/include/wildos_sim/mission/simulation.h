@@ -14,6 +14,7 @@
 #include "wildos_core/synthetic/rolling_map.h"
 #include "wildos_sim/mission/goal_reversals.h"
 #include "wildos_sim/mission/mission_metrics.h"
+#include "wildos_sim/planning/collision_guard.h"
 #include "wildos_sim/planning/local_planner.h"
 #include "wildos_sim/planning/path_follower.h"
 #include "wildos_sim/robot/unicycle.h"
@@ -59,6 +60,9 @@ struct SimulationConfig {
   // command_timeout stops the robot.
   bool external_control = false;
   double command_timeout = 0.5;         // [s]
+  // Brake any command after which the robot could not stop short of an obstacle
+  // in its local map (CollisionGuard), whoever gave it.
+  bool collision_guard = true;
 };
 
 // Wall-clock milliseconds spent per stage, averaged over the calls.
@@ -76,6 +80,7 @@ struct MissionReport {
   double distance_to_goal_m = 0.0;
   int stops = 0;                 // times the robot stopped for lack of a plan
   int reversals = 0;             // local goals sent back the way the robot was heading
+  int guard_brakes = 0;          // times the collision guard braked (once per braking)
   StageTimes times;
 };
 
@@ -142,6 +147,9 @@ class Simulation {
   // for lack of a plan (a tight corner needs a multi-point turn).
   LocalPlanner recovery_planner_;
   PathFollower follower_;
+  CollisionGuard guard_;
+  bool guard_braking_ = false;
+  int guard_brakes_ = 0;
 
   double time_ = 0.0;
   long step_ = 0;
