@@ -79,6 +79,21 @@ TEST(EstimateConfirmation, ARobotStandingOnTheEstimateCountsAMissUnlessSomeCamer
   EXPECT_EQ(c.update(kEstimate, sight(19.0, 0, false)), ConfirmationResult::kRejected);
 }
 
+// The golf-cart stalls of 2026-12-20: a robot stood beside a false estimate while
+// the mask kept firing. A mask only in a camera that looks away from the estimate
+// is on something else: it keeps nothing.
+TEST(EstimateConfirmation, AMaskInACameraLookingAwayDoesNotKeepAnEstimateTheRobotStandsOn) {
+  EstimateConfirmation c;
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(c.update(kEstimate, sight(19.0, 500, false)), ConfirmationResult::kMiss);
+  EXPECT_EQ(c.update(kEstimate, sight(19.0, 500, false)), ConfirmationResult::kRejected);
+  // Above the camera's image, 1 m ahead: the camera faces it, so its mask counts.
+  EstimateConfirmation d;
+  const Eigen::Vector3d tall(0.0, 20.0, 4.0);
+  EXPECT_EQ(d.update(tall, sight(19.0, 500)), ConfirmationResult::kSeen);
+  EXPECT_EQ(d.update(tall, sight(19.0, 0)), ConfirmationResult::kMiss);
+}
+
 TEST(EstimateConfirmation, ViewsOutsideTheBandOrBehindTheCameraNeverCount) {
   EstimateConfirmation c;
   for (int i = 0; i < 10; ++i) {

@@ -1,9 +1,22 @@
 #include "wildos_core/triangulation/estimate_confirmation.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace wildos {
+namespace {
+
+// Whether p lies within the camera's columns, in front of it: close by, the object
+// may reach above or below the image, so p is taken at the camera's height.
+bool faces(const PinholeCamera& camera, const Eigen::Vector3d& p) {
+  Eigen::Vector3d level = p;
+  level.z() = camera.position().z();
+  const std::optional<Eigen::Vector2d> uv = camera.project(level);
+  return uv && uv->x() >= 0.0 && uv->x() < camera.width();
+}
+
+}  // namespace
 
 void validate(const EstimateConfirmationParams& p) {
   if (!std::isfinite(p.confirm_min_range) || !std::isfinite(p.confirm_range) ||
@@ -43,7 +56,7 @@ ConfirmationResult EstimateConfirmation::update(const Eigen::Vector3d& estimate,
     misses_ = 0;  // misses of another place say nothing about this one
   bool viewed = false, any_mask = false, standing_on_it = false;
   for (const CameraSight& c : cameras) {
-    any_mask = any_mask || c.mask_pixels > 0;
+    any_mask = any_mask || (c.mask_pixels > 0 && faces(c.camera, estimate));
     standing_on_it = standing_on_it || (estimate - c.camera.position()).head<2>().norm() < params_.confirm_min_range;
     if (!views(c.camera, estimate)) continue;
     if (c.mask_pixels > 0) {
@@ -52,8 +65,9 @@ ConfirmationResult EstimateConfirmation::update(const Eigen::Vector3d& estimate,
     }
     viewed = true;
   }
-  // A robot that reached the estimate and sees the object in no camera is not at it
-  // (it may have come too close too fast for the views from 2-8 m to count).
+  // A robot that reached the estimate and sees the object in no camera facing it is
+  // not at it (it may have come too close too fast for the views from 2-8 m to
+  // count). A mask in a camera looking elsewhere is another thing.
   if (standing_on_it) {
     if (any_mask) {
       misses_ = 0;

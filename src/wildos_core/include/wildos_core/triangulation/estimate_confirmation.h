@@ -3,7 +3,7 @@
 // drives there and would wait forever. Close to the estimate (well inside LiDAR range)
 // the real object is unmistakable, so cameras that view the estimate from there and see
 // no object mask, set after set, reject it; so does a robot standing on the estimate
-// (closer than confirm_min_range) whose cameras see no mask at all. A rejected place is
+// (closer than confirm_min_range) whose cameras facing it see no mask. A rejected place is
 // not accepted again.
 #pragma once
 
