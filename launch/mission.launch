@@ -25,6 +25,7 @@
   <arg name="camera_height" default="270"/>
   <arg name="lidar" default="true"/>
   <arg name="stuck_timeout" default="120.0" doc="[s] abort when the robot has not moved 1 m for this long"/>
+  <arg name="collision_guard" default="true" doc="brake commands after which the robot could not stop short of a mapped obstacle"/>
   <arg name="rviz" default="false"/>
   <arg name="exit_when_done" default="true" doc="false: the simulator stays up after the mission (tests)"/>
 
@@ -65,6 +66,7 @@
     <param name="camera_height" value="$(arg camera_height)"/>
     <param name="lidar" value="$(arg lidar)"/>
     <param name="stuck_timeout" value="$(arg stuck_timeout)"/>
+    <param name="collision_guard" value="$(arg collision_guard)"/>
   </node>
 
   <node if="$(eval planner == 'straight_to_goal')" pkg="wildos_sim" type="straight_to_goal_node"
