@@ -148,6 +148,58 @@ TEST(Simulation, BrakesCommandsThatWouldEndInAWall) {
   }
 }
 
+// The golf-cart collision of 2026-12-20, replayed without vision: in the alcove
+// beside object_search's garbage container, a local goal that jumps about (as the
+// false estimates did). At 114.2 s a goal behind the robot made the follower turn in
+// place at 0.8 m/s beside the brown building's corner, and at 115.5 s the body struck
+// it. The start and the goals were drawn by a random search for such a collision.
+TEST(Simulation, NeverStrikesTheCornerUnderAJumpingLocalGoal) {
+  struct Switch {
+    double time;
+    Vec2 goal;
+  };
+  const std::vector<Switch> goals = {
+      {0.00, {-4.7552567164610693, 29.108981212641403}},
+      {2.20, {-9.5124311490200864, 23.966212828484338}},
+      {5.15, {-1.6621161128185413, 22.325922358892399}},
+      {11.70, {-7.4130758494628299, 25.662481167459813}},
+      {18.65, {0.9596174347890436, 32.253221992492612}},
+      {30.40, {-5.1716722913293562, 28.844351177718867}},
+      {35.50, {-2.9605603338410944, 24.398721722664138}},
+      {42.05, {-0.90801705174711778, 33.081131640003306}},
+      {46.65, {0.71678127689833993, 31.494752404793992}},
+      {48.90, {-8.2873920426443348, 25.204898836733342}},
+      {59.00, {-5.2121085240158695, 26.795225759513656}},
+      {65.15, {-0.55433799236991277, 31.417051965586246}},
+      {67.40, {-6.2107930186435922, 29.004321543151587}},
+      {76.90, {-2.6845160305428255, 23.253672463043753}},
+      {85.45, {-2.047764805535226, 33.937152812578724}},
+      {95.60, {-5.5105032615047573, 21.203201820904845}},
+      {105.25, {-9.2347623784056534, 33.456658558972308}},
+      {114.20, {-4.6491947104681683, 25.797447340049505}},
+      {121.40, {-4.5120138952133813, 32.933795730363926}}};
+  World w = loadWorld(std::string(WILDOS_SIM_WORLDS_DIR) + "/object_search.yaml");
+  w.mission.start = {-8.3988385161660197, 30.495775786860811};
+  w.mission.start_yaw = -2.3780565218099206;
+  SimulationConfig config = fastConfig();
+  config.stuck_timeout = 1e9;
+  config.local_planner.time_budget = 30.0;  // the iteration bound decides: reproducible
+  Simulation sim(std::move(w), config);
+  size_t next = 0;
+  while (sim.outcome() == MissionOutcome::kRunning && sim.time() < 125.0) {
+    const Simulation::Due due = sim.step();
+    while (next < goals.size() && goals[next].time <= sim.time() + 1e-6) ++next;
+    if (due.local_map) {
+      sim.senseLocalMap();
+      sim.setLocalGoal(goals[next - 1].goal);
+    }
+  }
+  EXPECT_EQ(sim.outcome(), MissionOutcome::kRunning) << outcomeName(sim.outcome()) << " at "
+                                                     << sim.time() << " s";
+  EXPECT_GE(sim.report().guard_brakes, 1);
+  EXPECT_GT(sim.report().path_length_m, 50.0);  // it kept driving
+}
+
 // The object mask answers the query being asked, which need not be the mission's goal.
 TEST(Simulation, MasksTheObjectTheQueryNames) {
   World w = parseWorld(R"(
