@@ -1,11 +1,13 @@
-// Simulator sensor benchmark: the three cameras at 540 x 960 and 270 x 480, one
-// LiDAR turn and one local map, on a representative world built here (a grass
-// field with 300 trees, rocks, buildings, a fence, a wall and a pond). One core.
+// Simulator benchmark: the three cameras at 540 x 960 and 270 x 480, one LiDAR
+// turn, one local map and the collision guard's check of one command, on a
+// representative world built here (a grass field with 300 trees, rocks,
+// buildings, a fence, a wall and a pond). One core.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
 
+#include "wildos_sim/planning/collision_guard.h"
 #include "wildos_sim/sensors/camera_renderer.h"
 #include "wildos_sim/sensors/lidar.h"
 #include "wildos_sim/sensors/local_map_sensor.h"
@@ -190,11 +192,25 @@ void BM_LocalMap200x200(benchmark::State& state) {
   state.counters["rays"] = static_cast<double>(sensor.rayCount());
 }
 
+// The collision guard's check of one command (a step, then the braking to rest)
+// at full speed, against the local map around the robot; beside it, one local map.
+void BM_CollisionGuardAdmit(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const wildos::Pose2D p = robotPose();
+  const wildos::LocalMap map = LocalMapSensor(f.raster).sense(Vec2(p.x, p.y));
+  Unicycle robot;
+  robot.reset(p);
+  for (int k = 0; k < 40; ++k) robot.step(1.0, 0.0, 0.05);  // up to 1 m/s
+  const CollisionGuard guard(0.05);
+  for (auto _ : state) benchmark::DoNotOptimize(guard.admit(robot, {1.0, 0.3}, map));
+}
+
 BENCHMARK(BM_ThreeCameras540x960)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_ThreeCameras270x480)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_LidarScan64x1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LidarScan128x1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LocalMap200x200)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CollisionGuardAdmit)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace wildos_sim
