@@ -62,12 +62,15 @@ add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 add_executable(straight_to_goal_node src/ros/straight_to_goal_node.cpp)
 target_link_libraries(straight_to_goal_node ${catkin_LIBRARIES})
 
+add_executable(guard_stress tools/guard_stress.cpp)
+target_link_libraries(guard_stress wildos_sim_core)
+
 if(benchmark_FOUND)
   add_executable(sim_benchmark bench/sim_benchmark.cpp)
   target_link_libraries(sim_benchmark wildos_sim_core benchmark::benchmark)
 endif()
 
-install(TARGETS wildos_sim_core sim_node straight_to_goal_node
+install(TARGETS wildos_sim_core sim_node straight_to_goal_node guard_stress
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
