@@ -56,6 +56,24 @@ Unicycle robotAt(const Pose2D& pose) {
   return robot;
 }
 
+// Drives robot for `steps` steps, wishing `wish` through the guard; returns how many
+// commands the guard refused. Fails the test at the first contact with an obstacle.
+int driveGuarded(Unicycle& robot, const VelocityCommand& wish, const LocalMap& map, int steps) {
+  const CollisionGuard guard(kDt);
+  int refused = 0;
+  for (int k = 0; k < steps; ++k) {
+    const VelocityCommand cmd = guard.admit(robot, wish, map);
+    refused += cmd.v != wish.v || cmd.omega != wish.omega;
+    robot.step(cmd.v, cmd.omega, kDt);
+    if (pointsOnObstacle(map, robot.pose(), robot.footprint(), 0.0)) {
+      ADD_FAILURE() << "contact at step " << k << ", pose " << robot.pose().x << " "
+                    << robot.pose().y << " " << robot.pose().yaw;
+      break;
+    }
+  }
+  return refused;
+}
+
 }  // namespace
 
 TEST(CollisionGuard, FindsTheObstacleCellsTheNaiveReferenceFinds) {
@@ -97,16 +115,8 @@ TEST(CollisionGuard, PassesCommandsInTheOpenAndIgnoresUnknownCells) {
 // brakes at the last step that still allows a stop, not long before).
 TEST(CollisionGuard, StopsAtFullSpeedShortOfAWallAhead) {
   const LocalMap map = makeMap([](double x, double) { return x > 4.0 && x < 4.3 ? 0.0f : 1.0f; });
-  const CollisionGuard guard(kDt);
   Unicycle robot = robotAt({0, 0, 0});
-  int refused = 0;
-  for (int k = 0; k < 400; ++k) {
-    const VelocityCommand cmd = guard.admit(robot, {1.0, 0.0}, map);
-    refused += cmd.v != 1.0;
-    robot.step(cmd.v, cmd.omega, kDt);
-    ASSERT_FALSE(pointsOnObstacle(map, robot.pose(), robot.footprint(), 0.0)) << k;
-  }
-  EXPECT_GT(refused, 0);
+  EXPECT_GT(driveGuarded(robot, {1.0, 0.0}, map, 400), 0);
   EXPECT_NEAR(robot.linearVelocity(), 0.0, 1e-9);
   const double front = robot.pose().x + 0.5 * robot.footprint().length;
   EXPECT_GT(front, 4.0 - 0.1);  // within a cell and a step of the wall
@@ -118,17 +128,9 @@ TEST(CollisionGuard, StopsAtFullSpeedShortOfAWallAhead) {
 TEST(CollisionGuard, RefusesATurnThatSwingsTheBodyIntoAWallBeside) {
   // The body's side is 0.25 m from base_link; its corners swing out to 0.60 m.
   const LocalMap map = makeMap([](double, double y) { return y > 0.45 && y < 0.75 ? 0.0f : 1.0f; });
-  const CollisionGuard guard(kDt);
   Unicycle robot = robotAt({0, 0, 0});
   for (int k = 0; k < 20; ++k) robot.step(0.8, 0.0, kDt);  // up to speed along the wall
-  int refused = 0;
-  for (int k = 0; k < 200; ++k) {
-    const VelocityCommand cmd = guard.admit(robot, {0.0, 1.0}, map);
-    refused += cmd.omega != 1.0;
-    robot.step(cmd.v, cmd.omega, kDt);
-    ASSERT_FALSE(pointsOnObstacle(map, robot.pose(), robot.footprint(), 0.0)) << k;
-  }
-  EXPECT_GT(refused, 0);
+  EXPECT_GT(driveGuarded(robot, {0.0, 1.0}, map, 200), 0);
   EXPECT_NEAR(robot.angularVelocity(), 0.0, 1e-9);
   EXPECT_LT(std::abs(robot.pose().yaw), M_PI / 2);  // it could not have turned across
 }
@@ -148,17 +150,10 @@ TEST(CollisionGuard, KeepsARobotUnderRandomCommandsOffEveryObstacle) {
       if ((r - Eigen::Vector2d(x, y)).norm() < 0.4) return 0.0f;
     return std::abs(x) > 7.0 || std::abs(y) > 7.0 ? 0.0f : 1.0f;
   });
-  const CollisionGuard guard(kDt);
   Unicycle robot = robotAt({0, 0, 0});
-  VelocityCommand wish;
   int refused = 0;
-  for (int k = 0; k < 6000; ++k) {
-    if (k % 20 == 0) wish = {v(rng), w(rng)};
-    const VelocityCommand cmd = guard.admit(robot, wish, map);
-    refused += cmd.v != wish.v || cmd.omega != wish.omega;
-    robot.step(cmd.v, cmd.omega, kDt);
-    ASSERT_FALSE(pointsOnObstacle(map, robot.pose(), robot.footprint(), 0.0)) << k;
-  }
+  for (int k = 0; k < 300 && !HasFailure(); ++k)
+    refused += driveGuarded(robot, {v(rng), w(rng)}, map, 20);  // a new wish every second
   EXPECT_GT(refused, 100);                   // the rocks were in the way
   EXPECT_GT(robot.distanceTravelled(), 20.0);  // and the robot still moved among them
 }

@@ -40,6 +40,19 @@ mission: {start: [0, 0], start_yaw_deg: 90, goal_object: orange flag, prior_goal
 )", "field");
 }
 
+// The field closed by a 0.3 m wall across it at y.
+World fieldWithWallAt(double y) {
+  World w = field();
+  Obstacle wall;
+  wall.kind = ObstacleKind::kWall;
+  wall.shape = Obstacle::Shape::kPolyline;
+  wall.points = {{-19.9, y}, {19.9, y}};
+  wall.thickness = 0.3;
+  wall.height = 2.0;
+  w.obstacles.push_back(wall);
+  return w;
+}
+
 }  // namespace
 
 TEST(Simulation, ReachesAnObjectAcrossAnOpenField) {
@@ -57,15 +70,7 @@ TEST(Simulation, ReachesAnObjectAcrossAnOpenField) {
 }
 
 TEST(Simulation, StopsAtAClosedWallAndCountsTheStop) {
-  World w = field();
-  Obstacle wall;
-  wall.kind = ObstacleKind::kWall;
-  wall.shape = Obstacle::Shape::kPolyline;
-  wall.points = {{-19.9, 12.0}, {19.9, 12.0}};
-  wall.thickness = 0.3;
-  wall.height = 2.0;
-  w.obstacles.push_back(wall);
-  Simulation sim(std::move(w), fastConfig());
+  Simulation sim(fieldWithWallAt(12.0), fastConfig());
   EXPECT_EQ(drive(sim, {0, 25}, 200.0), MissionOutcome::kStuck);
   EXPECT_GE(sim.report().stops, 1);
   EXPECT_LT(sim.pose().y, 12.0);
@@ -122,18 +127,10 @@ TEST(Simulation, ObeysExternalVelocityCommandsAndStopsWhenTheyCease) {
 // the same commands end in a collision.
 TEST(Simulation, BrakesCommandsThatWouldEndInAWall) {
   for (bool guard : {true, false}) {
-    World w = field();
-    Obstacle wall;
-    wall.kind = ObstacleKind::kWall;
-    wall.shape = Obstacle::Shape::kPolyline;
-    wall.points = {{-19.9, 6.0}, {19.9, 6.0}};
-    wall.thickness = 0.3;
-    wall.height = 2.0;
-    w.obstacles.push_back(wall);
     SimulationConfig config = fastConfig();
     config.external_control = true;
     config.collision_guard = guard;
-    Simulation sim(std::move(w), config);
+    Simulation sim(fieldWithWallAt(6.0), config);
     for (int k = 0; k < 400 && sim.outcome() == MissionOutcome::kRunning; ++k) {
       sim.setCommand({1.0, 0.0});
       if (sim.step().local_map) sim.senseLocalMap();
