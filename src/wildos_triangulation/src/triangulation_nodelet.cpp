@@ -60,6 +60,7 @@ void TriangulationNodelet::onInit() {
   pnh.param("confirm_range", confirm.confirm_range, confirm.confirm_range);
   pnh.param("reject_radius", confirm.reject_radius, confirm.reject_radius);
   pnh.param("footprint_radius", confirm.footprint_radius, confirm.footprint_radius);
+  pnh.param("confirm_lidar_goals", confirm_lidar_goals_, confirm_lidar_goals_);
   pnh.param("fixed_frame", fixed_frame_, fixed_frame_);
   pnh.param("min_inlier_views", min_inlier_views_, min_inlier_views_);
   pnh.param("max_spread_fraction", max_spread_fraction_, max_spread_fraction_);
@@ -93,6 +94,9 @@ void TriangulationNodelet::onInit() {
                  "without an object mask, and none within %.1f m of it is published again",
                  confirm.confirm_misses, confirm.confirm_min_range, confirm.confirm_range,
                  confirm.reject_radius);
+  if (confirmation_ && !confirm_lidar_goals_)
+    NODELET_INFO("triangulation: a goal the LiDAR localised is not forgotten for missing masks "
+                 "(confirm_lidar_goals false)");
   else
     NODELET_INFO("triangulation: goals are not confirmed up close (confirm_misses 0)");
 
@@ -253,6 +257,9 @@ void TriangulationNodelet::confirmEstimate(const std::vector<MaskedView>& camera
     confirmation_->confirm();  // masked LiDAR points at the goal: the object is there
     return;
   }
+  // A goal the LiDAR localised is a solid thing the mask lay on; up close a learned mask may
+  // fade (the default model's did on the flag and the golf cart).
+  if (!confirm_lidar_goals_ && source_ == "lidar") return;
   const wildos::ConfirmationResult result = confirmation_->update(goal, sights);
   if (result == wildos::ConfirmationResult::kMiss)
     NODELET_INFO_THROTTLE(2.0, "goal estimate at (%.1f, %.1f) in view from %.0f-%.0f m without an object "

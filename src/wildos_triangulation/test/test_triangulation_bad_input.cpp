@@ -318,6 +318,30 @@ TEST_F(TriangulationBadInput, AGoalWithoutAMaskUpCloseIsForgottenAndNotPublished
   EXPECT_TRUE(managerAlive());
 }
 
+// A goal the LiDAR localised is kept when the mask fades up close (the default model's
+// masks did on the real flag and golf cart): confirm_lidar_goals is false by default.
+TEST_F(TriangulationBadInput, AGoalTheLidarLocalisedIsKeptWhenItsMaskFadesUpClose) {
+  const Eigen::Vector3d near(2.0, 12.0, 1.0);
+  for (int i = 0; i < 3; ++i) {
+    tick();
+    sendCloud(boardCloud(near, 15, "test_lidar"));
+    send({view(cameraAt(0.5 * i), board(near))}, "water tank");
+  }
+  ASSERT_TRUE(goal_);
+  ASSERT_EQ(source_, "lidar");
+  auto empty = [](wildos_msgs::CameraVisionMaps c) {
+    std::fill(c.object_mask.data.begin(), c.object_mask.data.end(), 0);
+    return c;
+  };
+  for (int i = 0; i < 6; ++i) {  // 7 m to 2 m, more than confirm_misses (4) without the mask
+    tick();
+    sendCloud(boardCloud(near, 15, "test_lidar"));
+    send({empty(view(cameraAt(near.x(), near.y() - 7.0 + i), board(near)))}, "water tank");
+  }
+  EXPECT_EQ(source_, "lidar") << "a LiDAR goal was forgotten for missing masks";
+  EXPECT_TRUE(managerAlive());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -52,6 +52,7 @@ class TriangulationNodelet : public nodelet::Nodelet {
   std::unique_ptr<wildos::GoalTriangulator> triangulator_;
   LidarFixConsensus lidar_;
   std::unique_ptr<wildos::EstimateConfirmation> confirmation_;  // none: confirm_misses 0
+  bool confirm_lidar_goals_ = false;  // also forget LiDAR-localised goals for missing masks
   std::string fixed_frame_ = "map";
   int min_inlier_views_ = 3;
   double max_spread_fraction_ = 0.5;
