@@ -41,7 +41,7 @@ confirm_misses: 4        # consecutive vision maps; 0 disables the confirmation
 reject_radius: 5.0       # [m] on the ground plane
 # A goal the LiDAR localised (masked points on a solid thing) is not forgotten for missing
 # masks unless this is true: up close the default model's masks fade on the real object. In the
-# Q1 batches of 2026-12-20, 4 of 38 rejections were of LiDAR goals, and all 4 were the object.
+# Q1 batches of 2026-12-20, 6 of 42 rejections were of LiDAR goals, and all 6 were the object.
 confirm_lidar_goals: false
 footprint_radius: 0.3    # [m] a goal this close to the cameras' mean position is under the robot: its views are forgotten (the place is not rejected)
 
