@@ -72,9 +72,15 @@ TEST(Conversions, MarkersUseThePaperColours) {
   header.frame_id = "map";
   const auto markers = graphMarkers(graph, {0, 0}, header, GraphMarkerOptions{});
   for (const auto& m : markers.markers) {
-    if (m.ns == "edges") EXPECT_GT(m.color.r, 0.8f);
-    if (m.ns == "free_nodes") EXPECT_GT(m.color.g, 0.6f);
-    if (m.ns == "frontier_nodes") EXPECT_GT(m.color.b, 0.8f);
+    if (m.ns == "edges") {
+      EXPECT_GT(m.color.r, 0.8f);
+    }
+    if (m.ns == "free_nodes") {
+      EXPECT_GT(m.color.g, 0.6f);
+    }
+    if (m.ns == "frontier_nodes") {
+      EXPECT_GT(m.color.b, 0.8f);
+    }
     EXPECT_EQ(m.header.frame_id, "map");
   }
 }
