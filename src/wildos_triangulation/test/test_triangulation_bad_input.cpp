@@ -82,6 +82,31 @@ std::vector<Eigen::Vector3d> board(const Eigen::Vector3d& c) {
           c + Eigen::Vector3d(1, 0, 1)};
 }
 
+// x, y, z, label: a board of n x n points in the LiDAR frame (the fixed frame - 0.6 m in z).
+sensor_msgs::PointCloud2 boardCloud(const Eigen::Vector3d& centre, int n, const std::string& frame) {
+  sensor_msgs::PointCloud2 c;
+  c.header.frame_id = frame;
+  sensor_msgs::PointCloud2Modifier m(c);
+  m.setPointCloud2Fields(4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
+                         "z", 1, sensor_msgs::PointField::FLOAT32, "label", 1, sensor_msgs::PointField::FLOAT32);
+  m.resize(static_cast<size_t>(n) * n + 1);
+  sensor_msgs::PointCloud2Iterator<float> x(c, "x"), y(c, "y"), z(c, "z");
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j, ++x, ++y, ++z) {
+      *x = static_cast<float>(centre.x() - 0.9 + 1.8 * i / (n - 1));
+      *y = static_cast<float>(centre.y());
+      *z = static_cast<float>(centre.z() - 0.6 - 0.9 + 1.8 * j / (n - 1));
+    }
+  *x = NAN;  // one return without a range
+  return c;
+}
+
+// The same view with an all-zero object mask: the camera sees no object.
+wildos_msgs::CameraVisionMaps withoutMask(wildos_msgs::CameraVisionMaps c) {
+  std::fill(c.object_mask.data.begin(), c.object_mask.data.end(), 0);
+  return c;
+}
+
 class TriangulationBadInput : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -124,6 +149,14 @@ class TriangulationBadInput : public ::testing::Test {
     spin(0.2);
   }
   void tick() { stamp_ += ros::Duration(1.0); }
+  // Three views of a board at `at` with its LiDAR points: a goal the LiDAR localises.
+  void showWithLidar(const Eigen::Vector3d& at, const std::string& query) {
+    for (int i = 0; i < 3; ++i) {
+      tick();
+      sendCloud(boardCloud(at, 15, "test_lidar"));
+      send({view(cameraAt(0.5 * i), board(at))}, query);
+    }
+  }
   void spin(double s) {
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(s);
     while (ros::ok() && ros::WallTime::now() < end) {
@@ -162,25 +195,6 @@ class TriangulationBadInput : public ::testing::Test {
   std::string source_;
   ros::Time stamp_ = ros::Time(1000.0);
 };
-
-// x, y, z, label: a board of n x n points in the LiDAR frame (the fixed frame - 0.6 m in z).
-sensor_msgs::PointCloud2 boardCloud(const Eigen::Vector3d& centre, int n, const std::string& frame) {
-  sensor_msgs::PointCloud2 c;
-  c.header.frame_id = frame;
-  sensor_msgs::PointCloud2Modifier m(c);
-  m.setPointCloud2Fields(4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
-                         "z", 1, sensor_msgs::PointField::FLOAT32, "label", 1, sensor_msgs::PointField::FLOAT32);
-  m.resize(static_cast<size_t>(n) * n + 1);
-  sensor_msgs::PointCloud2Iterator<float> x(c, "x"), y(c, "y"), z(c, "z");
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j, ++x, ++y, ++z) {
-      *x = static_cast<float>(centre.x() - 0.9 + 1.8 * i / (n - 1));
-      *y = static_cast<float>(centre.y());
-      *z = static_cast<float>(centre.z() - 0.6 - 0.9 + 1.8 * j / (n - 1));
-    }
-  *x = NAN;  // one return without a range
-  return c;
-}
 
 TEST_F(TriangulationBadInput, RefusesBadInputThenTriangulatesAndLocalisesWithLidar) {
   const Eigen::Vector3d far(5.0, 60.0, 1.5);  // beyond LiDAR range
@@ -239,11 +253,7 @@ TEST_F(TriangulationBadInput, RefusesBadInputThenTriangulatesAndLocalisesWithLid
 
   // Inside LiDAR range: a board 12 m ahead, its points in the LiDAR frame through TF.
   const Eigen::Vector3d near(2.0, 12.0, 1.0);
-  for (int i = 0; i < 3; ++i) {
-    tick();
-    sendCloud(boardCloud(near, 15, "test_lidar"));
-    send({view(cameraAt(0.5 * i), board(near))}, "golf cart");
-  }
+  showWithLidar(near, "golf cart");
   ASSERT_TRUE(goal_);
   EXPECT_EQ(source_, "lidar");
   EXPECT_NEAR(goal_->pose.position.x, near.x(), 0.3);
@@ -284,17 +294,13 @@ TEST_F(TriangulationBadInput, AGoalWithoutAMaskUpCloseIsForgottenAndNotPublished
   EXPECT_NEAR(status_->goal.x, goal.x(), 1e-3);
 
   // Up close the cameras view the goal and see no mask (an all-zero mask).
-  auto empty = [](wildos_msgs::CameraVisionMaps c) {
-    std::fill(c.object_mask.data.begin(), c.object_mask.data.end(), 0);
-    return c;
-  };
   for (int i = 0; i < 3; ++i) {
     tick();
-    send({empty(view(cameraAt(goal.x(), goal.y() - 7.0 + i), board(wrong)))}, "red sign");
+    send({withoutMask(view(cameraAt(goal.x(), goal.y() - 7.0 + i), board(wrong)))}, "red sign");
   }
   EXPECT_EQ(source_, "triangulation") << "forgotten before confirm_misses";
   tick();
-  send({empty(view(cameraAt(goal.x(), goal.y() - 4.0), board(wrong)))}, "red sign");
+  send({withoutMask(view(cameraAt(goal.x(), goal.y() - 4.0), board(wrong)))}, "red sign");
   EXPECT_EQ(source_, "none") << "not forgotten after confirm_misses views without its mask";
   EXPECT_EQ(plannedGoalSource(), "g0");
 
@@ -322,21 +328,13 @@ TEST_F(TriangulationBadInput, AGoalWithoutAMaskUpCloseIsForgottenAndNotPublished
 // masks did on the real flag and golf cart): confirm_lidar_goals is false by default.
 TEST_F(TriangulationBadInput, AGoalTheLidarLocalisedIsKeptWhenItsMaskFadesUpClose) {
   const Eigen::Vector3d near(2.0, 12.0, 1.0);
-  for (int i = 0; i < 3; ++i) {
-    tick();
-    sendCloud(boardCloud(near, 15, "test_lidar"));
-    send({view(cameraAt(0.5 * i), board(near))}, "water tank");
-  }
+  showWithLidar(near, "water tank");
   ASSERT_TRUE(goal_);
   ASSERT_EQ(source_, "lidar");
-  auto empty = [](wildos_msgs::CameraVisionMaps c) {
-    std::fill(c.object_mask.data.begin(), c.object_mask.data.end(), 0);
-    return c;
-  };
   for (int i = 0; i < 6; ++i) {  // 7 m to 2 m, more than confirm_misses (4) without the mask
     tick();
     sendCloud(boardCloud(near, 15, "test_lidar"));
-    send({empty(view(cameraAt(near.x(), near.y() - 7.0 + i), board(near)))}, "water tank");
+    send({withoutMask(view(cameraAt(near.x(), near.y() - 7.0 + i), board(near)))}, "water tank");
   }
   EXPECT_EQ(source_, "lidar") << "a LiDAR goal was forgotten for missing masks";
   EXPECT_TRUE(managerAlive());
