@@ -89,16 +89,17 @@ void TriangulationNodelet::onInit() {
                "%zu views, %zu LiDAR points; a goal after %d inlier views or %zu agreeing LiDAR fixes",
                wildos::toString(p.estimator), p.N_p, p.d_min, p.d_max, p.min_view_distance,
                p.max_views, p.min_lidar_points, min_inlier_views_, lidar.min_fixes);
-  if (confirmation_)
+  if (!confirmation_) {
+    NODELET_INFO("triangulation: goals are not confirmed up close (confirm_misses 0)");
+  } else {
     NODELET_INFO("triangulation: a goal is forgotten after %zu vision maps viewing it from %.1f-%.1f m "
                  "without an object mask, and none within %.1f m of it is published again",
                  confirm.confirm_misses, confirm.confirm_min_range, confirm.confirm_range,
                  confirm.reject_radius);
-  if (confirmation_ && !confirm_lidar_goals_)
-    NODELET_INFO("triangulation: a goal the LiDAR localised is not forgotten for missing masks "
-                 "(confirm_lidar_goals false)");
-  else
-    NODELET_INFO("triangulation: goals are not confirmed up close (confirm_misses 0)");
+    if (!confirm_lidar_goals_)
+      NODELET_INFO("triangulation: a goal the LiDAR localised is not forgotten for missing masks "
+                   "(confirm_lidar_goals false)");
+  }
 
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);

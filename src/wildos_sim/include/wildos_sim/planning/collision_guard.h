@@ -24,12 +24,12 @@ class CollisionGuard {
   VelocityCommand admit(const Unicycle& robot, const VelocityCommand& cmd,
                         const wildos::LocalMap& map) const;
 
+ private:
   // Whether robot, obeying cmd for one step and braking after it, keeps its
   // footprint off every known obstacle cell of map until it stands still.
   bool stopsClear(const Unicycle& robot, const VelocityCommand& cmd,
                   const wildos::LocalMap& map) const;
 
- private:
   double dt_;
 };
 
