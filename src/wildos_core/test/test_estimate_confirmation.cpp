@@ -1,6 +1,7 @@
-// EstimateConfirmation: an estimate approached with empty masks is rejected after
-// confirm_misses sets; a mask keeps it; views from outside the band never count; a
-// rejected place is refused later, another place is not.
+// EstimateConfirmation: an estimate viewed with empty masks by a robot that stopped
+// closing in is rejected after confirm_misses sets; a robot driving up to it counts no
+// miss; a mask keeps it; views from outside the band never count; a rejected place is
+// refused later, another place is not.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,19 +36,41 @@ std::vector<CameraSight> sight(double y, size_t mask_pixels, bool facing_forward
 
 }  // namespace
 
-TEST(EstimateConfirmation, AnEstimateApproachedWithEmptyMasksIsRejectedAfterNMisses) {
+TEST(EstimateConfirmation, AnEstimateViewedWithEmptyMasksByARobotThatStoppedIsRejectedAfterNMisses) {
   EstimateConfirmation c;  // 2-8 m, 4 misses
-  EXPECT_EQ(c.update(kEstimate, sight(0.0, 0)), ConfirmationResult::kNotViewed);  // 20 m: too far
-  EXPECT_EQ(c.update(kEstimate, sight(13.0, 0)), ConfirmationResult::kMiss);     // 7 m
-  EXPECT_EQ(c.update(kEstimate, sight(14.0, 0)), ConfirmationResult::kMiss);
-  EXPECT_EQ(c.update(kEstimate, sight(15.0, 0)), ConfirmationResult::kMiss);
+  EXPECT_EQ(c.update(kEstimate, sight(0.0, 0)), ConfirmationResult::kNotViewed);     // 20 m: too far
+  EXPECT_EQ(c.update(kEstimate, sight(13.0, 0)), ConfirmationResult::kApproaching);  // 7 m, 13 m nearer
+  EXPECT_EQ(c.update(kEstimate, sight(13.0, 0)), ConfirmationResult::kMiss);         // it stopped
+  EXPECT_EQ(c.update(kEstimate, sight(13.1, 0)), ConfirmationResult::kMiss);         // 0.1 m is no approach
+  EXPECT_EQ(c.update(kEstimate, sight(12.5, 0)), ConfirmationResult::kMiss);         // backing off is none
   EXPECT_EQ(c.misses(), 3u);
   EXPECT_FALSE(c.isRejected(kEstimate));
-  EXPECT_EQ(c.update(kEstimate, sight(16.0, 0)), ConfirmationResult::kRejected);
+  EXPECT_EQ(c.update(kEstimate, sight(13.0, 0)), ConfirmationResult::kRejected);
   EXPECT_TRUE(c.isRejected(kEstimate));
   ASSERT_EQ(c.rejected().size(), 1u);
   EXPECT_TRUE(c.rejected()[0].isApprox(kEstimate));
   EXPECT_EQ(c.misses(), 0u);
+}
+
+// The orange flag of 2026-12-20 (seeds 2 and 4): its mask faded at 2-8 m while the robot
+// drove up to it, and it was forgotten 0.1-0.8 m from where the robot was going. A robot
+// closing in counts no miss; once it stands on the estimate and sees nothing, it does.
+TEST(EstimateConfirmation, ARobotDrivingUpToTheEstimateCountsNoMissUntilItStops) {
+  EstimateConfirmation c;
+  for (double y = 8.0; y <= 18.8; y += 0.6)  // 12 m to 1.2 m at 0.6 m a set, no mask
+    EXPECT_NE(c.update(kEstimate, sight(y, 0)), ConfirmationResult::kMiss) << "at " << 20.0 - y << " m";
+  EXPECT_EQ(c.misses(), 0u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(c.update(kEstimate, sight(18.8, 0)), ConfirmationResult::kMiss);
+  // A pause does not restart the count: the next approach holds it, the next stop ends it.
+  EXPECT_EQ(c.update(kEstimate, sight(19.2, 0)), ConfirmationResult::kApproaching);
+  EXPECT_EQ(c.misses(), 3u);
+  EXPECT_EQ(c.update(kEstimate, sight(19.2, 0)), ConfirmationResult::kRejected);
+
+  EstimateConfirmationParams no_hold;
+  no_hold.approach_progress = 0.0;  // the literal band rule: 4 sets driving in reject it
+  EstimateConfirmation d(no_hold);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(d.update(kEstimate, sight(13.0 + i, 0)), ConfirmationResult::kMiss);
+  EXPECT_EQ(d.update(kEstimate, sight(16.0, 0)), ConfirmationResult::kRejected);
 }
 
 TEST(EstimateConfirmation, AnEstimateWhoseMaskIsThereIsKept) {
@@ -69,7 +92,9 @@ TEST(EstimateConfirmation, AnEstimateWhoseMaskIsThereIsKept) {
 
 TEST(EstimateConfirmation, ARobotStandingOnTheEstimateCountsAMissUnlessSomeCameraSeesTheObject) {
   EstimateConfirmation c;
-  // 1 m from the estimate, facing away: too close for the band, but the robot is there.
+  // 1 m from the estimate, facing away: too close for the band, but the robot is there
+  // (the first set is the robot's arrival).
+  EXPECT_EQ(c.update(kEstimate, sight(19.0, 0, false)), ConfirmationResult::kApproaching);
   EXPECT_EQ(c.update(kEstimate, sight(19.0, 0, false)), ConfirmationResult::kMiss);
   std::vector<CameraSight> seen = sight(19.0, 0, false);
   seen.push_back(CameraSight{cameraAt(19.0), 40});  // another camera of the rig sees the mask
@@ -84,6 +109,7 @@ TEST(EstimateConfirmation, ARobotStandingOnTheEstimateCountsAMissUnlessSomeCamer
 // is on something else: it keeps nothing.
 TEST(EstimateConfirmation, AMaskInACameraLookingAwayDoesNotKeepAnEstimateTheRobotStandsOn) {
   EstimateConfirmation c;
+  EXPECT_EQ(c.update(kEstimate, sight(19.0, 500, false)), ConfirmationResult::kApproaching);
   for (int i = 0; i < 3; ++i)
     EXPECT_EQ(c.update(kEstimate, sight(19.0, 500, false)), ConfirmationResult::kMiss);
   EXPECT_EQ(c.update(kEstimate, sight(19.0, 500, false)), ConfirmationResult::kRejected);
@@ -106,6 +132,7 @@ TEST(EstimateConfirmation, ViewsOutsideTheBandOrBehindTheCameraNeverCount) {
   EXPECT_EQ(c.misses(), 0u);
   EXPECT_TRUE(c.rejected().empty());
   // Not-viewed sets do not break a run of misses either.
+  EXPECT_EQ(c.update(kEstimate, sight(14.0, 0)), ConfirmationResult::kApproaching);
   for (int i = 0; i < 3; ++i) {
     EXPECT_EQ(c.update(kEstimate, sight(14.0, 0)), ConfirmationResult::kMiss);
     EXPECT_EQ(c.update(kEstimate, sight(0.0, 0)), ConfirmationResult::kNotViewed);
@@ -115,7 +142,7 @@ TEST(EstimateConfirmation, ViewsOutsideTheBandOrBehindTheCameraNeverCount) {
 
 TEST(EstimateConfirmation, ALaterEstimateNearARejectedPointIsRefusedOneFarFromItIsNot) {
   EstimateConfirmation c;
-  for (int i = 0; i < 4; ++i) c.update(kEstimate, sight(14.0, 0));
+  for (int i = 0; i < 5; ++i) c.update(kEstimate, sight(14.0, 0));  // an arrival, 4 misses
   ASSERT_EQ(c.rejected().size(), 1u);
   EXPECT_TRUE(c.isRejected(kEstimate + Eigen::Vector3d(3.0, -2.0, 5.0)));  // 3.6 m on the ground
   EXPECT_FALSE(c.isRejected(kEstimate + Eigen::Vector3d(4.0, 4.0, 0.0)));  // 5.7 m
@@ -128,9 +155,11 @@ TEST(EstimateConfirmation, ALaterEstimateNearARejectedPointIsRefusedOneFarFromIt
 
 TEST(EstimateConfirmation, MissesOfAnotherPlaceDoNotCount) {
   EstimateConfirmation c;
-  for (int i = 0; i < 3; ++i) c.update(kEstimate, sight(14.0, 0));
-  // The estimate jumps 10 m: its count starts anew.
+  for (int i = 0; i < 4; ++i) c.update(kEstimate, sight(14.0, 0));
+  EXPECT_EQ(c.misses(), 3u);
+  // The estimate jumps 10 m: its count starts anew (the robot, 6 m from it, arrives anew).
   const Eigen::Vector3d moved = kEstimate + Eigen::Vector3d(0.0, 10.0, 0.0);
+  EXPECT_EQ(c.update(moved, sight(24.0, 0)), ConfirmationResult::kApproaching);
   EXPECT_EQ(c.update(moved, sight(24.0, 0)), ConfirmationResult::kMiss);
   EXPECT_EQ(c.misses(), 1u);
   c.confirm();  // a LiDAR fix at the estimate
@@ -164,6 +193,9 @@ TEST(EstimateConfirmation, RefusesBadParameters) {
   EXPECT_THROW(EstimateConfirmation{p}, std::invalid_argument);
   p = {};
   p.footprint_radius = NAN;
+  EXPECT_THROW(EstimateConfirmation{p}, std::invalid_argument);
+  p = {};
+  p.approach_progress = -0.1;
   EXPECT_THROW(EstimateConfirmation{p}, std::invalid_argument);
   EXPECT_NO_THROW(EstimateConfirmation{});
 }

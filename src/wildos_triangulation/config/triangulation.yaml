@@ -32,9 +32,9 @@ lidar_sigma_floor: 0.3   # [m] least standard deviation of the LiDAR goal's spre
 # a consistent goal too; the robot would drive there and wait forever. Well inside LiDAR
 # range the real object is unmistakable, so when cameras view the goal from
 # confirm_min_range..confirm_range and see no object mask on confirm_misses vision maps in
-# a row, the goal is forgotten (a reset: "none" on goal_estimate/source, the planner plans
-# on g0 again) and no goal within reject_radius of it is published again until the query
-# changes or ~reset. A mask there, or a LiDAR fix near it, restarts the count.
+# a row (once the robot stopped closing in, see approach_progress), the goal is forgotten
+# (a reset: "none" on goal_estimate/source, the planner plans on g0 again) and no goal
+# within reject_radius of it is published again until the query changes or ~reset. A mask there, or a LiDAR fix near it, restarts the count.
 confirm_min_range: 2.0   # [m] closer, the object may fill or leave the image
 confirm_range: 8.0       # [m] farther, a missing mask proves little
 confirm_misses: 4        # consecutive vision maps; 0 disables the confirmation
@@ -44,6 +44,11 @@ reject_radius: 5.0       # [m] on the ground plane
 # Q1 batches of 2026-12-20, 6 of 42 rejections were of LiDAR goals, and all 6 were the object.
 confirm_lidar_goals: false
 footprint_radius: 0.3    # [m] a goal this close to the cameras' mean position is under the robot: its views are forgotten (the place is not rejected)
+# A vision map in which the robot is approach_progress closer to the goal than ever before counts
+# no miss: the default model's masks of the orange flag faded at 2-8 m while the robot drove up to
+# it, and the flag was forgotten 0.1-0.8 m from where it stood. Misses count once the robot stopped
+# closing in (it reached the goal, or cannot get nearer). 0 turns the hold off.
+approach_progress: 0.2   # [m] on the ground plane
 
 # Inputs
 fixed_frame: map         # the VisionMaps poses' frame; the LiDAR cloud is transformed into it

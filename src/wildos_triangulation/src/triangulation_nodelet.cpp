@@ -60,6 +60,7 @@ void TriangulationNodelet::onInit() {
   pnh.param("confirm_range", confirm.confirm_range, confirm.confirm_range);
   pnh.param("reject_radius", confirm.reject_radius, confirm.reject_radius);
   pnh.param("footprint_radius", confirm.footprint_radius, confirm.footprint_radius);
+  pnh.param("approach_progress", confirm.approach_progress, confirm.approach_progress);
   pnh.param("confirm_lidar_goals", confirm_lidar_goals_, confirm_lidar_goals_);
   pnh.param("fixed_frame", fixed_frame_, fixed_frame_);
   pnh.param("min_inlier_views", min_inlier_views_, min_inlier_views_);
@@ -93,9 +94,10 @@ void TriangulationNodelet::onInit() {
     NODELET_INFO("triangulation: goals are not confirmed up close (confirm_misses 0)");
   } else {
     NODELET_INFO("triangulation: a goal is forgotten after %zu vision maps viewing it from %.1f-%.1f m "
-                 "without an object mask, and none within %.1f m of it is published again",
+                 "without an object mask from a robot no longer %.1f m closer to it than before, "
+                 "and none within %.1f m of it is published again",
                  confirm.confirm_misses, confirm.confirm_min_range, confirm.confirm_range,
-                 confirm.reject_radius);
+                 confirm.approach_progress, confirm.reject_radius);
     if (!confirm_lidar_goals_)
       NODELET_INFO("triangulation: a goal the LiDAR localised is not forgotten for missing masks "
                    "(confirm_lidar_goals false)");
@@ -267,8 +269,9 @@ void TriangulationNodelet::confirmEstimate(const std::vector<MaskedView>& camera
                           "mask (%zu of %zu misses before it is forgotten)", goal.x(), goal.y(),
                           cp.confirm_min_range, cp.confirm_range, confirmation_->misses(), cp.confirm_misses);
   if (result != wildos::ConfirmationResult::kRejected) return;
-  NODELET_WARN("goal estimate at (%.1f, %.1f) not confirmed: no object mask on %zu views from %.0f-%.0f m; "
-               "forgotten", goal.x(), goal.y(), cp.confirm_misses, cp.confirm_min_range, cp.confirm_range);
+  NODELET_WARN("goal estimate at (%.1f, %.1f) not confirmed: no object mask on %zu views from %.0f-%.0f m "
+               "by a robot that stopped closing in; forgotten", goal.x(), goal.y(), cp.confirm_misses,
+               cp.confirm_min_range, cp.confirm_range);
   resetLocked("goal estimate not confirmed");
 }
 

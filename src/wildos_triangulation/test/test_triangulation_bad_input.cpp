@@ -270,8 +270,8 @@ TEST_F(TriangulationBadInput, RefusesBadInputThenTriangulatesAndLocalisesWithLid
 }
 
 // The mask fires on something that is not the object: a good triangulation of it, but
-// cameras 3-7 m from it see no mask. It is forgotten after confirm_misses (4) vision
-// maps, the planner plans on g0 again, and views of the same thing give no goal again.
+// cameras 5-7 m from it see no mask. It is forgotten after confirm_misses (4) vision
+// maps from a robot that stopped closing in, the planner plans on g0 again, and views of the same thing give no goal again.
 TEST_F(TriangulationBadInput, AGoalWithoutAMaskUpCloseIsForgottenAndNotPublishedAgain) {
   geometry_msgs::PoseStamped g0;
   g0.header.frame_id = "map";
@@ -293,14 +293,16 @@ TEST_F(TriangulationBadInput, AGoalWithoutAMaskUpCloseIsForgottenAndNotPublished
   ASSERT_TRUE(status_);
   EXPECT_NEAR(status_->goal.x, goal.x(), 1e-3);
 
-  // Up close the cameras view the goal and see no mask (an all-zero mask).
-  for (int i = 0; i < 3; ++i) {
+  // Up close the cameras view the goal and see no mask (an all-zero mask): the robot
+  // drives from 7 m to 5 m (no miss while it closes in), then stops there.
+  for (int i = 0; i < 6; ++i) {
     tick();
-    send({withoutMask(view(cameraAt(goal.x(), goal.y() - 7.0 + i), board(wrong)))}, "red sign");
+    const double short_of_goal = std::max(7.0 - i, 5.0);
+    send({withoutMask(view(cameraAt(goal.x(), goal.y() - short_of_goal), board(wrong)))}, "red sign");
   }
-  EXPECT_EQ(source_, "triangulation") << "forgotten before confirm_misses";
+  EXPECT_EQ(source_, "triangulation") << "forgotten while the robot closed in, or before confirm_misses";
   tick();
-  send({withoutMask(view(cameraAt(goal.x(), goal.y() - 4.0), board(wrong)))}, "red sign");
+  send({withoutMask(view(cameraAt(goal.x(), goal.y() - 5.0), board(wrong)))}, "red sign");
   EXPECT_EQ(source_, "none") << "not forgotten after confirm_misses views without its mask";
   EXPECT_EQ(plannedGoalSource(), "g0");
 
@@ -331,10 +333,11 @@ TEST_F(TriangulationBadInput, AGoalTheLidarLocalisedIsKeptWhenItsMaskFadesUpClos
   showWithLidar(near, "water tank");
   ASSERT_TRUE(goal_);
   ASSERT_EQ(source_, "lidar");
-  for (int i = 0; i < 6; ++i) {  // 7 m to 2 m, more than confirm_misses (4) without the mask
+  for (int i = 0; i < 8; ++i) {  // 7 m to 5 m, then more than confirm_misses (4) stopped there
     tick();
     sendCloud(boardCloud(near, 15, "test_lidar"));
-    send({withoutMask(view(cameraAt(near.x(), near.y() - 7.0 + i), board(near)))}, "water tank");
+    const double short_of_goal = std::max(7.0 - i, 5.0);
+    send({withoutMask(view(cameraAt(near.x(), near.y() - short_of_goal), board(near)))}, "water tank");
   }
   EXPECT_EQ(source_, "lidar") << "a LiDAR goal was forgotten for missing masks";
   EXPECT_TRUE(managerAlive());

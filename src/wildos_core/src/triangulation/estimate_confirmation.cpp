@@ -7,6 +7,12 @@
 namespace wildos {
 namespace {
 
+Eigen::Vector3d meanPosition(const std::vector<CameraSight>& cameras) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const CameraSight& c : cameras) centre += c.camera.position();
+  return centre / static_cast<double>(cameras.size());
+}
+
 // Whether p lies within the camera's columns, in front of it: close by, the object
 // may reach above or below the image, so p is taken at the camera's height.
 bool faces(const PinholeCamera& camera, const Eigen::Vector3d& p) {
@@ -27,12 +33,15 @@ void validate(const EstimateConfirmationParams& p) {
     throw std::invalid_argument("reject_radius is negative or not finite");
   if (!std::isfinite(p.footprint_radius) || !(p.footprint_radius >= 0.0))
     throw std::invalid_argument("footprint_radius is negative or not finite");
+  if (!std::isfinite(p.approach_progress) || !(p.approach_progress >= 0.0))
+    throw std::invalid_argument("approach_progress is negative or not finite");
 }
 
 const char* toString(ConfirmationResult result) {
   switch (result) {
     case ConfirmationResult::kNotViewed: return "not viewed";
     case ConfirmationResult::kSeen: return "seen";
+    case ConfirmationResult::kApproaching: return "approaching";
     case ConfirmationResult::kMiss: return "miss";
     case ConfirmationResult::kRejected: return "rejected";
   }
@@ -49,11 +58,25 @@ bool EstimateConfirmation::views(const PinholeCamera& camera, const Eigen::Vecto
   return camera.projectToPixel(p).has_value();  // in front of the camera and inside its image
 }
 
+void EstimateConfirmation::startCount(const Eigen::Vector3d& estimate) {
+  misses_ = 0;
+  closest_ = INFINITY;
+  counted_at_ = estimate;
+}
+
+bool EstimateConfirmation::closingIn(const Eigen::Vector3d& estimate, const std::vector<CameraSight>& cameras) {
+  const double distance = (estimate - meanPosition(cameras)).head<2>().norm();
+  if (!(distance < closest_ - params_.approach_progress)) return false;
+  closest_ = distance;
+  return params_.approach_progress > 0.0;
+}
+
 ConfirmationResult EstimateConfirmation::update(const Eigen::Vector3d& estimate,
                                                 const std::vector<CameraSight>& cameras) {
-  if (!estimate.allFinite()) return ConfirmationResult::kNotViewed;
-  if (misses_ > 0 && (estimate - counted_at_).head<2>().norm() > params_.reject_radius)
-    misses_ = 0;  // misses of another place say nothing about this one
+  if (!estimate.allFinite() || cameras.empty()) return ConfirmationResult::kNotViewed;
+  if (!((estimate - counted_at_).head<2>().norm() <= params_.reject_radius))
+    startCount(estimate);  // misses of another place say nothing about this one
+  const bool closing_in = closingIn(estimate, cameras);
   bool viewed = false, any_mask = false, standing_on_it = false;
   for (const CameraSight& c : cameras) {
     any_mask = any_mask || (c.mask_pixels > 0 && faces(c.camera, estimate));
@@ -76,25 +99,21 @@ ConfirmationResult EstimateConfirmation::update(const Eigen::Vector3d& estimate,
     viewed = true;
   }
   if (!viewed) return ConfirmationResult::kNotViewed;
-  if (misses_ == 0) counted_at_ = estimate;
+  if (closing_in) return ConfirmationResult::kApproaching;
   if (++misses_ < params_.confirm_misses) return ConfirmationResult::kMiss;
   rejected_.push_back(estimate);
-  misses_ = 0;
+  startCount(Eigen::Vector3d::Constant(NAN));
   return ConfirmationResult::kRejected;
 }
 
 bool EstimateConfirmation::underfoot(const Eigen::Vector3d& estimate,
                                      const std::vector<CameraSight>& cameras) const {
   if (cameras.empty() || params_.footprint_radius <= 0.0 || !estimate.allFinite()) return false;
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const CameraSight& c : cameras) centre += c.camera.position();
-  centre /= static_cast<double>(cameras.size());
-  return (estimate - centre).head<2>().norm() < params_.footprint_radius;
+  return (estimate - meanPosition(cameras)).head<2>().norm() < params_.footprint_radius;
 }
 
-
 void EstimateConfirmation::clear() {
-  misses_ = 0;
+  restart();
   rejected_.clear();
 }
 

@@ -3,10 +3,13 @@
 // drives there and would wait forever. Close to the estimate (well inside LiDAR range)
 // the real object is unmistakable, so cameras that view the estimate from there and see
 // no object mask, set after set, reject it; so does a robot standing on the estimate
-// (closer than confirm_min_range) whose cameras facing it see no mask. A rejected place is
-// not accepted again.
+// (closer than confirm_min_range) whose cameras facing it see no mask. Misses count only
+// once the robot stopped closing in: a learned mask may fade on the real object as the
+// robot drives up to it, and the robot is at the object a few seconds later. A rejected
+// place is not accepted again.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -27,10 +30,16 @@ struct EstimateConfirmationParams {
   // new views to move the estimate with). Only that point is wrong, the object may stand
   // a metre away: the place is not rejected. 0 turns the test off.
   double footprint_radius = 0.3;
+  // [m] (ground plane) a set in which the robot is this much closer to the estimate than
+  // in any set before is an approach: it counts no miss (nor restarts the count). The
+  // default model's masks of the orange flag faded at 2-8 m and the flag was forgotten
+  // 0.1-0.8 m from where the robot was driving. 0 turns the hold off.
+  double approach_progress = 0.2;
 };
 
 // Throws std::invalid_argument unless 0 <= confirm_min_range < confirm_range (finite),
-// confirm_misses >= 1, and reject_radius and footprint_radius >= 0 (finite).
+// confirm_misses >= 1, and reject_radius, footprint_radius and approach_progress >= 0
+// (finite).
 void validate(const EstimateConfirmationParams& params);
 
 // One camera of a vision-maps set and how many object-mask pixels it has.
@@ -40,10 +49,11 @@ struct CameraSight {
 };
 
 enum class ConfirmationResult {
-  kNotViewed,  // no camera views the estimate from the band: the count is unchanged
-  kSeen,       // a camera viewing it from the band has mask pixels: the count restarts
-  kMiss,       // cameras view it from the band, none has a mask pixel
-  kRejected,   // the confirm_misses-th consecutive miss: the estimate is rejected
+  kNotViewed,    // no camera views the estimate from the band: the count is unchanged
+  kSeen,         // a camera viewing it from the band has mask pixels: the count restarts
+  kApproaching,  // viewed without a mask by a robot closing in: the count is unchanged
+  kMiss,         // cameras view it from the band, none has a mask pixel
+  kRejected,     // the confirm_misses-th consecutive miss: the estimate is rejected
 };
 
 const char* toString(ConfirmationResult result);
@@ -53,7 +63,7 @@ class EstimateConfirmation {
   explicit EstimateConfirmation(const EstimateConfirmationParams& params = {});  // validates
 
   // One vision-maps set against the current estimate (fixed frame). An estimate more
-  // than reject_radius from the one the misses were counted on starts a new count.
+  // than reject_radius from the one the count is of starts a new count.
   ConfirmationResult update(const Eigen::Vector3d& estimate, const std::vector<CameraSight>& cameras);
   // Whether the estimate lies under the robot (within footprint_radius of the cameras'
   // mean position, ground plane).
@@ -61,7 +71,7 @@ class EstimateConfirmation {
   // The object was found at the estimate otherwise (a LiDAR fix): the count restarts.
   void confirm() { misses_ = 0; }
   // A new estimate is to come (a reset): the count restarts, rejected places stay.
-  void restart() { misses_ = 0; }
+  void restart() { startCount(Eigen::Vector3d::Constant(NAN)); }
   // Another object is searched for: rejected places are forgotten too.
   void clear();
 
@@ -74,10 +84,14 @@ class EstimateConfirmation {
  private:
   // Whether the camera views p in front of it, inside its image, from the band.
   bool views(const PinholeCamera& camera, const Eigen::Vector3d& p) const;
+  // Whether the robot came approach_progress closer to the estimate than ever in this count.
+  bool closingIn(const Eigen::Vector3d& estimate, const std::vector<CameraSight>& cameras);
+  void startCount(const Eigen::Vector3d& estimate);
 
   EstimateConfirmationParams params_;
   size_t misses_ = 0;
-  Eigen::Vector3d counted_at_ = Eigen::Vector3d::Zero();  // the estimate the misses are of
+  Eigen::Vector3d counted_at_ = Eigen::Vector3d::Constant(NAN);  // the estimate the count is of
+  double closest_ = INFINITY;  // [m] the robot's least distance to it in this count
   std::vector<Eigen::Vector3d> rejected_;
 };
 
