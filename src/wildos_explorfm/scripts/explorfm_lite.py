@@ -129,7 +129,7 @@ class SkipLanguageHead(nn.Module):
 
 
 class ExploRFMLite(nn.Module):
-    def __init__(self, backbone, text_dim=384):
+    def __init__(self, backbone, text_dim=384, lang_width=128):
         super().__init__()
         self.backbone = backbone
         for p in self.backbone.parameters():
@@ -139,7 +139,7 @@ class ExploRFMLite(nn.Module):
         self.register_buffer("std", torch.tensor([0.5, 0.5, 0.5]).view(1, 3, 1, 1))
         self.trav_head = SkipHead()
         self.front_head = SkipHead()
-        self.lang_head = SkipLanguageHead(text_dim=text_dim)
+        self.lang_head = SkipLanguageHead(text_dim=text_dim, width=lang_width)
 
     def features(self, x):
         return self.backbone((x - self.mean) / self.std)

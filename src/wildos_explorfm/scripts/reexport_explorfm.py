@@ -32,8 +32,10 @@ def main():
         with open(a.trained_names_from) as f:
             names = json.load(f)["names"]
         meta["trained_names"] = [names[k] for k in sorted(names, key=int)]
-    model = explorfm_lite.ExploRFMLite(explorfm_lite.load_backbone(), text_dim=meta["D"])
-    model.load_state_dict(old.state_dict())
+    state = old.state_dict()
+    model = explorfm_lite.ExploRFMLite(explorfm_lite.load_backbone(), text_dim=meta["D"],
+                                       lang_width=state["lang_head.out.weight"].shape[1])
+    model.load_state_dict(state)
     new = explorfm_lite.export(model, a.out, meta)
     for hw in ((144, 256), (270, 480)):
         d = max_difference(old, new, hw)

@@ -10,7 +10,8 @@ each feature on its name's embedding, so that a paraphrase never trained on ("tr
 scores what MiniLM says it is similar to. The learning rate decays on a cosine schedule (a
 constant one let the language loss jump late in training). The backbone is frozen, so its
 features are computed once. tau_sim is calibrated on the validation frames
-(calibrate_tau_sim.py) and written into the file.
+(calibrate_tau_sim.py) and written into the file; so is the frontier head's output bias
+(calibrate_front_bias.py) with --front-bias.
 """
 import argparse
 import json
@@ -19,6 +20,7 @@ import time
 import torch
 import torch.nn.functional as F
 
+import calibrate_front_bias
 import calibrate_tau_sim
 import explorfm_data
 import explorfm_lite
@@ -61,6 +63,9 @@ def main():
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--lang-width", type=int, default=128, help="channels of the language head's blocks")
+    ap.add_argument("--front-bias", action="store_true",
+                    help="calibrate the frontier head's bias so that F_vis > 0.6 gives the best F1 on val")
     a = ap.parse_args()
     torch.manual_seed(a.seed)
     torch.set_num_threads(a.threads)
@@ -73,7 +78,7 @@ def main():
     encoder = minilm.SentenceEncoder()
     name_emb = encoder.encode([names[i] for i in ids])
     weights = torch.tensor([OBJECT_WEIGHT if i >= explorfm_data.FIRST_OBJECT_ID else 1.0 for i in ids])
-    model = explorfm_lite.ExploRFMLite(explorfm_lite.load_backbone(), text_dim=minilm.DIM)
+    model = explorfm_lite.ExploRFMLite(explorfm_lite.load_backbone(), text_dim=minilm.DIM, lang_width=a.lang_width)
     feats = backbone_features(model, train.rgb)
     val_feats = backbone_features(model, val.rgb)
     labels = train.patch_labels(ids, explorfm_lite.SkipLanguageHead.LANG_STRIDE)
@@ -104,9 +109,14 @@ def main():
 
     model.eval()
     with torch.no_grad():
-        _, _, val_lang = model.heads(val_feats, size)
+        _, val_front, val_lang = model.heads(val_feats, size)
     tau_sim, score = calibrate_tau_sim.best_tau(val_lang, val, encoder)
     print(f"tau_sim {tau_sim:.2f} (mean object-mask IoU {score:.3f} on val)")
+    if a.front_bias:
+        bias, t, f1 = calibrate_front_bias.best_bias(val_front, val.front > 0.5)
+        with torch.no_grad():
+            model.front_head.out.bias += bias
+        print(f"frontier bias {bias:+.2f}: F_vis > 0.6 now selects what > {t} did (F1 {f1:.3f} on val)")
     meta = explorfm_lite.metadata(minilm.SPACE, minilm.DIM, tau_sim, [names[i] for i in ids])
     explorfm_lite.export(model, a.out, meta, example_hw=size)
     print(f"wrote {a.out} ({json.dumps(meta)}) after {time.time() - t0:.0f} s")

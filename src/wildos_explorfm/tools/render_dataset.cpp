@@ -3,7 +3,7 @@
 // traversability from the safe labels, frontiers from the visual-frontier truth).
 //
 //   render_dataset --out DIR [--frames N] [--worlds K] [--seed S] [--kind offroad|urban|mixed]
-//                  [--width W] [--height H]
+//                  [--width W] [--height H] [--object-range MIN,MAX]
 //
 // Per frame: NNNNN_rgb.png (RGB), NNNNN_trav.png (255 = safe label), NNNNN_frontier.png
 // (255 = visual frontier), NNNNN_sem.png (semantic id, names in index.json) and
@@ -35,7 +35,15 @@ struct Options {
   int frames = 20, worlds = 2, width = 256, height = 144;
   uint32_t seed = 1;
   std::string kind = "offroad";
+  // [m] half of the frames view the goal object from this range. The default model of
+  // 2026-12-17 was trained from 8-40 m, and its masks of the flag and the golf cart
+  // faded at 2-8 m, where a robot confirms the object before it reaches it.
+  double object_min = 2.0, object_max = 40.0;
 };
+
+bool parseRange(const std::string& v, double& lo, double& hi) {
+  return std::sscanf(v.c_str(), "%lf,%lf", &lo, &hi) == 2 && lo > 0.0 && hi > lo;
+}
 
 bool parse(int argc, char** argv, Options& o) {
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -47,6 +55,7 @@ bool parse(int argc, char** argv, Options& o) {
     else if (k == "--kind") o.kind = v;
     else if (k == "--width") o.width = std::stoi(v);
     else if (k == "--height") o.height = std::stoi(v);
+    else if (k == "--object-range") { if (!parseRange(v, o.object_min, o.object_max)) return false; }
     else return false;
   }
   return !o.out.empty() && o.frames > 0 && o.worlds > 0 && (o.kind == "offroad" || o.kind == "urban" || o.kind == "mixed");
@@ -68,7 +77,7 @@ int main(int argc, char** argv) {
   Options opt;
   if (!parse(argc, argv, opt)) {
     std::cerr << "usage: render_dataset --out DIR [--frames N] [--worlds K] [--seed S] "
-                 "[--kind offroad|urban|mixed] [--width W] [--height H]\n";
+                 "[--kind offroad|urban|mixed] [--width W] [--height H] [--object-range MIN,MAX]\n";
     return 2;
   }
   std::map<int, std::string> names;
@@ -111,14 +120,15 @@ int main(int argc, char** argv) {
     const int frames = opt.frames / opt.worlds + (wi < opt.frames % opt.worlds ? 1 : 0);
     CameraFrame frame;
     for (int fi = 0; fi < frames;) {
-      // Half of the views look at the goal object from 8-40 m through a random camera of
-      // the rig (the robot turned so that this camera faces it), so that language targets
-      // see it often enough; the other half are anywhere, facing anywhere.
+      // Half of the views look at the goal object from the object range through a random
+      // camera of the rig (the robot turned so that this camera faces it), so that language
+      // targets see it often enough; the other half are anywhere, facing anywhere.
       const size_t cam = static_cast<size_t>(rng() % rig.size());
       Vec2 p;
       double yaw;
       if (unit(rng) < 0.5) {
-        const double r = 8.0 + 32.0 * unit(rng), a = 2.0 * M_PI * unit(rng);
+        const double r = opt.object_min + (opt.object_max - opt.object_min) * unit(rng);
+        const double a = 2.0 * M_PI * unit(rng);
         p = goal + r * Vec2(std::cos(a), std::sin(a));
         yaw = std::atan2(goal.y() - p.y(), goal.x() - p.x()) - rig.mount(cam).yaw + 0.4 * (unit(rng) - 0.5);
       } else {
