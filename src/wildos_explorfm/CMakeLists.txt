@@ -94,6 +94,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("python" "test_calibrate_front_bias" "rosunit-test_calibrate_front_bias.xml" COMMAND
     "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_calibrate_front_bias.py --gtest_output=xml:${FRONT_BIAS_XML}")
 
+  # The Lite model's backbone frozen from construction (the training caches its features).
+  set(LITE_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_explorfm_lite.xml)
+  catkin_run_tests_target("python" "test_explorfm_lite" "rosunit-test_explorfm_lite.xml" COMMAND
+    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_explorfm_lite.py --gtest_output=xml:${LITE_XML}")
+
   # The inference form (no ConvTranspose2d) against the training form it replaces.
   set(INFERENCE_FORM_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_inference_form.xml)
   catkin_run_tests_target("python" "test_inference_form" "rosunit-test_inference_form.xml" COMMAND

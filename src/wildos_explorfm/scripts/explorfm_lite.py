@@ -134,6 +134,10 @@ class ExploRFMLite(nn.Module):
         self.backbone = backbone
         for p in self.backbone.parameters():
             p.requires_grad_(False)
+        # Frozen from the start: a new module is in training mode, and the training's cached
+        # features, computed before any train() call, were taken with batch statistics (and
+        # moved the running ones) while the exported model uses the running ones.
+        self.backbone.eval()
         # EfficientNet-Lite's input normalisation: (x - 0.5) / 0.5.
         self.register_buffer("mean", torch.tensor([0.5, 0.5, 0.5]).view(1, 3, 1, 1))
         self.register_buffer("std", torch.tensor([0.5, 0.5, 0.5]).view(1, 3, 1, 1))
