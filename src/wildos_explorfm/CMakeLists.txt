@@ -79,30 +79,18 @@ if(CATKIN_ENABLE_TESTING)
   add_custom_target(explorfm_test_models
     DEPENDS ${TEST_MODELS}/tiny_explorfm.pt ${TEST_MODELS}/tiny_minilm.pt ${TEST_MODELS}/tiny_radio.pt)
 
-  # The real model's export path on that ViT, in Python; rosunit writes the JUnit file that ctest's wrapper reads.
-  set(RADIO_EXPORT_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_export_radio.xml)
-  catkin_run_tests_target("python" "test_export_radio" "rosunit-test_export_radio.xml" COMMAND
-    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_export_radio.py --gtest_output=xml:${RADIO_EXPORT_XML}")
-
-  # tau_sim's calibration on made-up features.
-  set(CALIBRATE_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_calibrate_tau_sim.xml)
-  catkin_run_tests_target("python" "test_calibrate_tau_sim" "rosunit-test_calibrate_tau_sim.xml" COMMAND
-    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_calibrate_tau_sim.py --gtest_output=xml:${CALIBRATE_XML}")
-
-  # The frontier head's bias calibration on a made-up head.
-  set(FRONT_BIAS_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_calibrate_front_bias.xml)
-  catkin_run_tests_target("python" "test_calibrate_front_bias" "rosunit-test_calibrate_front_bias.xml" COMMAND
-    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_calibrate_front_bias.py --gtest_output=xml:${FRONT_BIAS_XML}")
-
-  # The Lite model's backbone frozen from construction (the training caches its features).
-  set(LITE_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_explorfm_lite.xml)
-  catkin_run_tests_target("python" "test_explorfm_lite" "rosunit-test_explorfm_lite.xml" COMMAND
-    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_explorfm_lite.py --gtest_output=xml:${LITE_XML}")
-
-  # The inference form (no ConvTranspose2d) against the training form it replaces.
-  set(INFERENCE_FORM_XML ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_inference_form.xml)
-  catkin_run_tests_target("python" "test_inference_form" "rosunit-test_inference_form.xml" COMMAND
-    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_inference_form.py --gtest_output=xml:${INFERENCE_FORM_XML}")
+  # Python unit tests of the scripts, with Debian's python3-torch; rosunit writes the JUnit
+  # file that ctest's wrapper reads.
+  function(explorfm_python_test name)
+    set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-${name}.xml)
+    catkin_run_tests_target("python" "${name}" "rosunit-${name}.xml" COMMAND
+      "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${name}.py --gtest_output=xml:${xml}")
+  endfunction()
+  explorfm_python_test(test_export_radio)          # the real model's export path on that ViT
+  explorfm_python_test(test_calibrate_tau_sim)     # tau_sim's calibration on made-up features
+  explorfm_python_test(test_calibrate_front_bias)  # the frontier head's bias on a made-up head
+  explorfm_python_test(test_explorfm_lite)         # the backbone frozen from construction
+  explorfm_python_test(test_inference_form)        # no ConvTranspose2d, the same outputs
 
   catkin_add_gtest(test_explorfm test/test_explorfm.cpp)
   target_link_libraries(test_explorfm wildos_explorfm_core gtest_main)
