@@ -16,5 +16,6 @@ tau_front: 0.6              # tau_front: frontier pixels shown in the overlay
 text_encoder: table         # table (embedding table JSON) | minilm (scripts/export_minilm.py file)
 text_encoder_path: ""       # the table (scripts/write_embedding_table.py) or the MiniLM file
 query: ""                   # initial text query; later ones on the std_msgs/String topic 'query'
-read_as_trained_names: true # a query nearer a trained name than any two trained names are to each other is read as it
-                            # (a closed-vocabulary head, e.g. ExploRFM-Lite: "trash bin" -> "garbage container"); no list, no effect
+read_as_trained_names: true # a query nearer a trained name than any other trained name is, and clearly nearer to it than
+                            # to the next name (ratio test, 0.8), is read as it (a closed-vocabulary head, e.g.
+                            # ExploRFM-Lite: "trash bin" -> "garbage container"); no list, no effect

@@ -59,23 +59,28 @@ def s_vis(feats, q, tau, size):
 
 
 class TrainedNames:
-    """Reads a query as its nearest trained name when it lies nearer to it than any two trained
-    names lie to each other (C++: TrainedVocabulary); no names, no reading."""
+    """Reads a query as its nearest trained name n when it lies nearer to n than any other
+    trained name does and passes the ratio test against the second-nearest name (C++:
+    TrainedVocabulary); fewer than two names, no reading."""
+
+    READ_RATIO = 0.8
 
     def __init__(self, encoder, names):
         self.encoder, self.names = encoder, list(names)
         self.unit = F.normalize(encoder.encode(self.names), dim=1) if len(self.names) >= 2 else None
         if self.unit is not None:
             cos = self.unit @ self.unit.T
-            self.snap = cos.fill_diagonal_(-1.0).max().item()
+            self.neighbourhood = cos.fill_diagonal_(-1.0).max(1).values
 
     def read(self, text):
         """(embedding, the trained name read or None)."""
         q = F.normalize(self.encoder.encode([text])[0], dim=0)
         if self.unit is None:
             return q, None
-        cos, best = (self.unit @ q).max(0)
-        return (self.unit[best], self.names[best]) if cos.item() > self.snap else (q, None)
+        (first, second), (best, _) = (self.unit @ q).topk(2)
+        in_neighbourhood = first.item() > self.neighbourhood[best].item()
+        unambiguous = 1.0 - first.item() < self.READ_RATIO * (1.0 - second.item())
+        return (self.unit[best], self.names[best]) if in_neighbourhood and unambiguous else (q, None)
 
 
 def main():

@@ -149,8 +149,8 @@ void ExploRFMNodelet::setQuery(const std::string& query) {
     const TrainedVocabulary::Reading r = vocabulary_.read(text_encoder_->encode(query));
     q_goal_ = r.embedding;
     if (!r.name.empty() && normalisePhrase(r.name) != normalisePhrase(query))
-      NODELET_INFO("query '%s' read as the trained name '%s' (cosine %.2f > %.2f between any two trained names)",
-                   query.c_str(), r.name.c_str(), r.cosine, vocabulary_.snapCosine());
+      NODELET_INFO("query '%s' read as the trained name '%s' (cosine %.2f; %.2f with the next name)",
+                   query.c_str(), r.name.c_str(), r.cosine, r.second_cosine);
     else
       NODELET_INFO("query '%s' embedded (D = %zu)", query.c_str(), q_goal_.size());
   } catch (const std::exception& e) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -23,8 +22,11 @@ float dot(const std::vector<float>& a, const std::vector<float>& b) {
 
 }  // namespace
 
-TrainedVocabulary::TrainedVocabulary(std::vector<std::string> names, std::vector<std::vector<float>> embeddings)
-    : names_(std::move(names)) {
+TrainedVocabulary::TrainedVocabulary(std::vector<std::string> names, std::vector<std::vector<float>> embeddings,
+                                     float read_ratio)
+    : names_(std::move(names)), read_ratio_(read_ratio) {
+  if (!(read_ratio_ > 0.0f && read_ratio_ <= 1.0f))
+    throw std::invalid_argument("trained vocabulary: read_ratio must lie in (0, 1]");
   if (names_.size() != embeddings.size())
     throw std::invalid_argument("trained vocabulary: " + std::to_string(names_.size()) + " names but " +
                                 std::to_string(embeddings.size()) + " embeddings");
@@ -33,10 +35,14 @@ TrainedVocabulary::TrainedVocabulary(std::vector<std::string> names, std::vector
       throw std::invalid_argument("trained vocabulary: embeddings of different dimensions");
     unit_.push_back(unit(std::move(e)));
   }
-  if (unit_.size() < 2) return;  // nothing to tell apart: snap_cosine_ stays 1, never snap
-  snap_cosine_ = -1.0f;
+  // With one name there is nothing to tell apart: a neighbourhood of cosine 1 reads nothing.
+  neighbourhood_.assign(unit_.size(), unit_.size() < 2 ? 1.0f : -1.0f);
   for (size_t i = 0; i < unit_.size(); ++i)
-    for (size_t j = i + 1; j < unit_.size(); ++j) snap_cosine_ = std::max(snap_cosine_, dot(unit_[i], unit_[j]));
+    for (size_t j = i + 1; j < unit_.size(); ++j) {
+      const float c = dot(unit_[i], unit_[j]);
+      neighbourhood_[i] = std::max(neighbourhood_[i], c);
+      neighbourhood_[j] = std::max(neighbourhood_[j], c);
+    }
 }
 
 TrainedVocabulary::Reading TrainedVocabulary::read(const std::vector<float>& query) const {
@@ -47,15 +53,20 @@ TrainedVocabulary::Reading TrainedVocabulary::read(const std::vector<float>& que
     throw std::invalid_argument("trained vocabulary: a query of D = " + std::to_string(query.size()) +
                                 ", the names have D = " + std::to_string(unit_.front().size()));
   size_t best = 0;
-  r.cosine = std::numeric_limits<float>::lowest();
+  r.cosine = r.second_cosine = -1.0f;
   for (size_t i = 0; i < unit_.size(); ++i) {
     const float c = dot(r.embedding, unit_[i]);
     if (c > r.cosine) {
+      r.second_cosine = r.cosine;
       r.cosine = c;
       best = i;
+    } else {
+      r.second_cosine = std::max(r.second_cosine, c);
     }
   }
-  if (r.cosine > snap_cosine_) {
+  const bool in_neighbourhood = r.cosine > neighbourhood_[best];
+  const bool unambiguous = 1.0f - r.cosine < read_ratio_ * (1.0f - r.second_cosine);
+  if (in_neighbourhood && unambiguous) {
     r.embedding = unit_[best];
     r.name = names_[best];
   }
