@@ -63,7 +63,7 @@ def main():
     ap.add_argument("--lr", type=float, default=1e-3)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--lang-width", type=int, default=128, help="channels of the language head's blocks")
+    ap.add_argument("--lang-width", type=int, default=64, help="channels of the language head's blocks")
     ap.add_argument("--front-bias", action="store_true",
                     help="calibrate the frontier head's bias so that F_vis > 0.6 gives the best F1 on val")
     a = ap.parse_args()
