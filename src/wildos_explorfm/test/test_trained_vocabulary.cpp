@@ -43,6 +43,7 @@ TEST(TrainedVocabulary, LeavesAQueryAsGivenWhenTheRatioTestFails) {
   const auto between = v.read({1, 0, 1});
   EXPECT_EQ(between.name, "");
   EXPECT_NEAR(between.cosine, 0.7071f, 1e-4);
+  EXPECT_NEAR(between.embedding[0], 0.7071f, 1e-4);
   EXPECT_NEAR(between.embedding[2], 0.7071f, 1e-4);
   // c's neighbourhood is wide (nothing is near c), and this is clearly c.
   EXPECT_EQ(v.read({0.3f, 0, 1}).name, "c");
