@@ -88,7 +88,7 @@ if(CATKIN_ENABLE_TESTING)
   endfunction()
   explorfm_python_test(test_export_radio)          # the real model's export path on that ViT
   explorfm_python_test(test_calibrate_tau_sim)     # tau_sim's calibration on made-up features
-  explorfm_python_test(test_calibrate_front_bias)  # the frontier head's bias on a made-up head
+  explorfm_python_test(test_calibrate_head_bias)   # the heads' output biases on made-up heads
   explorfm_python_test(test_explorfm_lite)         # the backbone frozen from construction
   explorfm_python_test(test_inference_form)        # no ConvTranspose2d, the same outputs
 

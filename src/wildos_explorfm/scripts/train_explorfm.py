@@ -10,8 +10,9 @@ each feature on its name's embedding, so that a paraphrase never trained on ("tr
 scores what MiniLM says it is similar to. The learning rate decays on a cosine schedule (a
 constant one let the language loss jump late in training). The backbone is frozen, so its
 features are computed once. tau_sim is calibrated on the validation frames
-(calibrate_tau_sim.py) and written into the file; so is the frontier head's output bias
-(calibrate_front_bias.py) with --front-bias.
+(calibrate_tau_sim.py) and written into the file; the traversability head's output bias is
+calibrated there too, so that T_vis > tau_trav (0.9) is the best IoU, and with --front-bias the
+frontier head's, so that F_vis > tau_front (0.6) is the best F1 (calibrate_head_bias.py).
 """
 import argparse
 import json
@@ -20,7 +21,7 @@ import time
 import torch
 import torch.nn.functional as F
 
-import calibrate_front_bias
+import calibrate_head_bias
 import calibrate_tau_sim
 import explorfm_data
 import explorfm_lite
@@ -109,11 +110,15 @@ def main():
 
     model.eval()
     with torch.no_grad():
-        _, val_front, val_lang = model.heads(val_feats, size)
+        val_trav, val_front, val_lang = model.heads(val_feats, size)
     tau_sim, score = calibrate_tau_sim.best_tau(val_lang, val, encoder)
     print(f"tau_sim {tau_sim:.2f} (mean object-mask IoU {score:.3f} on val)")
+    bias, t, score = calibrate_head_bias.trav_bias(val_trav, val.trav > 0.5)
+    with torch.no_grad():
+        model.trav_head.out.bias += bias
+    print(f"traversability bias {bias:+.2f}: T_vis > 0.9 now selects what > {t} did (IoU {score:.3f} on val)")
     if a.front_bias:
-        bias, t, f1 = calibrate_front_bias.best_bias(val_front, val.front > 0.5)
+        bias, t, f1 = calibrate_head_bias.front_bias(val_front, val.front > 0.5)
         with torch.no_grad():
             model.front_head.out.bias += bias
         print(f"frontier bias {bias:+.2f}: F_vis > 0.6 now selects what > {t} did (F1 {f1:.3f} on val)")

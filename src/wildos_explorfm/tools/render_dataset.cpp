@@ -3,7 +3,7 @@
 // traversability from the safe labels, frontiers from the visual-frontier truth).
 //
 //   render_dataset --out DIR [--frames N] [--worlds K] [--seed S] [--kind offroad|urban|mixed]
-//                  [--width W] [--height H] [--object-range MIN,MAX]
+//                  [--width W] [--height H] [--object-range MIN,MAX] [--distractor-fences N]
 //
 // Per frame: NNNNN_rgb.png (RGB), NNNNN_trav.png (255 = safe label), NNNNN_frontier.png
 // (255 = visual frontier), NNNNN_sem.png (semantic id, names in index.json) and
@@ -39,6 +39,11 @@ struct Options {
   // 2026-12-17 was trained from 8-40 m, and its masks of the flag and the golf cart
   // faded at 2-8 m, where a robot confirms the object before it reaches it.
   double object_min = 2.0, object_max = 40.0;
+  // Grey fence rings and arcs added to each world, a fifth of the views facing one: hard
+  // negatives. The procedural worlds have orange fences in towns only, and the default model
+  // of 2026-12-21, which had never seen a grey fence, read fence_corridor's rings as the
+  // white water tank.
+  int distractor_fences = 0;
 };
 
 bool parseRange(const std::string& v, double& lo, double& hi) {
@@ -55,10 +60,11 @@ bool parse(int argc, char** argv, Options& o) {
     else if (k == "--kind") o.kind = v;
     else if (k == "--width") o.width = std::stoi(v);
     else if (k == "--height") o.height = std::stoi(v);
+    else if (k == "--distractor-fences") o.distractor_fences = std::stoi(v);
     else if (k == "--object-range") { if (!parseRange(v, o.object_min, o.object_max)) return false; }
     else return false;
   }
-  return !o.out.empty() && o.frames > 0 && o.worlds > 0 && (o.kind == "offroad" || o.kind == "urban" || o.kind == "mixed");
+  return !o.out.empty() && o.frames > 0 && o.worlds > 0 && o.distractor_fences >= 0 && (o.kind == "offroad" || o.kind == "urban" || o.kind == "mixed");
 }
 
 // Semantic ids: ground classes and obstacle kinds keep their label values; the goal
@@ -77,7 +83,8 @@ int main(int argc, char** argv) {
   Options opt;
   if (!parse(argc, argv, opt)) {
     std::cerr << "usage: render_dataset --out DIR [--frames N] [--worlds K] [--seed S] "
-                 "[--kind offroad|urban|mixed] [--width W] [--height H] [--object-range MIN,MAX]\n";
+                 "[--kind offroad|urban|mixed] [--width W] [--height H] [--object-range MIN,MAX] "
+                 "[--distractor-fences N]\n";
     return 2;
   }
   std::map<int, std::string> names;
@@ -108,7 +115,9 @@ int main(int argc, char** argv) {
     spec.size = Vec2(140, 140);
     spec.goal_distance = 60.0;
     spec.goal_object = objects[wi % objects.size()];
-    const World world = generateWorld(spec);
+    World world = generateWorld(spec);
+    const Vec2 goal = world.goalPosition();
+    const std::vector<Vec2> fence_points = addDistractorFences(world, opt.distractor_fences, spec.seed);
     const WorldRaster raster(world, 0.2);
     const ObstacleIndex obstacles(world);
     RenderSettings settings;
@@ -116,21 +125,23 @@ int main(int argc, char** argv) {
     const CameraRenderer renderer(world, raster, obstacles, settings);
     const int object_id = kFirstObjectId + static_cast<int>(wi % objects.size());
     names[object_id] = spec.goal_object;
-    const Vec2 goal = world.goalPosition();
     const int frames = opt.frames / opt.worlds + (wi < opt.frames % opt.worlds ? 1 : 0);
     CameraFrame frame;
     for (int fi = 0; fi < frames;) {
       // Half of the views look at the goal object from the object range through a random
       // camera of the rig (the robot turned so that this camera faces it), so that language
-      // targets see it often enough; the other half are anywhere, facing anywhere.
+      // targets see it often enough; with distractors a fifth look at a point of a fence from
+      // the same range; the rest are anywhere, facing anywhere.
       const size_t cam = static_cast<size_t>(rng() % rig.size());
       Vec2 p;
       double yaw;
-      if (unit(rng) < 0.5) {
+      const double view = unit(rng);
+      if (view < 0.5 || (view < 0.7 && !fence_points.empty())) {
+        const Vec2 target = view < 0.5 ? goal : fence_points[rng() % fence_points.size()];
         const double r = opt.object_min + (opt.object_max - opt.object_min) * unit(rng);
         const double a = 2.0 * M_PI * unit(rng);
-        p = goal + r * Vec2(std::cos(a), std::sin(a));
-        yaw = std::atan2(goal.y() - p.y(), goal.x() - p.x()) - rig.mount(cam).yaw + 0.4 * (unit(rng) - 0.5);
+        p = target + r * Vec2(std::cos(a), std::sin(a));
+        yaw = std::atan2(target.y() - p.y(), target.x() - p.x()) - rig.mount(cam).yaw + 0.4 * (unit(rng) - 0.5);
       } else {
         p = world.min + Vec2(unit(rng) * (world.max - world.min).x(), unit(rng) * (world.max - world.min).y());
         yaw = 2.0 * M_PI * unit(rng);

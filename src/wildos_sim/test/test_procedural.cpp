@@ -437,6 +437,27 @@ TEST(ScatterClutter, KeepsClearOfStartGoalTrailsAndObstaclesAndOffWater) {
   EXPECT_GT(bushes, 10);
 }
 
+TEST(DistractorFences, AddGreyFencesThatKeepClearOfTheGoal) {
+  const World plain = generateWorld(spec(Kind::kOffRoad, 7));
+  World w = plain;
+  EXPECT_TRUE(addDistractorFences(w, 0, 3).empty());
+  EXPECT_EQ(w.obstacles.size(), plain.obstacles.size());
+  const std::vector<Vec2> points = addDistractorFences(w, 3, 3);
+  ASSERT_GT(w.obstacles.size(), plain.obstacles.size());
+  ASSERT_FALSE(points.empty());
+  const Vec2 goal = w.goalPosition();
+  for (const Vec2& p : points) EXPECT_GE((p - goal).norm(), 4.0);
+  for (size_t k = plain.obstacles.size(); k < w.obstacles.size(); ++k) {
+    const Obstacle& o = w.obstacles[k];
+    EXPECT_EQ(o.kind, ObstacleKind::kFence);
+    EXPECT_NEAR(o.colour.x(), o.colour.y(), 1e-6);  // grey
+    EXPECT_GE(o.height, 1.2);
+    for (size_t i = 1; i < o.points.size(); ++i) EXPECT_LE((o.points[i] - o.points[i - 1]).norm(), 0.5 + 1e-9);
+  }
+  World again = plain;
+  EXPECT_EQ(addDistractorFences(again, 3, 3), points);  // a seed gives the same fences
+}
+
 TEST(TargetObjects, AreObstaclesLinkedBothWays) {
   World w;
   addTargetObject(w, targetPreset("water tank"));

@@ -962,6 +962,28 @@ void addTrail(World& world, GroundClass ground, const std::vector<Vec2>& points,
   }
 }
 
+Vec2 ellipsePoint(const Vec2& c, const Vec2& radii, double yaw, double theta) {
+  // Polar form about the centre, so that gap angles mean the same for circles and ellipses.
+  const double phi = theta - yaw, a = radii.x(), b = radii.y();
+  const double r = a * b / std::hypot(b * std::cos(phi), a * std::sin(phi));
+  return c + r * Vec2(std::cos(theta), std::sin(theta));
+}
+
+std::vector<Vec2> sampleEllipseArc(const Vec2& c, const Vec2& radii, double yaw, double a0, double a1,
+                                   double spacing) {
+  int n = std::max(1, static_cast<int>(std::ceil((a1 - a0) * radii.maxCoeff() / spacing)));
+  while (true) {
+    std::vector<Vec2> pts;
+    double longest = 0.0;
+    for (int k = 0; k <= n; ++k) {
+      pts.push_back(ellipsePoint(c, radii, yaw, a0 + (a1 - a0) * k / n));
+      if (k > 0) longest = std::max(longest, (pts[k] - pts[k - 1]).norm());
+    }
+    if (longest <= spacing) return pts;
+    n = static_cast<int>(std::ceil(n * longest / spacing)) + 1;
+  }
+}
+
 void addPolylineObstacle(World& world, const Obstacle& prototype, const std::vector<Vec2>& points) {
   for (size_t first = 0; first + 1 < points.size(); first += kPolylinePieceSegments) {
     Obstacle o = prototype;
@@ -971,6 +993,30 @@ void addPolylineObstacle(World& world, const Obstacle& prototype, const std::vec
     o.points.assign(points.begin() + first, points.begin() + last + 1);
     world.obstacles.push_back(std::move(o));
   }
+}
+
+std::vector<Vec2> addDistractorFences(World& world, int count, uint32_t seed) {
+  Rng rng(seed);
+  const Vec2 goal = world.goalPosition();
+  std::vector<Vec2> all;
+  for (int k = 0; k < count;) {
+    const Vec2 c(rng.uniform(world.min.x(), world.max.x()), rng.uniform(world.min.y(), world.max.y()));
+    const double r = rng.uniform(6.0, 22.0);
+    if ((goal - c).norm() < r + 4.0) continue;  // the goal neither enclosed nor touched
+    const Vec2 radii(r, r * rng.uniform(0.6, 1.0));
+    const double a0 = rng.uniform(0.0, 2.0 * kPi), span = rng.chance(0.5) ? 2.0 * kPi : rng.uniform(1.5, 5.0);
+    Obstacle fence;
+    fence.kind = ObstacleKind::kFence;
+    fence.thickness = 0.15;
+    fence.height = rng.uniform(1.2, 1.8);
+    const float grey = static_cast<float>(rng.uniform(0.45, 0.8));
+    fence.colour = Eigen::Vector3f(grey, grey, grey + 0.03f);
+    const std::vector<Vec2> points = sampleEllipseArc(c, radii, rng.uniform(0.0, kPi), a0, a0 + span, 0.5);
+    addPolylineObstacle(world, fence, points);
+    all.insert(all.end(), points.begin(), points.end());
+    ++k;
+  }
+  return all;
 }
 
 void scatterClutter(const ClutterSpec& spec, World& world) {

@@ -68,33 +68,12 @@ std::string joinNames(const char* (*name)(int), int count) {
 
 const char* groundName(int i) { return groundClassName(static_cast<GroundClass>(i)); }
 
-Vec2 ellipsePoint(const Vec2& c, const Vec2& radii, double yaw, double theta) {
-  // Polar form about the centre, so that gap angles mean the same for circles and ellipses.
-  const double phi = theta - yaw, a = radii.x(), b = radii.y();
-  const double r = a * b / std::hypot(b * std::cos(phi), a * std::sin(phi));
-  return c + r * Vec2(std::cos(theta), std::sin(theta));
-}
-
-std::vector<Vec2> sampleArc(const Vec2& c, const Vec2& radii, double yaw, double a0, double a1) {
-  int n = std::max(1, static_cast<int>(std::ceil((a1 - a0) * radii.maxCoeff() / kRingSpacing)));
-  while (true) {
-    std::vector<Vec2> pts;
-    double longest = 0.0;
-    for (int k = 0; k <= n; ++k) {
-      pts.push_back(ellipsePoint(c, radii, yaw, a0 + (a1 - a0) * k / n));
-      if (k > 0) longest = std::max(longest, (pts[k] - pts[k - 1]).norm());
-    }
-    if (longest <= kRingSpacing) return pts;
-    n = static_cast<int>(std::ceil(n * longest / kRingSpacing)) + 1;
-  }
-}
-
 // The standing arcs of a ring once the gaps (counter-clockwise [from, to] in radians) are cut;
 // none when the gaps cover the whole ring.
 std::vector<std::vector<Vec2>> ringArcs(const Vec2& c, const Vec2& radii, double yaw,
                                         const std::vector<std::pair<double, double>>& gaps) {
   if (gaps.empty()) {
-    std::vector<Vec2> ring = sampleArc(c, radii, yaw, 0.0, 2.0 * kPi);
+    std::vector<Vec2> ring = sampleEllipseArc(c, radii, yaw, 0.0, 2.0 * kPi, kRingSpacing);
     ring.back() = ring.front();
     return {ring};
   }
@@ -121,7 +100,7 @@ std::vector<std::vector<Vec2>> ringArcs(const Vec2& c, const Vec2& radii, double
   for (size_t i = 0; i < merged.size(); ++i) {
     const double a0 = merged[i].second;
     const double a1 = i + 1 < merged.size() ? merged[i + 1].first : merged[0].first + 2.0 * kPi;
-    if (a1 - a0 > 1e-9) arcs.push_back(sampleArc(c, radii, yaw, a0, a1));
+    if (a1 - a0 > 1e-9) arcs.push_back(sampleEllipseArc(c, radii, yaw, a0, a1, kRingSpacing));
   }
   return arcs;
 }

@@ -41,9 +41,20 @@ int addTargetObject(World& world, const TargetSpec& spec);
 // but small bounding boxes keep rasterising a large world fast.
 void addTrail(World& world, GroundClass ground, const std::vector<Vec2>& points, double width);
 
+// The point at polar angle theta [rad] about c of the ellipse with semi-axes `radii`, turned by
+// yaw; and points along such an arc from a0 to a1, no two more than `spacing` [m] apart.
+Vec2 ellipsePoint(const Vec2& c, const Vec2& radii, double yaw, double theta);
+std::vector<Vec2> sampleEllipseArc(const Vec2& c, const Vec2& radii, double yaw, double a0, double a1,
+                                   double spacing);
+
 // Appends a wall or fence through `points` as pieces sharing their end points, for the same
 // reason; every piece copies `prototype` (kind, thickness, height, colour).
 void addPolylineObstacle(World& world, const Obstacle& prototype, const std::vector<Vec2>& points);
+
+// Hard negatives for ExploRFM's training frames (render_dataset): `count` grey fence rings or
+// arcs (radius 6-22 m, 1.2-1.8 m high, as world files' fences are) that keep 4 m from the
+// goal object. Returns the points of their polylines, which views may face.
+std::vector<Vec2> addDistractorFences(World& world, int count, uint32_t seed);
 
 // A band around a polyline that scattered clutter must leave free.
 struct Corridor {
