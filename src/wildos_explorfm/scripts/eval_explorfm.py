@@ -6,7 +6,9 @@ Prints JSON: traversability IoU (T_vis > tau_trav against the safe label), front
 (F_vis > tau_front against the widened frontier truth), and the object-mask IoU of S_vis
 for each goal object within --max-depth metres, for its own name and for paraphrases
 that were never trained on, as given and as read through the model's trained names
-(ExploRFMNodelet's ~read_as_trained_names); and "lawn" against grass.
+(ExploRFMNodelet's ~read_as_trained_names); the classes each object's mask marks most in
+all frames (its false positives: a ring fence read as the water tank sends the robot there);
+and "lawn" against grass.
 """
 import argparse
 import json
@@ -45,6 +47,18 @@ def near_object_frames(d, max_depth):
     return {obj: [i for i, m in enumerate(d.meta) if m["object"] == obj and d.obj[i].any()
                   and d.depth[i][d.obj[i]].median().item() <= max_depth]
             for obj in sorted({m["object"] for m in d.meta})}
+
+
+def marked_elsewhere(pred, sem, names, own_id, top=3):
+    """{class name: fraction of that class's pixels the mask marks} for the `top` classes it
+    marks most, other than the object itself, above 0.5 %."""
+    rates = {}
+    for i, name in names.items():
+        pixels = sem == i
+        if i != own_id and pixels.any():
+            rates[name] = (pred & pixels).sum().item() / pixels.sum().item()
+    worst = sorted(rates.items(), key=lambda kv: -kv[1])[:top]
+    return {name: round(rate, 4) for name, rate in worst if rate > 0.005}
 
 
 @torch.no_grad()
@@ -113,7 +127,9 @@ def main():
             for obj, sel in near_object_frames(d, a.max_depth).items():
                 if not sel:
                     continue
-                res = {"frames": len(sel)}
+                own_id = next(i for i, n in d.names.items() if n == obj)
+                everywhere = s_vis(feats, encoder.encode([obj])[0], meta["tau_sim"], size)
+                res = {"frames": len(sel), "marked_elsewhere": marked_elsewhere(everywhere, d.sem, d.names, own_id)}
                 for label, q in [("query", obj), ("paraphrase", PARAPHRASES.get(obj))]:
                     if q is None:
                         continue

@@ -1,14 +1,16 @@
 // render_dataset: ExploRFM training and evaluation frames from wildos_sim's procedural
-// worlds, with the simulator's ground truth as labels (paper Sec. V-B "Training ExploRFM":
+// worlds (or one world file), with the simulator's ground truth as labels (paper Sec. V-B "Training ExploRFM":
 // traversability from the safe labels, frontiers from the visual-frontier truth).
 //
 //   render_dataset --out DIR [--frames N] [--worlds K] [--seed S] [--kind offroad|urban|mixed]
 //                  [--width W] [--height H] [--object-range MIN,MAX] [--distractor-fences N]
+//                  [--world FILE]
 //
 // Per frame: NNNNN_rgb.png (RGB), NNNNN_trav.png (255 = safe label), NNNNN_frontier.png
 // (255 = visual frontier), NNNNN_sem.png (semantic id, names in index.json) and
 // NNNNN_object.png (255 = the world's goal object), NNNNN_depth.png (uint16 [cm], 0 = sky or
 // beyond 655 m). index.json lists frames and names.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -24,6 +26,7 @@
 
 #include "wildos_sim/sensors/camera_renderer.h"
 #include "wildos_sim/world/procedural.h"
+#include "wildos_sim/world/world_loader.h"
 #include "wildos_sim/world/world_raster.h"
 
 using namespace wildos_sim;
@@ -44,6 +47,9 @@ struct Options {
   // of 2026-12-21, which had never seen a grey fence, read fence_corridor's rings as the
   // white water tank.
   int distractor_fences = 0;
+  // A world file instead of procedural worlds (--worlds and --kind then do not apply): frames
+  // of a mission world, e.g. fence_corridor's rings for the water tank's false positives.
+  std::string world_file;
 };
 
 bool parseRange(const std::string& v, double& lo, double& hi) {
@@ -60,6 +66,7 @@ bool parse(int argc, char** argv, Options& o) {
     else if (k == "--kind") o.kind = v;
     else if (k == "--width") o.width = std::stoi(v);
     else if (k == "--height") o.height = std::stoi(v);
+    else if (k == "--world") o.world_file = v;
     else if (k == "--distractor-fences") o.distractor_fences = std::stoi(v);
     else if (k == "--object-range") { if (!parseRange(v, o.object_min, o.object_max)) return false; }
     else return false;
@@ -84,7 +91,7 @@ int main(int argc, char** argv) {
   if (!parse(argc, argv, opt)) {
     std::cerr << "usage: render_dataset --out DIR [--frames N] [--worlds K] [--seed S] "
                  "[--kind offroad|urban|mixed] [--width W] [--height H] [--object-range MIN,MAX] "
-                 "[--distractor-fences N]\n";
+                 "[--distractor-fences N] [--world FILE]\n";
     return 2;
   }
   std::map<int, std::string> names;
@@ -107,7 +114,8 @@ int main(int argc, char** argv) {
   }
   index << "{\"width\": " << opt.width << ", \"height\": " << opt.height << ", \"frames\": [";
   int written = 0;
-  for (int wi = 0; wi < opt.worlds; ++wi) {
+  const int worlds = opt.world_file.empty() ? opt.worlds : 1;
+  for (int wi = 0; wi < worlds; ++wi) {
     ProceduralSpec spec;
     spec.seed = opt.seed * 1000 + static_cast<uint32_t>(wi);
     spec.kind = opt.kind == "urban" || (opt.kind == "mixed" && wi % 2 == 1) ? ProceduralSpec::Kind::kUrban
@@ -115,7 +123,10 @@ int main(int argc, char** argv) {
     spec.size = Vec2(140, 140);
     spec.goal_distance = 60.0;
     spec.goal_object = objects[wi % objects.size()];
-    World world = generateWorld(spec);
+    World world = opt.world_file.empty() ? generateWorld(spec) : loadWorld(opt.world_file);
+    const std::string kind = !opt.world_file.empty() ? world.name
+                             : spec.kind == ProceduralSpec::Kind::kUrban ? "urban" : "offroad";
+    spec.goal_object = world.mission.goal_object;
     const Vec2 goal = world.goalPosition();
     const std::vector<Vec2> fence_points = addDistractorFences(world, opt.distractor_fences, spec.seed);
     const WorldRaster raster(world, 0.2);
@@ -123,9 +134,10 @@ int main(int argc, char** argv) {
     RenderSettings settings;
     settings.texture_seed = spec.seed;
     const CameraRenderer renderer(world, raster, obstacles, settings);
-    const int object_id = kFirstObjectId + static_cast<int>(wi % objects.size());
+    const auto known = std::find(objects.begin(), objects.end(), spec.goal_object);
+    const int object_id = kFirstObjectId + static_cast<int>(known - objects.begin());
     names[object_id] = spec.goal_object;
-    const int frames = opt.frames / opt.worlds + (wi < opt.frames % opt.worlds ? 1 : 0);
+    const int frames = opt.frames / worlds + (wi < opt.frames % worlds ? 1 : 0);
     CameraFrame frame;
     for (int fi = 0; fi < frames;) {
       // Half of the views look at the goal object from the object range through a random
@@ -175,8 +187,7 @@ int main(int argc, char** argv) {
       cv::imwrite(base + "_object.png", object);
       cv::imwrite(base + "_depth.png", depth);
       index << (written ? ", " : "") << "{\"stem\": \"" << stem << "\", \"world_seed\": " << spec.seed
-            << ", \"kind\": \"" << (spec.kind == ProceduralSpec::Kind::kUrban ? "urban" : "offroad")
-            << "\", \"object\": " << jsonString(spec.goal_object) << "}";
+            << ", \"kind\": " << jsonString(kind) << ", \"object\": " << jsonString(spec.goal_object) << "}";
       ++written;
       ++fi;
     }
