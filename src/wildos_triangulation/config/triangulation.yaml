@@ -39,10 +39,12 @@ confirm_min_range: 2.0   # [m] closer, the object may fill or leave the image
 confirm_range: 8.0       # [m] farther, a missing mask proves little
 confirm_misses: 4        # consecutive vision maps; 0 disables the confirmation
 reject_radius: 5.0       # [m] on the ground plane
-# A goal the LiDAR localised (masked points on a solid thing) is not forgotten for missing
-# masks unless this is true: up close the default model's masks fade on the real object. In the
-# Q1 batches of 2026-12-20, 6 of 42 rejections were of LiDAR goals, and all 6 were the object.
-confirm_lidar_goals: false
+# A goal the LiDAR localised (masked points on a solid thing) is forgotten for missing masks
+# too. False from 2026-12-20, when the default model's masks faded up close on the real object
+# (6 of 42 rejections were LiDAR goals, all 6 the object); the model of 2026-12-21 (night) holds
+# them up close, and a LiDAR fix on a false mask (a fence, a container) then held the robot
+# until the stuck timeout. False keeps every LiDAR goal.
+confirm_lidar_goals: true
 footprint_radius: 0.3    # [m] a goal this close to the cameras' mean position is under the robot: its views are forgotten (the place is not rejected)
 # A vision map in which the robot is approach_progress closer to the goal than ever before counts
 # no miss: the default model's masks of the orange flag faded at 2-8 m while the robot drove up to

@@ -326,20 +326,21 @@ TEST_F(TriangulationBadInput, AGoalWithoutAMaskUpCloseIsForgottenAndNotPublished
   EXPECT_TRUE(managerAlive());
 }
 
-// A goal the LiDAR localised is kept when the mask fades up close (the default model's
-// masks did on the real flag and golf cart): confirm_lidar_goals is false by default.
-TEST_F(TriangulationBadInput, AGoalTheLidarLocalisedIsKeptWhenItsMaskFadesUpClose) {
-  const Eigen::Vector3d near(2.0, 12.0, 1.0);
-  showWithLidar(near, "water tank");
+// A goal the LiDAR localised on a false mask (a fence read as the water tank) is forgotten
+// like any other once cameras up close see no mask: confirm_lidar_goals is true by default.
+TEST_F(TriangulationBadInput, AGoalTheLidarLocalisedIsForgottenWithoutAMaskUpClose) {
+  const Eigen::Vector3d fence(2.0, 12.0, 1.0);
+  showWithLidar(fence, "water tank");
   ASSERT_TRUE(goal_);
   ASSERT_EQ(source_, "lidar");
   for (int i = 0; i < 8; ++i) {  // 7 m to 5 m, then more than confirm_misses (4) stopped there
     tick();
-    sendCloud(boardCloud(near, 15, "test_lidar"));
+    sendCloud(boardCloud(fence, 15, "test_lidar"));
     const double short_of_goal = std::max(7.0 - i, 5.0);
-    send({withoutMask(view(cameraAt(near.x(), near.y() - short_of_goal), board(near)))}, "water tank");
+    send({withoutMask(view(cameraAt(fence.x(), fence.y() - short_of_goal), board(fence)))}, "water tank");
   }
-  EXPECT_EQ(source_, "lidar") << "a LiDAR goal was forgotten for missing masks";
+  EXPECT_EQ(source_, "none") << "a LiDAR goal without a mask up close was kept";
+  EXPECT_EQ(plannedGoalSource(), "g0");
   EXPECT_TRUE(managerAlive());
 }
 
