@@ -1,6 +1,7 @@
 // render_dataset: ExploRFM training and evaluation frames from wildos_sim's procedural
-// worlds (or one world file), with the simulator's ground truth as labels (paper Sec. V-B "Training ExploRFM":
-// traversability from the safe labels, frontiers from the visual-frontier truth).
+// worlds (or one world file), with the simulator's ground truth as labels (paper Sec. V-B
+// "Training ExploRFM": traversability from the safe labels, frontiers from the
+// visual-frontier truth).
 //
 //   render_dataset --out DIR [--frames N] [--worlds K] [--seed S] [--kind offroad|urban|mixed]
 //                  [--width W] [--height H] [--object-range MIN,MAX] [--distractor-fences N]
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -123,7 +125,13 @@ int main(int argc, char** argv) {
     spec.size = Vec2(140, 140);
     spec.goal_distance = 60.0;
     spec.goal_object = objects[wi % objects.size()];
-    World world = opt.world_file.empty() ? generateWorld(spec) : loadWorld(opt.world_file);
+    World world;
+    try {
+      world = opt.world_file.empty() ? generateWorld(spec) : loadWorld(opt.world_file);
+    } catch (const std::exception& e) {
+      std::cerr << "render_dataset: " << e.what() << "\n";
+      return 1;
+    }
     const std::string kind = !opt.world_file.empty() ? world.name
                              : spec.kind == ProceduralSpec::Kind::kUrban ? "urban" : "offroad";
     spec.goal_object = world.mission.goal_object;
