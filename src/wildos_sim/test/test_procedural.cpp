@@ -456,6 +456,13 @@ TEST(DistractorFences, AddGreyFencesThatKeepClearOfTheGoal) {
   }
   World again = plain;
   EXPECT_EQ(addDistractorFences(again, 3, 3), points);  // a seed gives the same fences
+
+  World tiny;  // 10 m across, the goal in the middle: no ring can keep 4 m clear of it
+  tiny.min = Vec2(-5, -5);
+  tiny.max = Vec2(5, 5);
+  addTargetObject(tiny, targetPreset("water tank"));
+  tiny.mission.goal_object = "water tank";
+  EXPECT_TRUE(addDistractorFences(tiny, 2, 3).empty());
 }
 
 TEST(TargetObjects, AreObstaclesLinkedBothWays) {

@@ -999,7 +999,8 @@ std::vector<Vec2> addDistractorFences(World& world, int count, uint32_t seed) {
   Rng rng(seed);
   const Vec2 goal = world.goalPosition();
   std::vector<Vec2> all;
-  for (int k = 0; k < count;) {
+  // Fewer in a world too small to keep them clear of the goal.
+  for (int k = 0, tries = 0; k < count && tries < 1000 * count; ++tries) {
     const Vec2 c(rng.uniform(world.min.x(), world.max.x()), rng.uniform(world.min.y(), world.max.y()));
     const double r = rng.uniform(6.0, 22.0);
     if ((goal - c).norm() < r + 4.0) continue;  // the goal neither enclosed nor touched

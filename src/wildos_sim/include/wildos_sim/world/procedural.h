@@ -53,7 +53,8 @@ void addPolylineObstacle(World& world, const Obstacle& prototype, const std::vec
 
 // Hard negatives for ExploRFM's training frames (render_dataset): `count` grey fence rings or
 // arcs (radius 6-22 m, 1.2-1.8 m high, as world files' fences are) that keep 4 m from the
-// goal object. Returns the points of their polylines, which views may face.
+// goal object (fewer where the world is too small for that). Returns the points of their
+// polylines, which views may face.
 std::vector<Vec2> addDistractorFences(World& world, int count, uint32_t seed);
 
 // A band around a polyline that scattered clutter must leave free.
