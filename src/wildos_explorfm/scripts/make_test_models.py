@@ -19,11 +19,12 @@ STRIDE = 16
 
 
 class TinyExploRFM(nn.Module):
-    def __init__(self, trav_channels=1, scale=1.0, sigmoid=True):
+    def __init__(self, trav_channels=1, scale=1.0, sigmoid=True, nan_patch=False):
         super().__init__()
         self.trav_channels = trav_channels
         self.scale = scale
         self.sigmoid = sigmoid
+        self.nan_patch = nan_patch  # one channel of one patch NaN: text_feats not finite
 
     def forward(self, x):
         r, g, b = x[:, 0:1], x[:, 1:2], x[:, 2:3]
@@ -33,6 +34,10 @@ class TinyExploRFM(nn.Module):
             t, f = torch.sigmoid(t), torch.sigmoid(f)
         t = t.repeat(1, self.trav_channels, 1, 1)
         feats = F.avg_pool2d(x - 0.5, STRIDE, STRIDE)
+        if self.nan_patch:
+            hole = torch.zeros_like(feats)
+            hole[:, 1, -1, -1] = float("nan")
+            feats = feats + hole
         return t, f, feats
 
 
@@ -67,6 +72,7 @@ def main():
     save(TinyExploRFM(trav_channels=2), os.path.join(out, "wrong_shape.pt"), {"explorfm.json": meta()})
     save(TinyExploRFM(scale=4.0, sigmoid=False), os.path.join(out, "out_of_range.pt"),
          {"explorfm.json": meta()})
+    save(TinyExploRFM(nan_patch=True), os.path.join(out, "nan_feats.pt"), {"explorfm.json": meta()})
     save(good, os.path.join(out, "wrong_dim.pt"), {"explorfm.json": meta(D=8)})
     save(good, os.path.join(out, "no_metadata.pt"), {})
     with open(os.path.join(out, "corrupt.pt"), "wb") as f:

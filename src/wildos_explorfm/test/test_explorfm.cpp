@@ -145,6 +145,8 @@ TEST(ExploRFM, GivesOneClearErrorForABadModelFile) {
       << loadError("wrong_shape.pt");
   EXPECT_NE(loadError("out_of_range.pt").find("the contract wants [0, 1]"), std::string::npos)
       << loadError("out_of_range.pt");
+  EXPECT_NE(loadError("nan_feats.pt").find("text_feats is not finite"), std::string::npos)
+      << loadError("nan_feats.pt");
   EXPECT_NE(loadError("wrong_dim.pt").find("text_feats has shape [1,3,4,4]"), std::string::npos)
       << loadError("wrong_dim.pt");
   ExploRFMParams none;
