@@ -14,21 +14,14 @@ import math
 
 import torch
 
+from eval_explorfm import f1, iou  # noqa: F401 (the scores, as the evaluation computes them)
+
 FRONT_THRESHOLDS = [0.01, 0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]
 TRAV_THRESHOLDS = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.97, 0.99]
 
 
 def logit(p):
     return math.log(p / (1.0 - p))
-
-
-def f1(pred, truth):
-    tp = (pred & truth).sum().item()
-    return 2 * tp / max(1, 2 * tp + (pred & ~truth).sum().item() + (~pred & truth).sum().item())
-
-
-def iou(pred, truth):
-    return (pred & truth).sum().item() / max(1, (pred | truth).sum().item())
 
 
 @torch.no_grad()

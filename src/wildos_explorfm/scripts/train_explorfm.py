@@ -113,10 +113,10 @@ def main():
         val_trav, val_front, val_lang = model.heads(val_feats, size)
     tau_sim, score = calibrate_tau_sim.best_tau(val_lang, val, encoder)
     print(f"tau_sim {tau_sim:.2f} (mean object-mask IoU {score:.3f} on val)")
-    bias, t, score = calibrate_head_bias.trav_bias(val_trav, val.trav > 0.5)
+    bias, t, trav_iou = calibrate_head_bias.trav_bias(val_trav, val.trav > 0.5)
     with torch.no_grad():
         model.trav_head.out.bias += bias
-    print(f"traversability bias {bias:+.2f}: T_vis > 0.9 now selects what > {t} did (IoU {score:.3f} on val)")
+    print(f"traversability bias {bias:+.2f}: T_vis > 0.9 now selects what > {t} did (IoU {trav_iou:.3f} on val)")
     if a.front_bias:
         bias, t, f1 = calibrate_head_bias.front_bias(val_front, val.front > 0.5)
         with torch.no_grad():

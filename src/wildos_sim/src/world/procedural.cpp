@@ -962,13 +962,6 @@ void addTrail(World& world, GroundClass ground, const std::vector<Vec2>& points,
   }
 }
 
-Vec2 ellipsePoint(const Vec2& c, const Vec2& radii, double yaw, double theta) {
-  // Polar form about the centre, so that gap angles mean the same for circles and ellipses.
-  const double phi = theta - yaw, a = radii.x(), b = radii.y();
-  const double r = a * b / std::hypot(b * std::cos(phi), a * std::sin(phi));
-  return c + r * Vec2(std::cos(theta), std::sin(theta));
-}
-
 std::vector<Vec2> sampleEllipseArc(const Vec2& c, const Vec2& radii, double yaw, double a0, double a1,
                                    double spacing) {
   int n = std::max(1, static_cast<int>(std::ceil((a1 - a0) * radii.maxCoeff() / spacing)));
@@ -976,7 +969,10 @@ std::vector<Vec2> sampleEllipseArc(const Vec2& c, const Vec2& radii, double yaw,
     std::vector<Vec2> pts;
     double longest = 0.0;
     for (int k = 0; k <= n; ++k) {
-      pts.push_back(ellipsePoint(c, radii, yaw, a0 + (a1 - a0) * k / n));
+      // Polar form about the centre, so that gap angles mean the same for circles and ellipses.
+      const double theta = a0 + (a1 - a0) * k / n, phi = theta - yaw;
+      const double r = radii.x() * radii.y() / std::hypot(radii.y() * std::cos(phi), radii.x() * std::sin(phi));
+      pts.push_back(c + r * Vec2(std::cos(theta), std::sin(theta)));
       if (k > 0) longest = std::max(longest, (pts[k] - pts[k - 1]).norm());
     }
     if (longest <= spacing) return pts;

@@ -41,9 +41,8 @@ int addTargetObject(World& world, const TargetSpec& spec);
 // but small bounding boxes keep rasterising a large world fast.
 void addTrail(World& world, GroundClass ground, const std::vector<Vec2>& points, double width);
 
-// The point at polar angle theta [rad] about c of the ellipse with semi-axes `radii`, turned by
-// yaw; and points along such an arc from a0 to a1, no two more than `spacing` [m] apart.
-Vec2 ellipsePoint(const Vec2& c, const Vec2& radii, double yaw, double theta);
+// Points along the arc from polar angle a0 to a1 [rad] about c of the ellipse with semi-axes
+// `radii`, turned by yaw, no two more than `spacing` [m] apart.
 std::vector<Vec2> sampleEllipseArc(const Vec2& c, const Vec2& radii, double yaw, double a0, double a1,
                                    double spacing);
 
