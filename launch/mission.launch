@@ -35,6 +35,7 @@
     <arg name="loader_args" value="--no-bond"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="planner_params" value="$(arg planner_params)"/>
+    <arg name="decision_log" value="$(eval arg('out_dir') + '/decisions.jsonl' if arg('out_dir') else '')"/>
     <arg name="explorfm" value="$(eval vision == 'explorfm')"/>
     <arg name="explorfm_model" value="$(arg explorfm_model)"/>
     <!-- One inference per rendered camera set (the simulator renders at the paper's 1.4 Hz),

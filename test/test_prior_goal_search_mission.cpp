@@ -1,6 +1,6 @@
 // Watches the search around g0 on test/worlds/hidden_object.yaml: the planner's goal
-// source goes g0 -> g0_search -> estimate (the object is seen only during the
-// search), the search's waypoints lie within its radius of g0, and the mission succeeds.
+// source goes g0 -> g0_search -> estimate (the object is seen only during
+// the search, which explores the frontiers around g0), and the mission succeeds.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -17,12 +17,12 @@ namespace {
 struct Watch {
   std::string outcome;
   std::vector<std::string> sources;  // each change of the planner's goal source
-  double farthest_waypoint = 0.0;    // from g0
+  double farthest_goal = 0.0;        // from g0, while searching around it
   void onOutcome(const std_msgs::String::ConstPtr& m) { outcome = m->data; }
   void onStatus(const wildos_msgs::PlannerStatus::ConstPtr& s) {
     if (sources.empty() || sources.back() != s->goal_source) sources.push_back(s->goal_source);
     if (s->goal_source == "g0_search")
-      farthest_waypoint = std::max(farthest_waypoint, std::hypot(s->goal.x - 0.0, s->goal.y - 40.0));
+      farthest_goal = std::max(farthest_goal, std::hypot(s->goal.x - 0.0, s->goal.y - 40.0));
   }
 };
 
@@ -40,7 +40,7 @@ TEST(PriorGoalSearchMission, SearchesAroundG0UntilTheHiddenObjectIsSeenThenReach
   EXPECT_EQ(watch.sources[0], "g0");
   EXPECT_EQ(watch.sources[1], "g0_search") << "the object was seen before the search: " << sources;
   EXPECT_EQ(watch.sources.back(), "estimate");
-  EXPECT_LE(watch.farthest_waypoint, 25.0 + 1e-3);  // search_radius
+  EXPECT_LE(watch.farthest_goal, 1e-3);  // the search explores around g0 itself
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(benchmark QUIET)
+find_package(nlohmann_json REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -32,7 +33,8 @@ add_library(wildos_core
   src/planning/planning_graph.cpp
   src/planning/coarse_grid.cpp
   src/planning/scored_graph_planner.cpp
-  src/planning/prior_goal_search.cpp
+  src/planning/goal_supervisor.cpp
+  src/planning/decision_trace.cpp
   src/lrn/lrn_heading_selector.cpp
   src/triangulation/triangulation_params.cpp
   src/triangulation/triangulation_view.cpp
@@ -50,7 +52,7 @@ add_library(wildos_core
   src/scoring/score_frame.cpp
 )
 target_include_directories(wildos_core PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(wildos_core ${OpenCV_LIBS})
+target_link_libraries(wildos_core ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
 
 # Offline tool: drive through a synthetic forest, build the graph, draw it.
 add_executable(navgraph_demo tools/navgraph_demo.cpp tools/graph_drawing.cpp)
@@ -63,7 +65,6 @@ target_include_directories(triangulate PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(triangulate wildos_core ${OpenCV_LIBS})
 
 # Offline tool: score the frontier nodes of one camera frame (16-bit PNG maps + JSON).
-find_package(nlohmann_json REQUIRED)
 add_executable(score_frame tools/score_frame.cpp)
 target_include_directories(score_frame PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(score_frame wildos_core ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
@@ -89,7 +90,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map
-                planning_graph coarse_grid scored_graph_planner prior_goal_search lrn_heading_selector
+                planning_graph coarse_grid scored_graph_planner goal_supervisor decision_trace lrn_heading_selector
                 triangulation_view robust_ray_intersection lidar_localisation goal_triangulator
                 reference_goal_triangulator estimate_confirmation
                 pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer

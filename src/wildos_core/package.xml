@@ -8,5 +8,6 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
   <depend>opencv</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -642,6 +642,96 @@ TEST(ScoredGraphPlanner, CommitmentLetsGoOfAFrontierThatIsGoneOrBlacklisted) {
   EXPECT_FALSE(r.held_by_commitment);
 }
 
+TEST(ScoredGraphPlanner, CommitmentPassesToTheFrontierThatCarriesOnTheHeldOne) {
+  // A is explored (no longer a frontier) and a new frontier node A' appears 4 m beyond
+  // it; B is slightly better than A'. With a radius, A' inherits the commitment.
+  ScoredGraphPlannerParams params;
+  params.commitment.enabled = true;
+  params.commitment.radius = 10.0;
+  ScoredGraphPlanner planner(params);
+  ScoredGraphPlanner literal([] {
+    ScoredGraphPlannerParams p;
+    p.commitment.enabled = true;  // radius 0: only the held node itself
+    return p;
+  }());
+  Fork f;
+  f.score(0.9f, 0.5f);
+  ASSERT_EQ(planner.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
+  ASSERT_EQ(literal.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
+  PlanningGraph explored;
+  explored.addNode(0, {0.5, 0.5}, 0.0f, false);
+  explored.addNode(5, {0.5, 5.5}, 0.0f, false);
+  explored.addNode(1, {0.5, 10.5}, 0.0f, false);
+  explored.addNode(3, {0.5, 14.5}, 0.0f, true, at(0.5, 15.5));
+  explored.addNode(2, {0.5, -9.5}, 0.0f, true, at(0.5, -10.5));
+  explored.addEdge(0, 5, 10.0f);
+  explored.addEdge(5, 1, 10.0f);
+  explored.addEdge(1, 3, 4.0f);
+  explored.addEdge(0, 2, 10.0f);
+  explored.setScores(3, std::vector<float>(16, 0.5f), 1.0f);
+  explored.setScores(2, std::vector<float>(16, 0.51f), 1.0f);
+  const PlanResult carried = planner.plan(explored, f.robot, f.goal);
+  EXPECT_EQ(carried.chosen_frontier, NodeId(3));
+  EXPECT_TRUE(carried.held_by_commitment);
+  EXPECT_EQ(planner.commitment().held(), NodeId(3));
+  ASSERT_TRUE(carried.runner_up);
+  EXPECT_EQ(carried.runner_up->id, NodeId(2));
+  EXPECT_LT(carried.runner_up->cost, carried.cost);
+  EXPECT_EQ(literal.plan(explored, f.robot, f.goal).chosen_frontier, NodeId(2));
+}
+
+TEST(ScoredGraphPlanner, ReportsTheChosenFrontiersTermsAndTheRunnerUp) {
+  ScoredGraphPlanner planner;
+  Fork f;
+  f.score(0.9f, 0.5f);
+  const PlanResult r = planner.plan(f.graph, f.robot, f.goal);
+  ASSERT_EQ(r.chosen_frontier, NodeId(1));
+  ASSERT_TRUE(r.chosen);
+  const FrontierEdge* a = edgeOf(r, 1);
+  EXPECT_EQ(r.chosen->id, NodeId(1));
+  EXPECT_EQ(r.chosen->bin, a->bin);
+  EXPECT_FLOAT_EQ(r.chosen->score, 0.9f);
+  EXPECT_NEAR(r.chosen->z, zPaper(0.9), 1e-5);  // s is a float
+  EXPECT_NEAR(r.chosen->safe_distance, a->safe_distance, 1e-9);
+  EXPECT_NEAR(r.chosen->path_cost, 20.0, 1e-6);
+  EXPECT_NEAR(r.chosen->cost, r.cost, 1e-9);
+  // B, 20 m from A, is the runner-up if it costs at most twice as much.
+  const double cost_b = 10.0 + edgeOf(r, 2)->cost;
+  if (cost_b <= 2.0 * r.cost) {
+    ASSERT_TRUE(r.runner_up);
+    EXPECT_EQ(r.runner_up->id, NodeId(2));
+    EXPECT_NEAR(r.runner_up->cost, cost_b, 1e-6);
+  } else {
+    EXPECT_FALSE(r.runner_up);
+  }
+  // Nothing 10 m away from A but B: with B far worse there is no runner-up.
+  f.score(0.9f, 0.0f);
+  const PlanResult lone = planner.plan(f.graph, f.robot, f.goal);
+  ASSERT_GT(10.0 + edgeOf(lone, 2)->cost, 2.0 * lone.cost);
+  EXPECT_FALSE(lone.runner_up);
+}
+
+TEST(ScoredGraphPlanner, SearchAroundAReachedGoalExploresItsNearestFrontiers) {
+  // The robot stands on the goal: kReach says reached; kSearchAround drives to the
+  // frontier nearest to it, not to the one nearest the robot's way.
+  PlanningGraph g;
+  g.addNode(0, {0.5, 0.5}, 3.0f, false);
+  g.addNode(1, {6.5, 0.5}, 2.0f, true, at(8.5, 0.5));     // 8 m from the goal
+  g.addNode(2, {-3.5, 0.5}, 2.0f, true, at(-5.5, 0.5));   // 6 m from the goal
+  g.addEdge(0, 1, 6.0f);
+  g.addEdge(0, 2, 4.0f);
+  ScoredGraphPlanner planner;
+  const Eigen::Vector2d goal(0.5, 0.5);
+  EXPECT_EQ(planner.plan(g, goal, goal).status, PlanStatus::kGoalReached);
+  const PlanResult r = planner.plan(g, goal, goal, GoalMode::kSearchAround);
+  EXPECT_EQ(r.status, PlanStatus::kApproximateSolution);
+  EXPECT_EQ(r.chosen_frontier, NodeId(2));
+  // Nothing left to explore: exhausted, never "reached".
+  PlanningGraph done;
+  done.addNode(0, {0.5, 0.5}, 3.0f, false);
+  EXPECT_EQ(planner.plan(done, goal, goal, GoalMode::kSearchAround).status, PlanStatus::kExhausted);
+}
+
 TEST(ScoredGraphPlanner, RejectsParametersOutsideTheirDomain) {
   auto bad = [](auto change) {
     ScoredGraphPlannerParams p;
@@ -655,6 +745,8 @@ TEST(ScoredGraphPlanner, RejectsParametersOutsideTheirDomain) {
   EXPECT_THROW(ScoredGraphPlanner(bad([](auto& p) { p.goal_join_clearance = -0.1; })),
                std::invalid_argument);
   EXPECT_THROW(ScoredGraphPlanner(bad([](auto& p) { p.commitment.cost_ratio = 0.9; })),
+               std::invalid_argument);
+  EXPECT_THROW(ScoredGraphPlanner(bad([](auto& p) { p.commitment.radius = -1.0; })),
                std::invalid_argument);
   EXPECT_THROW(ScoredGraphPlanner(bad([](auto& p) { p.coarse_grid.cell_size = 0.0; })),
                std::invalid_argument);

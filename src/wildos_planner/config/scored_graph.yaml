@@ -14,15 +14,17 @@ coarse_cell_size: 1.0   # [m] cells of the unexplored grid for d~
 coarse_margin: 10.0     # [m] around the graph
 commitment: true        # hold the chosen frontier against oscillation (measured: docs/RESULTS.md)
 commitment_cost_ratio: 1.2
+commitment_radius: 10.0 # [m] a frontier this near the held one inherits its commitment (authors' hold: 10 m)
 # Blacklisting (PlannerNodelet)
 progress_timeout: 20.0  # [s] without progress_distance of robot motion
 progress_distance: 1.0  # [m]
 blacklist_radius: 5.0   # [m] frontier nodes this close to a failed one go too
 max_planning_time: 0.5  # [s]
 max_goal_distance: 10000.0  # [m] a farther goal is refused (wrong frame or unit)
-# Search around g0 when it is reached (or out of reach) without a goal estimate (PlannerNodelet; not in the paper)
-prior_goal_search: true
-search_radius: 25.0           # [m] how far from g0 the object may be
-search_spacing: 10.0          # [m] between rings and between waypoints on a ring
-search_reach_radius: 2.0      # [m] a waypoint this close is visited
-search_waypoint_timeout: 40.0 # [s] without progress_distance of approach: given up
+# Goals given up (PlannerNodelet's GoalSupervisor; not in the paper)
+goal_progress_timeout: 30.0  # [s] an estimate neither closed in on nor nearer along the plan: given up
+goal_reach_radius: 2.0       # [m] an estimate this close is where the robot stands ...
+goal_dwell_timeout: 15.0     # [s] ... and this long there without success: given up
+goal_reject_radius: 5.0      # [m] estimates this close to a given-up one are ignored
+search_around_g0: true       # g0 reached without the object: explore the frontiers around it
+search_start_radius: 25.0    # [m] g0 out of reach from this near starts that search too

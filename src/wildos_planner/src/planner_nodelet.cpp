@@ -2,12 +2,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include <boost/make_shared.hpp>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <visualization_msgs/MarkerArray.h>
 #include <wildos_msgs/PlannerStatus.h>
+#include <wildos_msgs/PlanningDecision.h>
 
 namespace wildos_planner {
 namespace {
@@ -40,6 +43,31 @@ geometry_msgs::Point point(const Eigen::Vector2d& p, double z = 0.0) {
   return q;
 }
 
+// The plugin interface's status as the core's, for the goal supervisor.
+wildos::PlanStatus corePlanStatus(PlannerStatus s) {
+  switch (s) {
+    case PlannerStatus::kExactSolution: return wildos::PlanStatus::kExactSolution;
+    case PlannerStatus::kApproximateSolution: return wildos::PlanStatus::kApproximateSolution;
+    case PlannerStatus::kGoalReached: return wildos::PlanStatus::kGoalReached;
+    case PlannerStatus::kNoSolution: return wildos::PlanStatus::kNoSolution;
+    case PlannerStatus::kExhausted: return wildos::PlanStatus::kExhausted;
+    default: return wildos::PlanStatus::kNoStart;  // nothing to judge the goal by
+  }
+}
+
+wildos_msgs::FrontierChoice choiceMsg(const wildos::FrontierChoice& c) {
+  wildos_msgs::FrontierChoice m;
+  m.id = c.id;
+  m.position = point(c.position);
+  m.bin = c.bin;
+  m.score = c.score;
+  m.z = c.z;
+  m.safe_distance = c.safe_distance;
+  m.path_cost = c.path_cost;
+  m.cost = c.cost;
+  return m;
+}
+
 }  // namespace
 
 PlannerNodelet::PlannerNodelet() : loader_("wildos_planner", "wildos_planner::GlobalPlanner") {}
@@ -56,23 +84,31 @@ void PlannerNodelet::onInit() {
   pnh.param("progress_distance", progress_distance_, progress_distance_);
   pnh.param("blacklist_radius", blacklist_radius_, blacklist_radius_);
   pnh.param("max_goal_distance", max_goal_distance_, max_goal_distance_);
-  pnh.param("prior_goal_search", search_enabled_, search_enabled_);
-  wildos::PriorGoalSearchParams search;
-  pnh.param("search_radius", search.search_radius, search.search_radius);
-  pnh.param("search_spacing", search.spacing, search.spacing);
-  pnh.param("search_reach_radius", search.reach_radius, search.reach_radius);
-  pnh.param("search_waypoint_timeout", search.waypoint_timeout, search.waypoint_timeout);
-  search.progress_distance = progress_distance_;
+  wildos::GoalSupervisorParams goals;
+  pnh.param("goal_progress_timeout", goals.progress_timeout, goals.progress_timeout);
+  pnh.param("goal_reach_radius", goals.reach_radius, goals.reach_radius);
+  pnh.param("goal_dwell_timeout", goals.dwell_timeout, goals.dwell_timeout);
+  pnh.param("goal_reject_radius", goals.reject_radius, goals.reject_radius);
+  pnh.param("search_around_g0", goals.search_around_prior, goals.search_around_prior);
+  pnh.param("search_start_radius", goals.search_start_radius, goals.search_start_radius);
+  goals.progress_distance = progress_distance_;
   try {
-    search_.emplace(search);
+    goals_.emplace(goals);
   } catch (const std::invalid_argument& e) {
-    NODELET_ERROR("%s; searching around g0 is off", e.what());
-    search_enabled_ = false;
+    NODELET_ERROR("%s; goal supervision with its defaults", e.what());
+    goals_.emplace();
+  }
+  std::string decision_log;
+  pnh.param<std::string>("decision_log", decision_log, "");
+  if (!decision_log.empty()) {
+    decision_log_.open(decision_log, std::ios::app);
+    if (!decision_log_)
+      NODELET_ERROR("cannot open the decision log '%s'; decisions are only published", decision_log.c_str());
   }
   try {
     planner_ = loader_.createInstance(planner_name_);
     planner_->initialize(planner_name_, pnh);
-  } catch (const pluginlib::PluginlibException& e) {
+  } catch (const std::exception& e) {  // pluginlib's, or parameters the planner refused
     // Refuse to plan rather than take the whole manager down.
     NODELET_FATAL("cannot load planner plugin '%s': %s; this nodelet will not plan",
                   planner_name_.c_str(), e.what());
@@ -85,6 +121,7 @@ void PlannerNodelet::onInit() {
   local_goal_pub_ = nh.advertise<geometry_msgs::PoseStamped>("local_goal", 1);
   status_pub_ = nh.advertise<wildos_msgs::PlannerStatus>("planner_status", 1, true);
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("planner_markers", 1, true);
+  decision_pub_ = nh.advertise<wildos_msgs::PlanningDecision>("planning_decision", 10);
   reset_srv_ = pnh.advertiseService("reset", &PlannerNodelet::onReset, this);
   prior_sub_ = nh.subscribe("prior_goal", 1, &PlannerNodelet::onPriorGoal, this);
   estimate_sub_ = nh.subscribe("goal_estimate", 1, &PlannerNodelet::onGoalEstimate, this);
@@ -106,12 +143,7 @@ void PlannerNodelet::onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& goa
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  prior_goal_ = g;
-  if (search_ && search_->active() && (search_->centre() - g).norm() > progress_distance_) {
-    NODELET_INFO("new g0 (%.1f, %.1f): the search around the old one ends", g.x(), g.y());
-    search_->stop();
-    search_ended_ = false;
-  }
+  goals_->setPrior(g);
 }
 
 void PlannerNodelet::onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& goal) {
@@ -121,16 +153,27 @@ void PlannerNodelet::onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& 
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  goal_estimate_ = g;
+  const bool had = goals_->goal().kind == wildos::GoalKind::kEstimate;
+  if (!goals_->setEstimate(g, estimate_source_)) {
+    NODELET_INFO_THROTTLE(kThrottle, "goal estimate (%.1f, %.1f) lies within %.1f m of one given up; "
+                          "ignoring it", g.x(), g.y(), goals_->params().reject_radius);
+    return;
+  }
+  if (!had) goal_event_ = "goal estimate from " + estimate_source_;
 }
 
 void PlannerNodelet::onGoalEstimateSource(const std_msgs::String::ConstPtr& source) {
-  if (source->data != "none") return;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!goal_estimate_) return;
+  if (source->data != "none") {
+    estimate_source_ = source->data;
+    return;
+  }
+  if (goals_->goal().kind != wildos::GoalKind::kEstimate) return;
+  const Eigen::Vector2d g = goals_->goal().position;
+  goals_->withdrawEstimate();
+  goal_event_ = "goal estimate withdrawn by the triangulation";
   NODELET_INFO("goal estimate (%.1f, %.1f) withdrawn by the triangulation; planning on %s again",
-               goal_estimate_->x(), goal_estimate_->y(), prior_goal_ ? "g0" : "no goal");
-  goal_estimate_.reset();
+               g.x(), g.y(), goals_->goal().source.c_str());
 }
 
 bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
@@ -138,9 +181,9 @@ bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Respons
   blacklist_.clear();
   blacklisted_regions_.clear();
   progress_time_ = ros::Time();
-  if (search_) search_->stop();
-  search_ended_ = false;
-  NODELET_INFO("planner reset: blacklist cleared, no search around g0");
+  goals_->reset();
+  trace_.reset();
+  NODELET_INFO("planner reset: blacklist and given-up goals cleared, no search around g0");
   return true;
 }
 
@@ -171,16 +214,17 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   local_goal.pose.orientation.w = 1.0;
   local_goal.pose.position = point(robot);
 
-  if (!goal_estimate_ && !prior_goal_) {
+  const wildos::SupervisedGoal goal = goals_->goal();
+  if (goal.kind == wildos::GoalKind::kNone) {
     NODELET_WARN_THROTTLE(kThrottle, "no goal yet (neither a goal estimate nor g0 on prior_goal)");
     status.status = "waiting_for_goal";
     publish(std::move(status), local_goal);
     return;
   }
   PlanningProblem problem;
-  problem.goal_is_estimate = goal_estimate_.has_value();
-  const double t = graph.header.stamp.toSec();
-  problem.goal = goal_estimate_ ? *goal_estimate_ : priorGoalOrWaypoint(robot, t);
+  problem.goal_is_estimate = goal.kind == wildos::GoalKind::kEstimate;
+  problem.goal = goal.position;
+  problem.goal_mode = goal.mode;
   problem.robot = robot;
   try {
     problem.graph = toPlanningGraph(graph, n_bins);
@@ -215,11 +259,8 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
                            max_goal_distance_ / 1e3);
   } else {
     result = solve(problem, max_planning_time_);
-    if (!problem.goal_is_estimate) result = searchAroundPriorGoal(problem, result, t);
   }
-  status.goal_source = problem.goal_is_estimate                         ? "estimate"
-                       : search_ && search_->active() && !search_ended_ ? "g0_search"
-                                                                         : "g0";
+  status.goal_source = wildos::toString(goal.kind);  // the estimate's own source is in the decision
   status.goal = point(problem.goal);
   const PlannerData data = planner_->plannerData();
   status.status = statusName(result);
@@ -228,6 +269,7 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   status.chosen_frontier = data.chosen_frontier;
   status.frontier_nodes = static_cast<uint32_t>(problem.graph.numFrontierNodes());
 
+  wildos::DecisionRecord decision;
   nav_msgs::Path path;
   path.header = local_goal.header;
   const bool moving =
@@ -241,7 +283,7 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
       path.poses.push_back(ps);
     }
     local_goal.pose.position = point(planner_->localGoal());
-    updateBlacklist(data, robot, graph.header.stamp);
+    decision.blacklisted = updateBlacklist(data, robot, graph.header.stamp);
   } else if (result == PlannerStatus::kGoalReached) {
     local_goal.pose.position = point(problem.goal);
   } else {
@@ -249,49 +291,70 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
                           planner_name_.c_str(), status.status.c_str(), status.frontier_nodes,
                           blacklist_.size());
   }
+  // The supervisor's verdict on this goal applies from the next cycle on.
+  const size_t rejected_before = goals_->rejected().size();
+  const std::string verdict = goals_->update(robot, graph.header.stamp.toSec(), corePlanStatus(result),
+                                             moving ? data.cost : std::numeric_limits<double>::infinity());
+  if (!verdict.empty()) {
+    NODELET_WARN("%s", verdict.c_str());
+    goal_event_ = goal_event_.empty() ? verdict : goal_event_ + "; " + verdict;
+  }
+  for (size_t k = rejected_before; k < goals_->rejected().size(); ++k)
+    decision.rejected_goals.push_back(goals_->rejected()[k]);
   status.blacklisted.assign(blacklist_.begin(), blacklist_.end());
   status.planning_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data, problem.goal);
+
+  decision.robot = robot;
+  decision.goal = problem.goal;
+  decision.local_goal = Eigen::Vector2d(local_goal.pose.position.x, local_goal.pose.position.y);
+  decision.goal_source = goal.source;
+  decision.status = status.status;
+  decision.planning_time_ms = status.planning_time_ms;
+  recordDecision(decision, data, graph.header);
+  if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data, problem.goal, decision);
   path_pub_.publish(boost::make_shared<nav_msgs::Path>(std::move(path)));
   publish(std::move(status), local_goal);
+}
+
+void PlannerNodelet::recordDecision(wildos::DecisionRecord& d, const PlannerData& data,
+                                    const std_msgs::Header& header) {
+  d.stamp = header.stamp.toSec();
+  d.chosen = data.chosen;
+  d.runner_up = data.runner_up;
+  d.held_by_commitment = data.held_by_commitment;
+  d.goal_event = goal_event_;
+  goal_event_.clear();
+  trace_.add(d);
+  if (decision_log_.is_open()) decision_log_ << wildos::toJsonLine(d) << '\n' << std::flush;
+  if (d.turningPoint()) NODELET_INFO("decision: %s", d.why.c_str());
+  auto m = boost::make_shared<wildos_msgs::PlanningDecision>();
+  m->header = header;
+  m->header.frame_id = fixed_frame_;
+  m->robot = point(d.robot);
+  m->goal = point(d.goal);
+  m->local_goal = point(d.local_goal);
+  m->goal_source = d.goal_source;
+  m->status = d.status;
+  m->has_chosen = d.chosen.has_value();
+  if (d.chosen) m->chosen = choiceMsg(*d.chosen);
+  m->has_runner_up = d.runner_up.has_value();
+  if (d.runner_up) m->runner_up = choiceMsg(*d.runner_up);
+  m->held_by_commitment = d.held_by_commitment;
+  m->blacklisted.assign(d.blacklisted.begin(), d.blacklisted.end());
+  for (const Eigen::Vector2d& g : d.rejected_goals) m->rejected_goals.push_back(point(g));
+  m->first = d.first;
+  m->frontier_switch = d.frontier_switch;
+  m->goal_switch = d.goal_switch;
+  m->reversal = d.reversal;
+  m->why = d.why;
+  decision_pub_.publish(m);
 }
 
 PlannerStatus PlannerNodelet::solve(const PlanningProblem& problem, double max_time) {
   planner_->setProblem(problem);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_time);
   return planner_->solve([deadline] { return std::chrono::steady_clock::now() > deadline; });
-}
-
-Eigen::Vector2d PlannerNodelet::priorGoalOrWaypoint(const Eigen::Vector2d& robot, double t) {
-  if (!search_ || !search_->active()) return *prior_goal_;
-  if (const auto waypoint = search_->update(robot, t)) return *waypoint;
-  if (!search_ended_)
-    NODELET_INFO("search around g0 ended (%zu waypoints visited, %zu out of reach) without the "
-                 "object; back to g0", search_->visited(), search_->givenUp());
-  search_ended_ = true;
-  return *prior_goal_;
-}
-
-PlannerStatus PlannerNodelet::searchAroundPriorGoal(PlanningProblem& problem, PlannerStatus result, double t) {
-  if (!search_enabled_ || search_ended_) return result;
-  const bool out_of_reach = result == PlannerStatus::kExhausted || result == PlannerStatus::kNoSolution;
-  if (result != PlannerStatus::kGoalReached && !out_of_reach) return result;
-  if (!search_->active()) {
-    // Far from g0, no frontier may be a passing state of the graph: only near it is g0 out of reach.
-    if (out_of_reach && (problem.robot - *prior_goal_).norm() > search_->params().search_radius)
-      return result;
-    search_ended_ = false;
-    search_->start(*prior_goal_);
-    NODELET_INFO("g0 (%.1f, %.1f) %s without a goal estimate: searching %zu waypoints within %.0f m "
-                 "of it", prior_goal_->x(), prior_goal_->y(),
-                 result == PlannerStatus::kGoalReached ? "reached" : "out of reach",
-                 search_->pending().size(), search_->params().search_radius);
-  } else if (result != PlannerStatus::kGoalReached) {
-    search_->giveUpCurrent();  // nothing leads there
-  }
-  problem.goal = priorGoalOrWaypoint(problem.robot, t);
-  return solve(problem, max_planning_time_);
 }
 
 // When the robot has not moved progress_distance within progress_timeout, the
@@ -305,28 +368,32 @@ void PlannerNodelet::publish(wildos_msgs::PlannerStatus status, const geometry_m
   local_goal_pub_.publish(boost::make_shared<geometry_msgs::PoseStamped>(local_goal));
 }
 
-void PlannerNodelet::updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot,
-                                     const ros::Time& now) {
+std::vector<wildos::NodeId> PlannerNodelet::updateBlacklist(const PlannerData& data,
+                                                            const Eigen::Vector2d& robot,
+                                                            const ros::Time& now) {
+  std::vector<wildos::NodeId> added;
   if (progress_time_.isZero() || (robot - progress_position_).norm() >= progress_distance_ ||
       now < progress_time_) {
     progress_position_ = robot;
     progress_time_ = now;
-    return;
+    return added;
   }
-  if ((now - progress_time_).toSec() < progress_timeout_ || !data.has_chosen_frontier) return;
+  if ((now - progress_time_).toSec() < progress_timeout_ || !data.has_chosen_frontier) return added;
   blacklisted_regions_.push_back(data.chosen_frontier_position);
-  size_t added = blacklist_.insert(data.chosen_frontier).second;
+  if (blacklist_.insert(data.chosen_frontier).second) added.push_back(data.chosen_frontier);
   for (const PlannerData::GoalEdge& e : data.goal_edges) {
-    if ((e.position - data.chosen_frontier_position).norm() <= blacklist_radius_)
-      added += blacklist_.insert(e.node).second;
+    if ((e.position - data.chosen_frontier_position).norm() <= blacklist_radius_ &&
+        blacklist_.insert(e.node).second)
+      added.push_back(e.node);
   }
   NODELET_WARN("no progress for %.0f s toward frontier node %u: blacklisted %zu frontier nodes "
-               "(%zu in all)", progress_timeout_, data.chosen_frontier, added, blacklist_.size());
+               "(%zu in all)", progress_timeout_, data.chosen_frontier, added.size(), blacklist_.size());
   progress_time_ = now;
+  return added;
 }
 
 void PlannerNodelet::publishMarkers(const std_msgs::Header& header, const PlannerData& data,
-                                   const Eigen::Vector2d& goal) {
+                                    const Eigen::Vector2d& goal, const wildos::DecisionRecord& decision) {
   using visualization_msgs::Marker;
   visualization_msgs::MarkerArray out;
   auto make = [&](const std::string& ns, int type, double scale, float r, float g, float b) {
@@ -352,9 +419,24 @@ void PlannerNodelet::publishMarkers(const std_msgs::Header& header, const Planne
     edges.points.push_back(point(e.position, 0.2));
     edges.points.push_back(point(goal, 0.2));
   }
+  // The search around g0: the goal it explores around.
   Marker search = make("g0_search", Marker::POINTS, 0.6, 1.0f, 0.2f, 0.8f);
-  if (search_ && search_->active())
-    for (const Eigen::Vector2d& w : search_->pending()) search.points.push_back(point(w, 0.3));
+  if (decision.goal_source == "g0_search") search.points.push_back(point(goal, 0.3));
+  // The decision at the chosen frontier, as text (s, z, d~, cost; the runner-up).
+  Marker text = make("decision", Marker::TEXT_VIEW_FACING, 0.8, 1.0f, 1.0f, 1.0f);
+  if (decision.chosen) {
+    const wildos::FrontierChoice& c = *decision.chosen;
+    char buf[256];
+    int n = std::snprintf(buf, sizeof buf, "s %.2f z %.1f d~ %.0f m cost %.0f%s", c.score, c.z,
+                          c.safe_distance, c.cost, decision.held_by_commitment ? " (held)" : "");
+    if (decision.runner_up && n > 0 && n < static_cast<int>(sizeof buf))
+      std::snprintf(buf + n, sizeof buf - n, "\nrunner-up %u: %.0f", decision.runner_up->id,
+                    decision.runner_up->cost);
+    text.text = buf;
+    text.pose.position = point(c.position, 2.0);
+  } else {
+    text.action = Marker::DELETE;
+  }
   Marker chosen = make("chosen_frontier", Marker::SPHERE, 1.0, 1.0f, 0.8f, 0.0f);
   chosen.pose.position = point(data.chosen_frontier_position, 0.5);
   for (Marker* m : {&path, &edges, &search}) {
@@ -363,6 +445,7 @@ void PlannerNodelet::publishMarkers(const std_msgs::Header& header, const Planne
   }
   if (!data.has_chosen_frontier) chosen.action = Marker::DELETE;
   out.markers.push_back(chosen);
+  out.markers.push_back(text);
   marker_pub_.publish(out);
 }
 

@@ -21,6 +21,7 @@ void ScoredGraphPlannerPlugin::initialize(const std::string&, const ros::NodeHan
   if (nh.getParam("constant_z", z) && z > 0.0) p.constant_z = z;
   nh.param("commitment", p.commitment.enabled, p.commitment.enabled);
   nh.param("commitment_cost_ratio", p.commitment.cost_ratio, p.commitment.cost_ratio);
+  nh.param("commitment_radius", p.commitment.radius, p.commitment.radius);
   configure(p);
 }
 
@@ -35,7 +36,7 @@ PlannerStatus ScoredGraphPlannerPlugin::solve(const TerminationCondition& done) 
   if (done && done()) return PlannerStatus::kTimeout;
   planner_->setBlacklist(problem_.blacklist);
   try {
-    result_ = planner_->plan(problem_.graph, problem_.robot, problem_.goal);
+    result_ = planner_->plan(problem_.graph, problem_.robot, problem_.goal, problem_.goal_mode);
   } catch (const std::exception& e) {  // e.g. a goal so far away the coarse grid would not fit
     ROS_ERROR_THROTTLE(5.0, "ScoredGraphPlanner: cannot plan (%s)", e.what());
     result_ = wildos::PlanResult();
@@ -68,6 +69,9 @@ PlannerData ScoredGraphPlannerPlugin::plannerData() const {
       data.chosen_frontier_position = problem_.graph.node(*index).position;
   }
   data.cost = result_.cost;
+  data.chosen = result_.chosen;
+  data.runner_up = result_.runner_up;
+  data.held_by_commitment = result_.held_by_commitment;
   return data;
 }
 

@@ -98,6 +98,9 @@ ScoredGraphPlanner::ScoredGraphPlanner(const ScoredGraphPlannerParams& params)
   require(params.max_start_distance > 0.0, "max_start_distance must be > 0");
   require(!params.constant_z || (*params.constant_z > 0.0 && std::isfinite(*params.constant_z)),
           "constant_z must be > 0");
+  require(params.commitment.radius >= 0.0 && std::isfinite(params.commitment.radius),
+          "commitment radius must be >= 0");
+  require(params.runner_up_separation >= 0.0, "runner_up_separation must be >= 0");
 }
 
 void ScoredGraphPlanner::setBlacklist(const std::vector<NodeId>& ids) {
@@ -118,12 +121,13 @@ double ScoredGraphPlanner::scoreOf(const PlanningGraph& graph, NodeIndex index, 
 }
 
 void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::Vector2d& goal,
-                                      PlanResult& result) {
+                                      GoalMode mode, PlanResult& result) {
   const size_t n = graph.numNodes();
   exit_cost_.assign(n, kInf);
   exact_exit_.assign(n, 0);
+  edge_of_.assign(n, -1);
   near_goal_.clear();
-  graph.nodesWithin(goal, params_.goal_radius, near_goal_);
+  if (mode == GoalMode::kReach) graph.nodesWithin(goal, params_.goal_radius, near_goal_);
   for (NodeIndex i : near_goal_) {
     const PlanningNode& v = graph.node(i);
     const double d = (v.position - goal).norm();
@@ -152,6 +156,7 @@ void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::V
                  : e.z * e.safe_distance;
     // A frontier node that joins the goal directly keeps that exact exit.
     if (!exact_exit_[i]) exit_cost_[i] = e.cost;
+    edge_of_[i] = static_cast<int32_t>(result.frontier_edges.size());
     result.frontier_edges.push_back(e);
   }
 }
@@ -242,12 +247,81 @@ std::optional<NodeIndex> ScoredGraphPlanner::search(const PlanningGraph& graph, 
 
 bool ScoredGraphPlanner::resumeUntil(const PlanningGraph& graph, NodeIndex node, double bound) {
   const NodeIndex goal_node = static_cast<NodeIndex>(graph.numNodes());
-  while (!settled_[node] && !queue_.empty() && queue_.front().d <= bound) {
+  auto done = [&] { return node < goal_node && settled_[node]; };
+  while (!done() && !queue_.empty() && queue_.front().d <= bound) {
     const QueueEntry e = pop();
     if (e.node == goal_node || settled_[e.node]) continue;
     settle(graph, e.node, e.d);
   }
-  return settled_[node] != 0;
+  return done();
+}
+
+std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph, NodeIndex exit) {
+  const std::optional<NodeId> held = commitment_.held();
+  // Commitment applies to exploration only: a path to the goal itself always wins.
+  if (!held || exact_exit_[exit] || graph.node(exit).id == *held) return std::nullopt;
+  const double radius = commitment_.params().radius;
+  nearby_.clear();
+  const std::optional<NodeIndex> h = graph.indexOf(*held);
+  if (h && graph.node(*h).is_frontier) {
+    nearby_.push_back(*h);
+  } else if (radius > 0.0) {
+    // The best choice carries on the held frontier itself: nothing to hold.
+    if ((graph.node(exit).position - commitment_.heldPosition()).norm() <= radius) return std::nullopt;
+    graph.nodesWithin(commitment_.heldPosition(), radius, nearby_);
+  }
+  const double best = dist_[exit] + exit_cost_[exit];
+  std::optional<NodeIndex> kept;
+  double kept_cost = kInf;
+  for (NodeIndex c : nearby_) {
+    // Still a frontier, not blacklisted, with a finite d~; searched on only as far as
+    // it could still be kept.
+    if (exact_exit_[c] || !std::isfinite(exit_cost_[c]) ||
+        !resumeUntil(graph, c, commitment_.keepBound(best) - exit_cost_[c]))
+      continue;
+    if (dist_[c] + exit_cost_[c] < kept_cost) {
+      kept = c;
+      kept_cost = dist_[c] + exit_cost_[c];
+    }
+  }
+  if (kept && commitment_.keep(kept_cost, best)) return kept;
+  return std::nullopt;
+}
+
+FrontierChoice ScoredGraphPlanner::choiceOf(const PlanningGraph& graph, const PlanResult& result,
+                                            NodeIndex exit) const {
+  FrontierChoice c;
+  c.id = graph.node(exit).id;
+  c.position = graph.node(exit).position;
+  c.path_cost = dist_[exit];
+  c.cost = dist_[exit] + exit_cost_[exit];
+  if (edge_of_[exit] >= 0) {
+    const FrontierEdge& e = result.frontier_edges[static_cast<size_t>(edge_of_[exit])];
+    c.bin = e.bin;
+    c.score = e.score;
+    c.z = e.z;
+    c.safe_distance = e.safe_distance;
+  }
+  return c;
+}
+
+void ScoredGraphPlanner::findRunnerUp(const PlanningGraph& graph, NodeIndex exit, PlanResult& result) {
+  const double bound = 2.0 * result.cost;
+  resumeUntil(graph, static_cast<NodeIndex>(graph.numNodes()), bound);
+  const Eigen::Vector2d& chosen = graph.node(exit).position;
+  std::optional<NodeIndex> best;
+  double best_cost = kInf;
+  for (NodeIndex i : graph.frontierIndices()) {
+    if (!settled_[i] || exact_exit_[i] ||
+        (graph.node(i).position - chosen).norm() < params_.runner_up_separation)
+      continue;
+    const double cost = dist_[i] + exit_cost_[i];
+    if (cost <= bound && cost < best_cost) {
+      best = i;
+      best_cost = cost;
+    }
+  }
+  if (best) result.runner_up = choiceOf(graph, result, *best);
 }
 
 void ScoredGraphPlanner::finishPath(const PlanningGraph& graph, const Eigen::Vector2d& robot,
@@ -275,7 +349,7 @@ void ScoredGraphPlanner::finishPath(const PlanningGraph& graph, const Eigen::Vec
 }
 
 PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vector2d& robot,
-                                    const Eigen::Vector2d& goal) {
+                                    const Eigen::Vector2d& goal, GoalMode mode) {
   if (graph.numBins() != params_.n_bins)
     throw std::invalid_argument("ScoredGraphPlanner: the graph has " +
                                 std::to_string(graph.numBins()) + " heading bins, N_bins is " +
@@ -286,7 +360,7 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
     result.status = PlanStatus::kInvalidGoal;
     return result;
   }
-  if (robot.allFinite() && (robot - goal).norm() <= params_.d_reach) {
+  if (mode == GoalMode::kReach && robot.allFinite() && (robot - goal).norm() <= params_.d_reach) {
     result.status = PlanStatus::kGoalReached;
     result.cost = 0.0;
     result.path = {robot, goal};
@@ -301,7 +375,7 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
   }
   result.start_node = graph.node(*start).id;
 
-  addExitEdges(graph, goal, result);
+  addExitEdges(graph, goal, mode, result);
   std::optional<NodeIndex> exit = search(graph, *start);
   if (!exit) {
     const bool exhausted = graph.numFrontierNodes() == 0 && near_goal_.empty();
@@ -309,21 +383,9 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
     commitment_.record(std::nullopt);
     return result;
   }
-
-  // Commitment applies to exploration only: a path to the goal itself always wins.
-  const std::optional<NodeId> held = commitment_.held();
-  if (held && !exact_exit_[*exit] && graph.node(*exit).id != *held) {
-    const std::optional<NodeIndex> h = graph.indexOf(*held);
-    // Still a frontier, not blacklisted and with a finite d~.
-    if (h && !exact_exit_[*h] && std::isfinite(exit_cost_[*h])) {
-      const double best = dist_[*exit] + exit_cost_[*exit];
-      // Search on only as far as the held frontier could still be kept.
-      if (resumeUntil(graph, *h, commitment_.keepBound(best) - exit_cost_[*h]) &&
-          commitment_.keep(dist_[*h] + exit_cost_[*h], best)) {
-        exit = *h;
-        result.held_by_commitment = true;
-      }
-    }
+  if (const std::optional<NodeIndex> held = heldExit(graph, *exit)) {
+    exit = held;
+    result.held_by_commitment = true;
   }
 
   result.cost = dist_[*exit] + exit_cost_[*exit];
@@ -332,9 +394,11 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
   } else {
     result.status = PlanStatus::kApproximateSolution;
     result.chosen_frontier = graph.node(*exit).id;
+    result.chosen = choiceOf(graph, result, *exit);
   }
-  commitment_.record(result.chosen_frontier);
+  commitment_.record(result.chosen_frontier, graph.node(*exit).position);
   finishPath(graph, robot, goal, *exit, result);
+  findRunnerUp(graph, *exit, result);
   return result;
 }
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include <ros/node_handle.h>
 
 #include "wildos_core/planning/planning_graph.h"
+#include "wildos_core/planning/scored_graph_planner.h"
 
 namespace wildos_planner {
 
@@ -26,6 +28,8 @@ struct PlanningProblem {
   Eigen::Vector2d robot = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   bool goal_is_estimate = false;
+  // kSearchAround: the goal (g0) was reached without the object; explore around it.
+  wildos::GoalMode goal_mode = wildos::GoalMode::kReach;
   std::vector<wildos::NodeId> blacklist;  // frontier nodes the robot could not reach
   // Where the robot could not get to (the chosen frontier's position each time the
   // nodelet blacklisted): planners whose frontiers are not graph nodes avoid
@@ -61,6 +65,9 @@ struct PlannerData {
   wildos::NodeId chosen_frontier = 0;
   Eigen::Vector2d chosen_frontier_position = Eigen::Vector2d::Zero();
   double cost = 0.0;
+  // For the decision trace: the chosen exit's cost terms, the runner-up, the commitment.
+  std::optional<wildos::FrontierChoice> chosen, runner_up;
+  bool held_by_commitment = false;
 };
 
 class GlobalPlanner {

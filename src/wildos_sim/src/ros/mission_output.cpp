@@ -35,6 +35,10 @@ void writeResultsJson(const std::string& path, const Simulation& sim, const Goal
        << "  \"query\": \"" << jsonEscape(labels.query) << "\",\n"
        << "  \"goal_object\": \"" << jsonEscape(mission.goal_object) << "\",\n"
        << "  \"prior_goal\": [" << mission.prior_goal.x() << ", " << mission.prior_goal.y() << "],\n"
+       << "  \"goal_position\": [" << sim.world().goalPosition().x() << ", " << sim.world().goalPosition().y() << "],\n"
+       // mission.png spans this extent (x right, y up), for tools that draw on it.
+       << "  \"world_min\": [" << sim.world().min.x() << ", " << sim.world().min.y() << "],\n"
+       << "  \"world_max\": [" << sim.world().max.x() << ", " << sim.world().max.y() << "],\n"
        << "  \"success\": " << (r.outcome == MissionOutcome::kSuccess ? "true" : "false") << ",\n"
        << "  \"outcome\": \"" << outcomeName(r.outcome) << "\",\n"
        << "  \"time_s\": " << r.time_s << ",\n"

@@ -25,6 +25,12 @@ namespace wildos {
 struct CommitmentParams {
   bool enabled = false;
   double cost_ratio = 1.2;  // >= 1; 1 keeps the frontier only on a tie
+  // [m] When the held node is no longer a frontier (its flag flickered, or it was
+  // explored and a neighbour carries on the same frontier), the best frontier within
+  // this distance of where it was inherits the commitment. Without it the commitment
+  // let go each time the robot explored what it drove to, and the next choice lay
+  // behind it as often as ahead. The authors' hold uses 10 m. 0: the held node only.
+  double radius = 0.0;
 };
 
 class CommitmentPolicy {
@@ -35,17 +41,24 @@ class CommitmentPolicy {
   const CommitmentParams& params() const { return params_; }
   // The frontier to hold on to, if the policy is enabled and one was recorded.
   std::optional<NodeId> held() const { return params_.enabled ? held_ : std::nullopt; }
+  // Where the held frontier node was when it was recorded.
+  const Eigen::Vector2d& heldPosition() const { return held_position_; }
   // The largest total cost at which the held frontier is still kept when the
   // best alternative costs best_cost.
   double keepBound(double best_cost) const { return params_.cost_ratio * best_cost; }
   bool keep(double held_cost, double best_cost) const { return held_cost <= keepBound(best_cost); }
   // Records the frontier chosen by a plan (none: nothing to hold any more).
-  void record(std::optional<NodeId> chosen_frontier) { held_ = chosen_frontier; }
+  void record(std::optional<NodeId> chosen_frontier,
+              const Eigen::Vector2d& position = Eigen::Vector2d::Zero()) {
+    held_ = chosen_frontier;
+    held_position_ = position;
+  }
   void reset() { held_.reset(); }
 
  private:
   CommitmentParams params_;
   std::optional<NodeId> held_;
+  Eigen::Vector2d held_position_ = Eigen::Vector2d::Zero();
 };
 
 struct ScoredGraphPlannerParams {
@@ -74,7 +87,15 @@ struct ScoredGraphPlannerParams {
   std::optional<double> constant_z;
   std::vector<NodeId> blacklist;  // nodes never taken as the exit to the goal
   CommitmentParams commitment;
+  // [m] The runner-up of a plan (for the decision trace) is the best exit at least
+  // this far from the chosen one: its neighbours on the same frontier are no choice.
+  double runner_up_separation = 10.0;
 };
+
+// What the goal is to the plan. kReach: drive to it (Algorithm 9). kSearchAround: the
+// goal was reached without the object (g0 is coarse), so nothing joins it directly and
+// the frontiers around it are explored, nearest (by path and z d~ to it) first.
+enum class GoalMode { kReach, kSearchAround };
 
 enum class PlanStatus {
   kExactSolution,        // the path reaches the goal through a node that joins it
@@ -98,6 +119,16 @@ struct FrontierEdge {
   bool blacklisted = false;
 };
 
+// A frontier node as an exit of the plan: the chosen one or the runner-up.
+struct FrontierChoice {
+  NodeId id = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the node's
+  int bin = 0;
+  double score = 0.0, z = 0.0, safe_distance = 0.0;
+  double path_cost = 0.0;  // [m] through the graph from the start node
+  double cost = 0.0;       // path_cost + z d~
+};
+
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoSolution;
   std::vector<NodeId> node_path;  // start node ... exit node
@@ -112,6 +143,10 @@ struct PlanResult {
   // Total cost to the auxiliary goal node; +inf without a path, 0 at the goal.
   double cost = std::numeric_limits<double>::infinity();
   bool held_by_commitment = false;           // the commitment kept the previous frontier
+  std::optional<FrontierChoice> chosen;      // the exit frontier, with its terms
+  // The best exit at least runner_up_separation from the chosen one (a frontier or the
+  // goal itself), among those costing up to twice as much; none beyond that.
+  std::optional<FrontierChoice> runner_up;
   // One per frontier node of the graph; empty when planning stopped before the
   // search (invalid goal, goal reached, no start).
   std::vector<FrontierEdge> frontier_edges;
@@ -126,7 +161,7 @@ class ScoredGraphPlanner {
   // Throws std::invalid_argument when graph.numBins() != params.n_bins and
   // std::length_error when the graph is too large for the coarse grid.
   PlanResult plan(const PlanningGraph& graph, const Eigen::Vector2d& robot,
-                  const Eigen::Vector2d& goal);
+                  const Eigen::Vector2d& goal, GoalMode mode = GoalMode::kReach);
 
   // z(s) of Eq. planning_scale_func (or the constant); +inf for s + epsilon <= 0.
   double z(double s) const;
@@ -146,7 +181,12 @@ class ScoredGraphPlanner {
     bool operator<(const QueueEntry& o) const { return d < o.d || (d == o.d && node < o.node); }
   };
   double scoreOf(const PlanningGraph& graph, NodeIndex index, int bin) const;
-  void addExitEdges(const PlanningGraph& graph, const Eigen::Vector2d& goal, PlanResult& result);
+  void addExitEdges(const PlanningGraph& graph, const Eigen::Vector2d& goal, GoalMode mode,
+                    PlanResult& result);
+  // The exit the commitment keeps instead of `exit`, if any.
+  std::optional<NodeIndex> heldExit(const PlanningGraph& graph, NodeIndex exit);
+  FrontierChoice choiceOf(const PlanningGraph& graph, const PlanResult& result, NodeIndex exit) const;
+  void findRunnerUp(const PlanningGraph& graph, NodeIndex exit, PlanResult& result);
   // Dijkstra from `start` to the auxiliary goal node; returns the exit node (the
   // last graph node of the best path) or none. Leaves the queue for resumeUntil.
   std::optional<NodeIndex> search(const PlanningGraph& graph, NodeIndex start);
@@ -170,6 +210,8 @@ class ScoredGraphPlanner {
   std::vector<NodeIndex> parent_;
   std::vector<uint8_t> settled_;
   std::vector<NodeIndex> near_goal_;
+  std::vector<NodeIndex> nearby_;
+  std::vector<int32_t> edge_of_;  // per node: its index in result.frontier_edges or -1
   std::vector<QueueEntry> queue_;
 };
 
