@@ -36,6 +36,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_prior_goal_search_mission test/prior_goal_search_mission.test
                     test/test_prior_goal_search_mission.cpp)
   target_link_libraries(test_prior_goal_search_mission ${catkin_LIBRARIES})
+  add_rostest_gtest(test_false_estimate_mission test/false_estimate_mission.test
+                    test/test_false_estimate_mission.cpp)
+  target_link_libraries(test_false_estimate_mission ${catkin_LIBRARIES})
   add_rostest_gtest(test_planner_bad_input test/planner_bad_input.test test/test_planner_bad_input.cpp)
   target_link_libraries(test_planner_bad_input ${catkin_LIBRARIES})
   add_rostest_gtest(test_scored_mission test/scored_mission_fence.test test/test_scored_mission.cpp)
@@ -48,7 +51,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_stack_object_search test/stack_object_search.test test/test_stack_object_search.cpp)
   target_link_libraries(test_stack_object_search ${catkin_LIBRARIES})
   foreach(t test_navgraph_pipeline test_navgraph_bad_input test_sim_mission test_planner_bad_input
-            test_scored_mission test_stack_object_search wildos_zero_copy_probe)
+            test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe)
     add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   endforeach()
 endif()

@@ -89,6 +89,7 @@
     <remap from="lidar/points" to="$(arg lidar_points_topic)"/>
     <remap from="goal_estimate" to="$(arg goal_estimate_topic)"/>
     <remap from="goal_estimate/source" to="$(arg goal_estimate_topic)/source"/>
+    <remap from="goal_estimate/evidence" to="$(arg goal_estimate_topic)/evidence"/>
   </node>
 
   <node unless="$(eval planner == 'none')" pkg="nodelet" type="nodelet" name="planner" output="screen"
@@ -101,6 +102,7 @@
     <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
     <remap from="goal_estimate" to="$(arg goal_estimate_topic)"/>
     <remap from="goal_estimate/source" to="$(arg goal_estimate_topic)/source"/>
+    <remap from="goal_estimate/evidence" to="$(arg goal_estimate_topic)/evidence"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wildos)/rviz/wildos.rviz"/>

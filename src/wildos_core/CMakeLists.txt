@@ -43,6 +43,7 @@ add_library(wildos_core
   src/triangulation/goal_triangulator.cpp
   src/triangulation/reference_goal_triangulator.cpp
   src/triangulation/estimate_confirmation.cpp
+  src/triangulation/estimate_gate.cpp
   src/scoring/pinhole_camera.cpp
   src/scoring/scoring_types.cpp
   src/scoring/min_cost_image_path.cpp
@@ -92,7 +93,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map
                 planning_graph coarse_grid scored_graph_planner goal_supervisor decision_trace lrn_heading_selector
                 triangulation_view robust_ray_intersection lidar_localisation goal_triangulator
-                reference_goal_triangulator estimate_confirmation
+                reference_goal_triangulator estimate_confirmation estimate_gate
                 pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer
                 frontier_score_memory)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)

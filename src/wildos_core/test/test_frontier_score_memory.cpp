@@ -97,6 +97,28 @@ TEST(FrontierScoreMemory, ScoresAreReplacedOnlyWhenTheRobotIsCloserThanD) {
   EXPECT_FALSE(memory.wantsScore(v, Eigen::Vector3d(2, 0, 30)));
 }
 
+TEST(FrontierScoreMemory, FusedViewsAverageTheScoresWeightedByNearness) {
+  FrontierScoreMemoryParams p = flat();
+  p.fuse_views = true;
+  FrontierScoreMemory memory(p);
+  const FrontierNode v = node(1, 6, 0);
+  memory.update({v}, {fresh(0.5f)}, Eigen::Vector3d::Zero());  // 6 m: weight 1/6
+  EXPECT_EQ(memory.find(1)->scores[0], 0.5f);
+  // Closer (3 m, weight 1/3) with a much lower score: the mean, not the last view.
+  memory.update({v}, {fresh(0.2f)}, Eigen::Vector3d(3, 0, 0));
+  const float expected = (0.5f / 6.0f + 0.2f / 3.0f) / (1.0f / 6.0f + 1.0f / 3.0f);
+  EXPECT_NEAR(memory.find(1)->scores[0], expected, 1e-6);
+  EXPECT_FLOAT_EQ(memory.find(1)->D, 3.0f);
+  // Farther views still do not count; a default never enters the mean.
+  memory.update({v}, {fresh(0.9f)}, Eigen::Vector3d(-5, 0, 0));
+  EXPECT_NEAR(memory.find(1)->scores[0], expected, 1e-6);
+  FrontierScoreMemory fresh_memory(p);
+  const FrontierNode w = node(2, 6, 0);
+  fresh_memory.update({w}, {kInvalid}, Eigen::Vector3d::Zero());
+  fresh_memory.update({w}, {fresh(0.8f)}, Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(fresh_memory.find(2)->scores[0], 0.8f);
+}
+
 TEST(FrontierScoreMemory, ANodeWhoseFrontierFlagFlickersKeepsItsScores) {
   FrontierScoreMemory memory(flat());
   memory.update({node(1, 2, 0), node(2, 3, 0)}, {fresh(0.7f), fresh(0.6f)}, Eigen::Vector3d::Zero());

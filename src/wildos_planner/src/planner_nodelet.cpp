@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <boost/make_shared.hpp>
+#include <geometry_msgs/PointStamped.h>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <visualization_msgs/MarkerArray.h>
@@ -122,11 +123,14 @@ void PlannerNodelet::onInit() {
   status_pub_ = nh.advertise<wildos_msgs::PlannerStatus>("planner_status", 1, true);
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("planner_markers", 1, true);
   decision_pub_ = nh.advertise<wildos_msgs::PlanningDecision>("planning_decision", 10);
+  given_up_pub_ = nh.advertise<geometry_msgs::PointStamped>("goal_given_up", 10);
   reset_srv_ = pnh.advertiseService("reset", &PlannerNodelet::onReset, this);
   prior_sub_ = nh.subscribe("prior_goal", 1, &PlannerNodelet::onPriorGoal, this);
   estimate_sub_ = nh.subscribe("goal_estimate", 1, &PlannerNodelet::onGoalEstimate, this);
   // Latched by the triangulation; remapped beside goal_estimate (launch/wildos.launch).
   estimate_source_sub_ = nh.subscribe("goal_estimate/source", 1, &PlannerNodelet::onGoalEstimateSource, this);
+  estimate_evidence_sub_ =
+      nh.subscribe("goal_estimate/evidence", 1, &PlannerNodelet::onGoalEstimateEvidence, this);
   // The scored graph (WildOS) or the bare navigation graph (geometric planners).
   bool scored = false;
   pnh.param("scored_graph", scored, scored);
@@ -153,13 +157,15 @@ void PlannerNodelet::onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& 
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  const bool had = goals_->goal().kind == wildos::GoalKind::kEstimate;
+  const wildos::SupervisedGoal before = goals_->goal();
   if (!goals_->setEstimate(g, estimate_source_)) {
     NODELET_INFO_THROTTLE(kThrottle, "goal estimate (%.1f, %.1f) lies within %.1f m of one given up; "
                           "ignoring it", g.x(), g.y(), goals_->params().reject_radius);
     return;
   }
-  if (!had) goal_event_ = "goal estimate from " + estimate_source_;
+  if (before.kind != wildos::GoalKind::kEstimate ||
+      (before.position - g).norm() > goals_->params().reject_radius)
+    goal_event_ = estimate_evidence_.empty() ? "goal estimate from " + estimate_source_ : estimate_evidence_;
 }
 
 void PlannerNodelet::onGoalEstimateSource(const std_msgs::String::ConstPtr& source) {
@@ -174,6 +180,11 @@ void PlannerNodelet::onGoalEstimateSource(const std_msgs::String::ConstPtr& sour
   goal_event_ = "goal estimate withdrawn by the triangulation";
   NODELET_INFO("goal estimate (%.1f, %.1f) withdrawn by the triangulation; planning on %s again",
                g.x(), g.y(), goals_->goal().source.c_str());
+}
+
+void PlannerNodelet::onGoalEstimateEvidence(const std_msgs::String::ConstPtr& evidence) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  estimate_evidence_ = evidence->data;
 }
 
 bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
@@ -299,8 +310,13 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
     NODELET_WARN("%s", verdict.c_str());
     goal_event_ = goal_event_.empty() ? verdict : goal_event_ + "; " + verdict;
   }
-  for (size_t k = rejected_before; k < goals_->rejected().size(); ++k)
+  for (size_t k = rejected_before; k < goals_->rejected().size(); ++k) {
     decision.rejected_goals.push_back(goals_->rejected()[k]);
+    auto place = boost::make_shared<geometry_msgs::PointStamped>();  // the triangulation forgets it too
+    place->header = local_goal.header;
+    place->point = point(goals_->rejected()[k]);
+    given_up_pub_.publish(place);
+  }
   status.blacklisted.assign(blacklist_.begin(), blacklist_.end());
   status.planning_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -60,3 +60,15 @@ max_cloud_age: 0.5       # [s] a cloud further than this from the vision maps' s
 # Display
 display_particles: 20000 # at most this many particles in goal_estimate/particles
 marker_diameter: 1.0     # [m] the cyan sphere
+
+# Which estimates may become the goal (EstimateGate; not in the paper). Triangulation once
+# published goals 1.2 m under the ground and 24.6 m in the air from 3 inlier views, and a
+# mask on something beside the start pulled the robot 150 m back across the map.
+camera_height: 0.7        # [m] the cameras above the ground (the ground's height is the cameras' less this)
+min_goal_height: -0.5     # [m] above the ground: a lower estimate is underground
+max_goal_height: 5.0      # [m] a higher one is in the air (the objects stand on the ground)
+min_parallax_deg: 3.0     # its inlier views must see it this far apart: driving straight at it gives no depth
+parallax_full_deg: 10.0   # parallax at which the evidence stops growing
+lidar_evidence_weight: 3.0  # a LiDAR fix counts as this many inlier views
+same_goal_radius: 5.0     # [m] an estimate this close to the published goal updates it
+switch_margin: 2.0        # a goal elsewhere needs this times the published goal's evidence

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
 #include <stdexcept>
 
@@ -64,7 +65,16 @@ void TriangulationNodelet::onInit() {
   pnh.param("confirm_lidar_goals", confirm_lidar_goals_, confirm_lidar_goals_);
   pnh.param("fixed_frame", fixed_frame_, fixed_frame_);
   pnh.param("min_inlier_views", min_inlier_views_, min_inlier_views_);
-  pnh.param("max_spread_fraction", max_spread_fraction_, max_spread_fraction_);
+  wildos::EstimateGateParams gate;
+  pnh.param("max_spread_fraction", gate.max_spread_fraction, gate.max_spread_fraction);
+  pnh.param("min_goal_height", gate.min_height, gate.min_height);
+  pnh.param("max_goal_height", gate.max_height, gate.max_height);
+  pnh.param("min_parallax_deg", gate.min_parallax_deg, gate.min_parallax_deg);
+  pnh.param("parallax_full_deg", gate.parallax_full_deg, gate.parallax_full_deg);
+  pnh.param("lidar_evidence_weight", gate.lidar_weight, gate.lidar_weight);
+  pnh.param("same_goal_radius", gate.same_goal_radius, gate.same_goal_radius);
+  pnh.param("switch_margin", gate.switch_margin, gate.switch_margin);
+  pnh.param("camera_height", camera_height_, camera_height_);
   pnh.param("mask_threshold", mask_threshold_, mask_threshold_);
   pnh.param("max_cloud_age", max_cloud_age_, max_cloud_age_);
   pnh.param("display_particles", display_particles_, display_particles_);
@@ -80,6 +90,7 @@ void TriangulationNodelet::onInit() {
     p.estimator = wildos::estimatorFromString(estimator.c_str());
     if (confirm.confirm_misses > 0)  // validates confirm
       confirmation_ = std::make_unique<wildos::EstimateConfirmation>(confirm);
+    gate_.emplace(gate);
     triangulator_ = std::make_unique<wildos::GoalTriangulator>(p);  // validates p
   } catch (const std::invalid_argument& e) {
     NODELET_FATAL("triangulation parameters refused (%s); this nodelet will not triangulate", e.what());
@@ -110,17 +121,34 @@ void TriangulationNodelet::onInit() {
   point_pub_ = nh.advertise<geometry_msgs::PointStamped>("goal_estimate/point", 1, true);
   spread_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("goal_estimate/spread", 1, true);
   source_pub_ = nh.advertise<std_msgs::String>("goal_estimate/source", 1, true);
+  // Why the published goal is the goal (its evidence against the one before), for the trace.
+  evidence_pub_ = nh.advertise<std_msgs::String>("goal_estimate/evidence", 1, true);
   particles_pub_ = nh.advertise<sensor_msgs::PointCloud2>("goal_estimate/particles", 1, true);
   marker_pub_ = nh.advertise<visualization_msgs::Marker>("goal_estimate/marker", 1, true);
   time_pub_ = nh.advertise<std_msgs::Float64>("triangulation/time_ms", 10);
   reset_srv_ = pnh.advertiseService("reset", &TriangulationNodelet::onReset, this);
   cloud_sub_ = nh.subscribe("lidar/points", 1, &TriangulationNodelet::onCloud, this);
   vision_sub_ = nh.subscribe("vision_maps", 1, &TriangulationNodelet::onVisionMaps, this);
+  given_up_sub_ = nh.subscribe("goal_given_up", 10, &TriangulationNodelet::onGoalGivenUp, this);
 }
 
 void TriangulationNodelet::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud) {
   std::lock_guard<std::mutex> lock(mutex_);
   cloud_ = cloud;  // transformed only when a view needs it, by then its TF has arrived
+}
+
+void TriangulationNodelet::onGoalGivenUp(const geometry_msgs::PointStamped::ConstPtr& place) {
+  const Eigen::Vector3d p(place->point.x, place->point.y, place->point.z);
+  if (!p.allFinite()) {
+    NODELET_ERROR_THROTTLE(kThrottle, "goal_given_up is not finite; ignoring it");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!triangulator_) return;
+  if (confirmation_) confirmation_->reject(p);
+  const double radius = confirmation_ ? confirmation_->params().reject_radius : gate_->params().same_goal_radius;
+  if (published_goal_ && (published_goal_->head<2>() - p.head<2>()).norm() <= radius)
+    resetLocked("the planner gave the goal up");
 }
 
 bool TriangulationNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
@@ -136,6 +164,7 @@ void TriangulationNodelet::resetLocked(const std::string& why) {
   lidar_.clear();
   source_.clear();
   published_goal_.reset();
+  published_evidence_.reset();
   if (confirmation_) confirmation_->restart();  // rejected places stay rejected
   NODELET_INFO("triangulation reset (%s): every view and LiDAR fix forgotten", why.c_str());
   auto none = boost::make_shared<std_msgs::String>();
@@ -275,20 +304,24 @@ void TriangulationNodelet::confirmEstimate(const std::vector<MaskedView>& camera
   resetLocked("goal estimate not confirmed");
 }
 
-bool TriangulationNodelet::triangulationUsable(const Eigen::Vector3d& estimate,
-                                               const Eigen::Matrix3d& spread) const {
+wildos::EstimateEvidence TriangulationNodelet::evidenceOf(const Eigen::Vector3d& goal,
+                                                         const Eigen::Matrix3d& covariance,
+                                                         size_t support, bool lidar) const {
+  wildos::EstimateEvidence e;
+  e.position = goal;
+  e.support = support;
+  e.lidar = lidar;
+  const std::vector<wildos::CentroidRay> rays = triangulator_->rays();
+  e.range = rays.empty() ? 0.0 : (goal - rays.back().origin).norm();
   // Only the robust estimator's covariance measures how well the rays fix the point;
   // the paper's particle covariance spans the sampled depths whatever the views.
-  if (max_spread_fraction_ <= 0.0 ||
-      triangulator_->activeEstimator() != wildos::TriangulationEstimator::kRobustRayIntersection)
-    return true;
-  const std::vector<wildos::CentroidRay> rays = triangulator_->rays();
-  if (rays.empty() || !spread.allFinite()) return false;
-  const double range = (estimate - rays.back().origin).norm();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-  eigen.computeDirect(spread, Eigen::EigenvaluesOnly);  // closed form for 3x3
-  const double sigma = std::sqrt(std::max(0.0, eigen.eigenvalues().maxCoeff()));
-  return sigma <= max_spread_fraction_ * range;
+  if (lidar || triangulator_->activeEstimator() == wildos::TriangulationEstimator::kRobustRayIntersection) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(covariance, Eigen::EigenvaluesOnly);  // closed form for 3x3
+    e.sigma = std::sqrt(std::max(0.0, eigen.eigenvalues().maxCoeff()));
+  }
+  if (!lidar) e.parallax = wildos::inlierParallax(rays, goal, triangulator_->params().outlier_angle);
+  return e;
 }
 
 void TriangulationNodelet::publish(const std_msgs::Header& stamp_header) {
@@ -307,8 +340,7 @@ void TriangulationNodelet::publish(const std_msgs::Header& stamp_header) {
     source = "lidar";
     support = c->support;
   } else if ((support = supportingViews(*triangulator_)) >= static_cast<size_t>(min_inlier_views_) &&
-             triangulator_->estimate() && triangulator_->spread() &&
-             triangulationUsable(*triangulator_->estimate(), *triangulator_->spread())) {
+             triangulator_->estimate() && triangulator_->spread()) {
     goal = triangulator_->estimate();
     covariance = *triangulator_->spread();
     source = "triangulation";
@@ -319,6 +351,35 @@ void TriangulationNodelet::publish(const std_msgs::Header& stamp_header) {
                           "one; not published", source.c_str(), goal->x(), goal->y(),
                           confirmation_->params().reject_radius);
     return;
+  }
+  const wildos::EstimateEvidence evidence = evidenceOf(*goal, covariance, support, source == "lidar");
+  const std::vector<wildos::CentroidRay> rays = triangulator_->rays();
+  const double ground = rays.empty() ? goal->z() : rays.back().origin.z() - camera_height_;
+  if (const auto why = gate_->implausible(evidence, ground)) {
+    NODELET_INFO_THROTTLE(kThrottle, "goal estimate from %s at (%.1f, %.1f, %.1f) not published: %s",
+                          source.c_str(), goal->x(), goal->y(), goal->z(), why->c_str());
+    return;
+  }
+  std::string why;
+  if (!gate_->replaces(evidence, published_evidence_, why)) {
+    NODELET_INFO_THROTTLE(kThrottle, "goal estimate from %s at (%.1f, %.1f) not published: %s", source.c_str(),
+                          goal->x(), goal->y(), why.c_str());
+    return;
+  }
+  const bool switched = !published_evidence_ ||
+                        (evidence.position - published_evidence_->position).head<2>().norm() >
+                            gate_->params().same_goal_radius;
+  published_evidence_ = evidence;
+  if (switched) {
+    char line[256];
+    std::snprintf(line, sizeof line, "goal estimate from %s at (%.1f, %.1f): %zu %s, parallax %.1f deg, "
+                  "spread %.1f m at %.0f m; %s", source.c_str(), goal->x(), goal->y(), support,
+                  source == "lidar" ? "LiDAR fixes" : "inlier views", evidence.parallax * 180.0 / M_PI,
+                  evidence.sigma, evidence.range, why.c_str());
+    NODELET_INFO("%s", line);
+    auto e = boost::make_shared<std_msgs::String>();
+    e->data = line;
+    evidence_pub_.publish(e);
   }
   published_goal_ = goal;
   if (source != source_) {

@@ -1,5 +1,6 @@
 #include "wildos_core/scoring/frontier_score_memory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -60,7 +61,7 @@ void FrontierScoreMemory::update(const std::vector<FrontierNode>& frontiers,
     const float d = float(groundDistance(robot, v.position));
     Entry e;
     if (fresh[i].valid && (is_new || d < previous->second.D))
-      e = {fresh[i].scores, d, Source::kScored};
+      e = scored(is_new ? nullptr : &previous->second, fresh[i].scores, d);
     else if (is_new)
       e = {defaultScores(v.frontier_heading), std::numeric_limits<float>::infinity(),
            Source::kDefault};
@@ -72,6 +73,17 @@ void FrontierScoreMemory::update(const std::vector<FrontierNode>& frontiers,
     next[v.id] = std::move(e);
   }
   entries_ = std::move(next);
+}
+
+FrontierScoreMemory::Entry FrontierScoreMemory::scored(const Entry* previous,
+                                                       const std::vector<float>& scores, float d) const {
+  const float w = 1.0f / std::max(d, 1.0f);
+  if (!params_.fuse_views || previous == nullptr || previous->source != Source::kScored)
+    return {scores, d, Source::kScored, w};
+  Entry e{previous->scores, d, Source::kScored, previous->weight + w};
+  for (size_t k = 0; k < e.scores.size(); ++k)
+    e.scores[k] = (previous->weight * previous->scores[k] + w * scores[k]) / e.weight;
+  return e;
 }
 
 void FrontierScoreMemory::addRemovedFrontier(const Eigen::Vector2d& position) {

@@ -45,6 +45,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   void onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& goal);
   // "none" (the triangulation reset, e.g. its goal was not the object): back to g0.
   void onGoalEstimateSource(const std_msgs::String::ConstPtr& source);
+  // Why the triangulation's goal is the goal: the cause of a goal switch in the trace.
+  void onGoalEstimateEvidence(const std_msgs::String::ConstPtr& evidence);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void plan(const wildos_msgs::NavGraph& graph,
             const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins);
@@ -69,6 +71,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::optional<wildos::GoalSupervisor> goals_;
   std::string estimate_source_ = "triangulation";  // of the next goal estimate
   std::string goal_event_;                          // why the goal changed since the last plan
+  std::string estimate_evidence_;                   // the triangulation's word on its goal
   // Where and when the robot last made progress, for blacklisting.
   Eigen::Vector2d progress_position_ = Eigen::Vector2d::Zero();
   ros::Time progress_time_;
@@ -77,8 +80,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   wildos::DecisionTrace trace_;
   std::ofstream decision_log_;  // decisions.jsonl, when ~decision_log names a file
 
-  ros::Subscriber graph_sub_, prior_sub_, estimate_sub_, estimate_source_sub_;
-  ros::Publisher path_pub_, local_goal_pub_, status_pub_, marker_pub_, decision_pub_;
+  ros::Subscriber graph_sub_, prior_sub_, estimate_sub_, estimate_source_sub_, estimate_evidence_sub_;
+  ros::Publisher path_pub_, local_goal_pub_, status_pub_, marker_pub_, decision_pub_, given_up_pub_;
   ros::ServiceServer reset_srv_;
 };
 

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include <geometry_msgs/PointStamped.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -20,6 +21,7 @@
 #include <wildos_msgs/VisionMaps.h>
 
 #include "wildos_core/triangulation/estimate_confirmation.h"
+#include "wildos_core/triangulation/estimate_gate.h"
 #include "wildos_core/triangulation/goal_triangulator.h"
 #include "wildos_triangulation/lidar_fix_consensus.h"
 #include "wildos_triangulation/log_throttle.h"
@@ -33,6 +35,8 @@ class TriangulationNodelet : public nodelet::Nodelet {
 
  private:
   void onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg);
+  // The planner gave a goal up: no goal near it is published again (for this query).
+  void onGoalGivenUp(const geometry_msgs::PointStamped::ConstPtr& place);
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void resetLocked(const std::string& why);
@@ -46,8 +50,9 @@ class TriangulationNodelet : public nodelet::Nodelet {
   void confirmEstimate(const std::vector<MaskedView>& cameras,
                        const std::optional<Eigen::Vector3d>& lidar_fix);
   void publish(const std_msgs::Header& header);
-  // Whether the triangulated estimate is good enough to drive to (see the yaml).
-  bool triangulationUsable(const Eigen::Vector3d& estimate, const Eigen::Matrix3d& spread) const;
+  // The evidence of an estimate with this covariance (a LiDAR consensus or the rays').
+  wildos::EstimateEvidence evidenceOf(const Eigen::Vector3d& goal, const Eigen::Matrix3d& covariance,
+                                      size_t support, bool lidar) const;
 
   std::unique_ptr<wildos::GoalTriangulator> triangulator_;
   LidarFixConsensus lidar_;
@@ -55,7 +60,8 @@ class TriangulationNodelet : public nodelet::Nodelet {
   bool confirm_lidar_goals_ = false;  // also forget LiDAR-localised goals for missing masks
   std::string fixed_frame_ = "map";
   int min_inlier_views_ = 3;
-  double max_spread_fraction_ = 0.5;
+  std::optional<wildos::EstimateGate> gate_;  // plausibility and switching on evidence
+  double camera_height_ = 0.7;                 // [m] the cameras above the ground
   int mask_threshold_ = 128;
   double max_cloud_age_ = 0.5;
   int display_particles_ = 20000;
@@ -66,13 +72,14 @@ class TriangulationNodelet : public nodelet::Nodelet {
   sensor_msgs::PointCloud2::ConstPtr cloud_;   // the latest, transformed when needed
   std::string source_;                         // what the published goal came from
   std::optional<Eigen::Vector3d> published_goal_;  // the last one, until a reset
+  std::optional<wildos::EstimateEvidence> published_evidence_;
   LogThrottle throttle_{5.0};                  // per camera and reason
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Subscriber vision_sub_, cloud_sub_;
+  ros::Subscriber vision_sub_, cloud_sub_, given_up_sub_;
   ros::Publisher pose_pub_, point_pub_, spread_pub_, particles_pub_, marker_pub_, source_pub_,
-      time_pub_;
+      evidence_pub_, time_pub_;
   ros::ServiceServer reset_srv_;
 };
 

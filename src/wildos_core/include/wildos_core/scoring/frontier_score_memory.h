@@ -34,6 +34,11 @@ struct FrontierScoreMemoryParams {
   // s_def, which made the planner switch between frontiers every few graphs
   // (docs/RESULTS.md). false = the literal Algorithm 8.
   bool keep_left_frontiers = true;
+  // Fuse a node's scores over the views that scored it (a mean weighted by 1 / distance,
+  // so nearer views count more) instead of the nearest view's alone. With the last view
+  // winning, one noisy frame moved a score by 0.3 and, through alpha = 20, the planner's
+  // choice; false = Algorithm 8's replacement.
+  bool fuse_views = false;
 };
 
 class FrontierScoreMemory {
@@ -43,6 +48,7 @@ class FrontierScoreMemory {
     std::vector<float> scores;  // S(v): N_bins values
     float D = 0.0f;             // D(v): robot distance when scored; +inf for a default
     Source source = Source::kDefault;
+    float weight = 0.0f;        // sum of the fused views' weights (fuse_views)
   };
 
   // Throws std::invalid_argument for invalid parameters.
@@ -75,6 +81,8 @@ class FrontierScoreMemory {
 
  private:
   bool nearRemoved(const Eigen::Vector3d& position) const;
+  // The entry after a fresh scoring at distance d (fused with `previous` if asked).
+  Entry scored(const Entry* previous, const std::vector<float>& scores, float d) const;
 
   FrontierScoreMemoryParams params_;
   std::unordered_map<NodeId, Entry> entries_;

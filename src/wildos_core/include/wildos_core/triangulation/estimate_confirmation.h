@@ -74,6 +74,8 @@ class EstimateConfirmation {
   void restart() { startCount(Eigen::Vector3d::Constant(NAN)); }
   // Another object is searched for: rejected places are forgotten too.
   void clear();
+  // A place given up elsewhere (the planner could not reach it, or found nothing there).
+  void reject(const Eigen::Vector3d& p) { rejected_.push_back(p); }
 
   // Within reject_radius (ground plane) of a rejected estimate.
   bool isRejected(const Eigen::Vector3d& p) const;
