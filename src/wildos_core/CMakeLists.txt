@@ -31,6 +31,7 @@ add_library(wildos_core
   src/synthetic/rolling_map.cpp
   src/planning/planning_graph.cpp
   src/planning/coarse_grid.cpp
+  src/planning/visual_cost_layer.cpp
   src/planning/scored_graph_planner.cpp
   src/planning/prior_goal_search.cpp
   src/lrn/lrn_heading_selector.cpp
@@ -93,7 +94,7 @@ if(CATKIN_ENABLE_TESTING)
                 triangulation_view robust_ray_intersection lidar_localisation goal_triangulator
                 reference_goal_triangulator estimate_confirmation
                 pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer
-                frontier_score_memory)
+                frontier_score_memory visual_cost_layer)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_include_directories(test_${name} PRIVATE test ${OpenCV_INCLUDE_DIRS})
     target_link_libraries(test_${name} wildos_core gtest_main ${OpenCV_LIBS})
