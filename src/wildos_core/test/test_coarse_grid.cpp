@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "wildos_core/planning/coarse_grid.h"
+#include "wildos_core/planning/visual_cost_layer.h"
 
 using namespace wildos;
 
@@ -152,6 +153,17 @@ double safeDistanceOf(const PlanningGraph& g, const Eigen::Vector2d& p,
   grid.build(g);
   grid.computeDistances(goal);
   return grid.safeDistance({p.cast<float>()});
+}
+
+// A layer that has seen, frame after frame, an untraversable line of cells x = 0
+// for y in [-y_extent, y_extent), but for the gap cells y in [gap_lo, gap_hi).
+VisualCostLayer visualWall(int y_extent, int gap_lo, int gap_hi) {
+  VisualCostLayer layer;
+  std::vector<GroundSample> wall;
+  for (int y = -y_extent; y < y_extent; ++y)
+    if (y < gap_lo || y >= gap_hi) wall.push_back({{0.5, y + 0.5}, 0.05f});
+  for (int k = 0; k < layer.params().min_observations; ++k) layer.integrate(wall);
+  return layer;
 }
 
 }  // namespace
@@ -454,4 +466,132 @@ TEST(CoarseGrid, RejectsBadInputAndAnswersInfinityBeforeASearch) {
   empty.computeDistances({0.0, 0.0});
   EXPECT_EQ(empty.width(), 0);
   EXPECT_TRUE(std::isinf(empty.safeDistance({Eigen::Vector2f(0.0f, 0.0f)})));
+}
+
+TEST(CoarseGrid, AVisualWallWithOneGapIsPassedThroughTheGap) {
+  // The robot's graph is one node in open space; the cameras saw a wall 60 m long
+  // between the point and the goal, open only at y in [20, 22).
+  const PlanningGraph g = openSpace();
+  const VisualCostLayer wall = visualWall(30, 20, 22);
+  ASSERT_TRUE(wall.blocked({0.5, 0.5}));
+  ASSERT_FALSE(wall.blocked({0.5, 20.5}));
+  const Eigen::Vector2d p(-8.5, 0.5), goal(9.5, 0.5);
+
+  // Without the layer: the straight line.
+  CoarseGrid plain;
+  plain.build(g);
+  plain.computeDistances(goal);
+  const double straight = plain.safeDistance({p.cast<float>()});
+  EXPECT_NEAR(straight, 18.0, 1e-4);
+
+  // With it: the grid grows over the wall, and the way leads through the gap:
+  // at least the taut string p -> (0, 20) -> (1, 20) -> goal, at most its octile
+  // length.
+  CoarseGrid grid;
+  grid.setVisualCostLayer(&wall);
+  grid.build(g);
+  grid.computeDistances(goal);
+  int ix, iy;
+  ASSERT_TRUE(grid.worldToCell({0.5, -29.5}, ix, iy));
+  EXPECT_TRUE(grid.visuallyBlocked(ix, iy));
+  EXPECT_FALSE(grid.explored(ix, iy));
+  ASSERT_TRUE(grid.worldToCell({0.5, 20.5}, ix, iy));
+  EXPECT_FALSE(grid.visuallyBlocked(ix, iy));
+  const double through_gap = 2.0 * std::hypot(8.5, 19.5) + 1.0;
+  const double d = grid.safeDistance({p.cast<float>()});
+  EXPECT_GE(d, through_gap - 1.0);
+  EXPECT_LE(d, kOctile * through_gap + 2.0);
+  // Round the ends of the wall would be longer still: the gap was taken.
+  const double round_the_end = 2.0 * std::hypot(8.5, 29.5) + 1.0;
+  EXPECT_LT(d, round_the_end - 5.0);
+  // No cell of the wall was entered.
+  for (int y = -30; y < 30; ++y) {
+    if (y == 20 || y == 21) continue;
+    ASSERT_TRUE(grid.worldToCell({0.5, y + 0.5}, ix, iy));
+    EXPECT_TRUE(std::isinf(grid.distance(ix, iy))) << y;
+  }
+  // Closing the gap sends the way round an end of the wall.
+  const VisualCostLayer closed = visualWall(30, 0, 0);
+  grid.setVisualCostLayer(&closed);
+  grid.build(g);
+  grid.computeDistances(goal);
+  const double closed_d = grid.safeDistance({p.cast<float>()});
+  EXPECT_GE(closed_d, round_the_end - 1.0);
+  EXPECT_LE(closed_d, kOctile * round_the_end + 2.0);
+  // Back to no layer: today's grid.
+  grid.setVisualCostLayer(nullptr);
+  grid.build(g);
+  grid.computeDistances(goal);
+  EXPECT_NEAR(grid.safeDistance({p.cast<float>()}), straight, 1e-9);
+}
+
+TEST(CoarseGrid, ALayerWithNothingBlockedChangesNothing) {
+  std::mt19937 rng(5);
+  VisualCostLayer unsure;  // evidence everywhere, but never enough to block
+  std::vector<GroundSample> samples;
+  for (int y = -40; y < 40; ++y)
+    for (int x = -40; x < 40; ++x) samples.push_back({{x + 0.5, y + 0.5}, 0.1f});
+  unsure.integrate(samples);
+  ASSERT_EQ(unsure.numBlocked(), 0u);
+  for (int trial = 0; trial < 10; ++trial) {
+    const PlanningGraph g = randomLayout(rng, 20, 25.0, 8.0);
+    const Eigen::Vector2d goal(60.0 - 12.0 * trial, 7.0 * trial - 30.0);
+    CoarseGrid plain, layered;
+    layered.setVisualCostLayer(&unsure);
+    plain.build(g);
+    layered.build(g);
+    plain.computeDistances(goal);
+    layered.computeDistances(goal);
+    ASSERT_EQ(plain.width(), layered.width());
+    ASSERT_EQ(plain.height(), layered.height());
+    for (int y = 0; y < plain.height(); ++y)
+      for (int x = 0; x < plain.width(); ++x)
+        ASSERT_EQ(plain.distance(x, y), layered.distance(x, y));
+    for (NodeIndex i : g.frontierIndices())
+      EXPECT_EQ(plain.safeDistance(g, i), layered.safeDistance(g, i));
+  }
+}
+
+TEST(CoarseGrid, AFrontierPointInAVisuallyBlockedCellStartsFromTheFreeCellsBesideIt) {
+  const PlanningGraph g = openSpace();
+  const VisualCostLayer wall = visualWall(30, 20, 22);
+  CoarseGrid grid;
+  grid.setVisualCostLayer(&wall);
+  grid.build(g);
+  const Eigen::Vector2d goal(10.5, 0.5), on_wall(0.6, 0.5);
+  grid.computeDistances(goal);
+  int ix, iy;
+  ASSERT_TRUE(grid.worldToCell(on_wall, ix, iy));
+  ASSERT_TRUE(grid.visuallyBlocked(ix, iy));
+  // The cell east of it is free and on the goal's side: about the straight line.
+  const double d = grid.safeDistance({on_wall.cast<float>()});
+  EXPECT_GE(d, (on_wall - goal).norm() - 1e-6);
+  EXPECT_LE(d, (on_wall - goal).norm() + 1.0);
+}
+
+TEST(CoarseGrid, AGoalSeenAsUntraversableIsStillReached) {
+  // The goal object itself looks untraversable: a 5 x 5 m blob around it.
+  VisualCostLayer layer;
+  std::vector<GroundSample> blob;
+  for (int y = -2; y <= 2; ++y)
+    for (int x = 18; x <= 22; ++x) blob.push_back({{x + 0.5, y + 0.5}, 0.0f});
+  for (int k = 0; k < 5; ++k) layer.integrate(blob);
+  const Eigen::Vector2d goal(20.5, 0.5), p(-5.5, 0.5);
+  CoarseGrid grid;
+  grid.setVisualCostLayer(&layer);
+  grid.build(openSpace());
+  grid.computeDistances(goal);
+  EXPECT_NEAR(grid.safeDistance({p.cast<float>()}), 26.0, 1e-4);
+  int ix, iy;
+  ASSERT_TRUE(grid.worldToCell(goal, ix, iy));
+  EXPECT_TRUE(grid.visuallyBlocked(ix, iy));  // opened for that search only
+  // Without the clearance it would be sealed.
+  CoarseGridParams sealed_params;
+  sealed_params.visual_goal_clearance = 0.0;
+  CoarseGrid sealed(sealed_params);
+  sealed.setVisualCostLayer(&layer);
+  sealed.build(openSpace());
+  sealed.computeDistances(goal);
+  EXPECT_TRUE(std::isinf(sealed.safeDistance({p.cast<float>()})));
+  EXPECT_THROW(CoarseGrid(CoarseGridParams{1.0, 10.0, 100, -1.0}), std::invalid_argument);
 }

@@ -6,12 +6,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "wildos_core/planning/visual_cost_layer.h"
+
 namespace wildos {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 // Values of blocked_: the search enters only kFree cells.
-constexpr uint8_t kFree = 0, kExplored = 1, kGuard = 2;
+constexpr uint8_t kFree = 0, kExplored = 1, kGuard = 2, kVisual = 3;
 
 }  // namespace
 
@@ -20,6 +22,8 @@ CoarseGrid::CoarseGrid(const CoarseGridParams& params) : params_(params) {
     throw std::invalid_argument("CoarseGrid: cell_size must be positive");
   if (!(params.margin >= 0.0) || !std::isfinite(params.margin))
     throw std::invalid_argument("CoarseGrid: margin must be >= 0");
+  if (!(params.visual_goal_clearance >= 0.0) || !std::isfinite(params.visual_goal_clearance))
+    throw std::invalid_argument("CoarseGrid: visual_goal_clearance must be >= 0");
   margin_ = std::max(params.margin, params.cell_size);
 }
 
@@ -58,6 +62,13 @@ void CoarseGrid::build(const PlanningGraph& graph) {
       hi = hi.cwiseMax(p.cast<double>());
     }
   }
+  // A wall the cameras saw beyond the graph's extent must be inside the grid to
+  // be walked round.
+  Eigen::Vector2d visual_lo, visual_hi;
+  if (visual_layer_ && visual_layer_->blockedBounds(visual_lo, visual_hi)) {
+    lo = lo.cwiseMin(visual_lo);
+    hi = hi.cwiseMax(visual_hi);
+  }
   const double cs = params_.cell_size;
   origin_ = ((lo.array() - margin_) / cs).floor() * cs;
   const Eigen::Array2d cells = ((hi - origin_).array() + margin_) / cs;
@@ -69,7 +80,46 @@ void CoarseGrid::build(const PlanningGraph& graph) {
   height_ = static_cast<int>(h);
   stride_ = width_ + 2;
   rasteriseExplored(graph);
+  if (visual_layer_) markVisuallyBlocked();
   dist_.assign(blocked_.size(), kInf);
+}
+
+void CoarseGrid::markVisuallyBlocked() {
+  // Only the part of the grid under the layer's window can be blocked; a cell
+  // follows the layer at its centre (the same cell when both use one lattice).
+  const VisualCostLayer& layer = *visual_layer_;
+  const double cs = params_.cell_size;
+  const Eigen::Vector2d lo = (layer.windowOrigin() - origin_) / cs;
+  const double window = layer.windowCells() * layer.cellSize() / cs;
+  const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(window);
+  const int x0 = static_cast<int>(std::max(0.0, std::floor(lo.x())));
+  const int y0 = static_cast<int>(std::max(0.0, std::floor(lo.y())));
+  const int x1 = static_cast<int>(std::min(double(width_), std::ceil(hi.x())));
+  const int y1 = static_cast<int>(std::min(double(height_), std::ceil(hi.y())));
+  for (int iy = y0; iy < y1; ++iy) {
+    uint8_t* row = blocked_.data() + padded(0, iy);
+    for (int ix = x0; ix < x1; ++ix)
+      if (row[ix] == kFree && layer.blocked(cellCenter(ix, iy))) row[ix] = kVisual;
+  }
+}
+
+void CoarseGrid::openVisualGoalRegion(const Eigen::Vector2d& goal) {
+  // The goal is an object, and T_vis often calls an object untraversable: without
+  // this, a goal seen from afar would sit in a blocked blob no path can enter.
+  visual_opened_.clear();
+  const double cs = params_.cell_size, r = params_.visual_goal_clearance;
+  const Eigen::Vector2d g = (goal - origin_) / cs;
+  const int x0 = static_cast<int>(std::max(0.0, std::floor(g.x() - r / cs)));
+  const int y0 = static_cast<int>(std::max(0.0, std::floor(g.y() - r / cs)));
+  const int x1 = static_cast<int>(std::min(double(width_ - 1), std::floor(g.x() + r / cs)));
+  const int y1 = static_cast<int>(std::min(double(height_ - 1), std::floor(g.y() + r / cs)));
+  for (int iy = y0; iy <= y1; ++iy)
+    for (int ix = x0; ix <= x1; ++ix) {
+      const size_t c = padded(ix, iy);
+      if (blocked_[c] != kVisual || (cellCenter(ix, iy) - goal).norm() > r) continue;
+      blocked_[c] = kFree;
+      visual_opened_.push_back(static_cast<uint32_t>(c));
+    }
 }
 
 void CoarseGrid::rasteriseExplored(const PlanningGraph& graph) {
@@ -133,6 +183,7 @@ void CoarseGrid::computeDistances(const Eigen::Vector2d& goal) {
   if (worldToCell(goal, gx, gy)) {
     const size_t cell = padded(gx, gy);
     if (blocked_[cell] == kExplored) openGoalRegion(cell);
+    if (visual_layer_) openVisualGoalRegion(goal);
     seed(cell, (cellCenter(gx, gy) - goal).norm());
   } else {
     const double x_end = origin_.x() + width_ * params_.cell_size;
@@ -156,6 +207,8 @@ void CoarseGrid::computeDistances(const Eigen::Vector2d& goal) {
   }
   for (uint32_t c : opened_) blocked_[c] = kExplored;
   opened_.clear();
+  for (uint32_t c : visual_opened_) blocked_[c] = kVisual;
+  visual_opened_.clear();
 }
 
 void CoarseGrid::openGoalRegion(size_t goal_cell) {

@@ -3,6 +3,8 @@
 // occupancy grid around the graph whose cells inside any node's explored radius
 // are blocked, and one 8-connected Dijkstra from the goal through the unexplored
 // cells that gives every cell its collision-free distance to the goal at once.
+// An optional VisualCostLayer also blocks the unexplored cells the cameras have
+// seen untraversable (a river, a fence line) long before the robot gets there.
 #pragma once
 
 #include <cstddef>
@@ -25,17 +27,31 @@ struct CoarseGridParams {
   // Cells (including a one-cell guard ring) beyond which build() refuses to
   // allocate: 16 M cells is a 4 km x 4 km extent at 1 m, about 130 MB of scratch.
   size_t max_cells = 16000000;
+  // [m] with a visual layer: its blocked cells this close to the goal stay open
+  // for the search, as the goal itself (an object) often looks untraversable.
+  double visual_goal_clearance = 3.0;
 };
+
+class VisualCostLayer;
 
 class CoarseGrid {
  public:
-  // Throws std::invalid_argument on a non-positive cell size or a negative margin.
+  // Throws std::invalid_argument on a non-positive cell size or a negative margin
+  // or visual_goal_clearance.
   explicit CoarseGrid(const CoarseGridParams& params = CoarseGridParams());
+
+  // The layer build() reads from now on (not owned; it must outlive the builds and
+  // not change between build() and the queries). nullptr, the default: none.
+  void setVisualCostLayer(const VisualCostLayer* layer) { visual_layer_ = layer; }
+  const VisualCostLayer* visualCostLayer() const { return visual_layer_; }
 
   // Lays the grid over the bounding box of every node's explored disc and every
   // frontier point, plus the margin (origin snapped to the cell lattice, so the
   // grid does not shift as the graph grows), and marks a cell explored when its
-  // centre lies within a node's explored radius. Forgets earlier distances.
+  // centre lies within a node's explored radius. With a visual layer the grid
+  // also covers the layer's blocked cells (plus the margin), and an unexplored
+  // cell whose centre the layer calls blocked is never entered by the search.
+  // Forgets earlier distances.
   // Throws std::length_error when the grid would exceed max_cells.
   void build(const PlanningGraph& graph);
 
@@ -45,8 +61,9 @@ class CoarseGrid {
   // face it with their Euclidean distance to it (every other border cell is
   // reached through the grid, which never under-estimates). A goal in an
   // explored cell is reached through the explored cells side-connected to it,
-  // and through no other explored cell. Throws std::invalid_argument on a
-  // non-finite goal.
+  // and through no other explored cell; visually blocked cells within
+  // visual_goal_clearance of a goal inside the grid are open. Throws
+  // std::invalid_argument on a non-finite goal.
   void computeDistances(const Eigen::Vector2d& goal);
 
   // d~ of a set of points: min over the points p of the shortest grid path from
@@ -66,6 +83,8 @@ class CoarseGrid {
   bool worldToCell(const Eigen::Vector2d& p, int& ix, int& iy) const;
   Eigen::Vector2d cellCenter(int ix, int iy) const;
   bool explored(int ix, int iy) const { return blocked_[padded(ix, iy)] == 1; }
+  // Unexplored but blocked by the visual layer.
+  bool visuallyBlocked(int ix, int iy) const { return blocked_[padded(ix, iy)] == 3; }
   // Grid-path distance from the cell centre to the goal; +inf when unreachable.
   float distance(int ix, int iy) const { return dist_[padded(ix, iy)]; }
   bool hasDistances() const { return has_distances_; }
@@ -77,6 +96,8 @@ class CoarseGrid {
   size_t padded(int ix, int iy) const { return size_t(iy + 1) * size_t(stride_) + size_t(ix + 1); }
   double pointDistance(const Eigen::Vector2d& p, double best) const;
   void rasteriseExplored(const PlanningGraph& graph);
+  void markVisuallyBlocked();
+  void openVisualGoalRegion(const Eigen::Vector2d& goal);
   void seed(size_t cell, double d);
   void search();
   void openGoalRegion(size_t goal_cell);
@@ -91,12 +112,14 @@ class CoarseGrid {
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
   bool has_distances_ = false;
-  std::vector<uint8_t> blocked_;      // 0 free, 1 explored, 2 guard ring
+  const VisualCostLayer* visual_layer_ = nullptr;
+  std::vector<uint8_t> blocked_;      // 0 free, 1 explored, 2 guard ring, 3 visually blocked
   std::vector<float> dist_;           // padded layout
   std::vector<int32_t> span_counts_;  // per-row difference array of the disc spans
   std::vector<uint8_t> settled_;      // padded layout, scratch of the search
   std::vector<Seed> seeds_;
   std::vector<uint32_t> opened_;      // explored cells opened for the current search
+  std::vector<uint32_t> visual_opened_;  // visually blocked cells opened for it
   std::vector<uint32_t> buckets_[3];  // the search front, by floor(d / cell_size) mod 3
 };
 
