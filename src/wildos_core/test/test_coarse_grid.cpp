@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "wildos_core/planning/coarse_grid.h"
+#include "wildos_core/planning/scored_graph_planner.h"
 #include "wildos_core/planning/visual_cost_layer.h"
 
 using namespace wildos;
@@ -594,4 +595,13 @@ TEST(CoarseGrid, AGoalSeenAsUntraversableIsStillReached) {
   sealed.computeDistances(goal);
   EXPECT_TRUE(std::isinf(sealed.safeDistance({p.cast<float>()})));
   EXPECT_THROW(CoarseGrid(CoarseGridParams{1.0, 10.0, 100, -1.0}), std::invalid_argument);
+}
+
+TEST(CoarseGrid, ThePlannerForwardsItsVisualLayerToTheGrid) {
+  ScoredGraphPlanner planner;
+  const VisualCostLayer wall = visualWall(30, 20, 22);
+  planner.setVisualCostLayer(&wall);
+  EXPECT_EQ(planner.coarseGrid().visualCostLayer(), &wall);
+  planner.setVisualCostLayer(nullptr);
+  EXPECT_EQ(planner.coarseGrid().visualCostLayer(), nullptr);
 }

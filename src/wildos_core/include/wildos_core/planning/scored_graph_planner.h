@@ -138,6 +138,8 @@ class ScoredGraphPlanner {
   void resetCommitment() { commitment_.reset(); }
   // The grid of the last plan that needed one (for visualisation and tests).
   const CoarseGrid& coarseGrid() const { return grid_; }
+  // Long-range visual evidence for d~ (not owned, must outlive the plans; nullptr: none).
+  void setVisualCostLayer(const VisualCostLayer* layer) { grid_.setVisualCostLayer(layer); }
 
  private:
   struct QueueEntry {
