@@ -73,13 +73,17 @@ if(benchmark_FOUND)
   add_executable(navgraph_benchmark bench/navgraph_benchmark.cpp)
   target_link_libraries(navgraph_benchmark wildos_core benchmark::benchmark)
   add_executable(planner_benchmark bench/planner_benchmark.cpp)
-  target_link_libraries(planner_benchmark wildos_core benchmark::benchmark)
+  target_include_directories(planner_benchmark PRIVATE ${OpenCV_INCLUDE_DIRS} test)  # the rig
+  target_link_libraries(planner_benchmark wildos_core ${OpenCV_LIBS} benchmark::benchmark)
   add_executable(triangulation_benchmark bench/triangulation_benchmark.cpp)
   target_include_directories(triangulation_benchmark PRIVATE test)  # the synthetic views
   target_link_libraries(triangulation_benchmark wildos_core benchmark::benchmark)
   add_executable(scoring_benchmark bench/scoring_benchmark.cpp)
   target_include_directories(scoring_benchmark PRIVATE ${OpenCV_INCLUDE_DIRS} test)
   target_link_libraries(scoring_benchmark wildos_core ${OpenCV_LIBS} benchmark::benchmark)
+  add_executable(visual_cost_layer_benchmark bench/visual_cost_layer_benchmark.cpp)
+  target_include_directories(visual_cost_layer_benchmark PRIVATE ${OpenCV_INCLUDE_DIRS} test)
+  target_link_libraries(visual_cost_layer_benchmark wildos_core ${OpenCV_LIBS} benchmark::benchmark)
 endif()
 
 install(TARGETS wildos_core navgraph_demo triangulate score_frame

@@ -3,7 +3,8 @@
 // 1,000 and 10,000 nodes grown by NavGraph along the kilometre-long forest route
 // of the navigation-graph benchmark, with 100 or 1,000 frontier nodes (and all of
 // the frontiers the graph has), for a goal ahead of the robot and one behind it;
-// and the copy of a NavGraph into a PlanningGraph.
+// and the copy of a NavGraph into a PlanningGraph. BM_PlanVisualWall: the same plan
+// with and without a VisualCostLayer that holds a river the cameras saw ahead.
 //
 // Why grown graphs rather than synthesised layouts: the planner's cost depends on
 // the node density (about 10 nodes per metre of route), the degree (about 40
@@ -19,7 +20,9 @@
 #include <benchmark/benchmark.h>
 
 #include "wildos_core/graph/nav_graph.h"
+#include "scoring_scenes.h"
 #include "wildos_core/planning/scored_graph_planner.h"
+#include "wildos_core/planning/visual_cost_layer.h"
 #include "wildos_core/synthetic/rolling_map.h"
 #include "wildos_core/synthetic/synthetic_scene.h"
 
@@ -123,6 +126,76 @@ BENCHMARK(BM_Plan)
     ->Args({10000, 0, 0})
     ->Args({1000, 100, 1})
     ->Args({10000, 1000, 1})
+    ->Args({10000, 0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+
+// A river 10 m wide, 20-30 m ahead of the robot (+x, where the route and the far
+// goal lie) and 300 m long across the route, with a 6 m ford 40 m to its left,
+// as the simulator's rig (three 270 x 480 cameras, 70 deg, yaw -60 / 0 / +60 deg,
+// 0.7 m up) sees it in five frames over the last 16 m of the drive; then the
+// graph's explored discs contradict it, as the ROS layer would.
+std::unique_ptr<VisualCostLayer> riverAhead(const Grown& grown, const PlanningGraph& graph) {
+  auto layer = std::make_unique<VisualCostLayer>();
+  const Eigen::Vector2d robot = grown.robot;
+  auto inRiver = [&](const Eigen::Vector2d& p) {
+    const Eigen::Vector2d d = p - robot;
+    const bool ford = d.y() >= 40.0 && d.y() <= 46.0;
+    return d.x() >= 20.0 && d.x() <= 30.0 && std::abs(d.y()) <= 150.0 && !ford;
+  };
+  const double mount = 0.7, hfov = 70.0 * M_PI / 180.0, side = 60.0 * M_PI / 180.0;
+  for (int k = 4; k >= 0; --k) {
+    const Eigen::Vector2d base = robot - Eigen::Vector2d(4.0 * k, 0.0);
+    std::vector<PinholeCamera> cams;
+    std::vector<cv::Mat> images;
+    for (int i = 0; i < 3; ++i) {
+      const double yaw = (i - 1) * side;
+      cams.push_back(scenes::forwardCamera(270, 480, {base.x(), base.y(), mount}, yaw, 0.0, hfov));
+      const int horizon = scenes::horizonRow(cams.back());
+      cv::Mat T = scenes::realisticMaps(270, 480, horizon, uint32_t(31 + i)).T;
+      const Eigen::Matrix3d M = cams.back().pose().linear() * cams.back().K().inverse();
+      for (int r = 0; r < T.rows; ++r)
+        for (int c = 0; c < T.cols; ++c) {
+          const Eigen::Vector3d ray = M * Eigen::Vector3d(c, r, 1.0);
+          if (ray.z() >= 0.0) continue;
+          if (inRiver(base + mount / -ray.z() * ray.head<2>())) T.at<float>(r, c) = 0.1f;
+        }
+      images.push_back(T);
+    }
+    std::vector<TraversabilityView> views;
+    for (int i = 0; i < 3; ++i) views.push_back({cams[i], &images[i]});
+    layer->integrate(views, base, 0.0);
+  }
+  layer->contradict(graph);
+  return layer;
+}
+
+// Args: nodes, frontier nodes (0 = all), with the layer (0 = none); goal 300 m ahead.
+void BM_PlanVisualWall(benchmark::State& state) {
+  const Grown& grown = grownGraphs().at(static_cast<size_t>(state.range(0)));
+  const PlanningGraph graph = planningGraph(grown.graph, static_cast<size_t>(state.range(1)));
+  const Eigen::Vector2d goal = grown.robot + Eigen::Vector2d(300.0, 50.0);
+  static const std::unique_ptr<VisualCostLayer> layer = riverAhead(grown, graph);
+  ScoredGraphPlanner planner;
+  if (state.range(2)) planner.setVisualCostLayer(layer.get());
+  PlanResult result;
+  for (auto _ : state) {
+    result = planner.plan(graph, grown.robot, goal);
+    benchmark::DoNotOptimize(result.cost);
+  }
+  state.counters["nodes"] = static_cast<double>(graph.numNodes());
+  state.counters["frontiers"] = static_cast<double>(graph.numFrontierNodes());
+  state.counters["layer_blocked"] = static_cast<double>(layer->numBlocked());
+  state.counters["grid_cells"] =
+      static_cast<double>(planner.coarseGrid().width()) * planner.coarseGrid().height();
+  state.counters["cost"] = result.cost;
+}
+BENCHMARK(BM_PlanVisualWall)
+    ->ArgNames({"nodes", "frontiers", "layer"})
+    ->Args({10000, 1000, 0})
+    ->Args({10000, 1000, 1})
+    ->Args({10000, 0, 0})
     ->Args({10000, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
