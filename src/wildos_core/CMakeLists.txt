@@ -32,6 +32,7 @@ add_library(wildos_core
   src/synthetic/rolling_map.cpp
   src/planning/planning_graph.cpp
   src/planning/coarse_grid.cpp
+  src/planning/visual_cost_layer.cpp
   src/planning/scored_graph_planner.cpp
   src/planning/goal_supervisor.cpp
   src/planning/decision_trace.cpp
@@ -74,13 +75,17 @@ if(benchmark_FOUND)
   add_executable(navgraph_benchmark bench/navgraph_benchmark.cpp)
   target_link_libraries(navgraph_benchmark wildos_core benchmark::benchmark)
   add_executable(planner_benchmark bench/planner_benchmark.cpp)
-  target_link_libraries(planner_benchmark wildos_core benchmark::benchmark)
+  target_include_directories(planner_benchmark PRIVATE ${OpenCV_INCLUDE_DIRS} test)  # the rig
+  target_link_libraries(planner_benchmark wildos_core ${OpenCV_LIBS} benchmark::benchmark)
   add_executable(triangulation_benchmark bench/triangulation_benchmark.cpp)
   target_include_directories(triangulation_benchmark PRIVATE test)  # the synthetic views
   target_link_libraries(triangulation_benchmark wildos_core benchmark::benchmark)
   add_executable(scoring_benchmark bench/scoring_benchmark.cpp)
   target_include_directories(scoring_benchmark PRIVATE ${OpenCV_INCLUDE_DIRS} test)
   target_link_libraries(scoring_benchmark wildos_core ${OpenCV_LIBS} benchmark::benchmark)
+  add_executable(visual_cost_layer_benchmark bench/visual_cost_layer_benchmark.cpp)
+  target_include_directories(visual_cost_layer_benchmark PRIVATE ${OpenCV_INCLUDE_DIRS} test)
+  target_link_libraries(visual_cost_layer_benchmark wildos_core ${OpenCV_LIBS} benchmark::benchmark)
 endif()
 
 install(TARGETS wildos_core navgraph_demo triangulate score_frame
@@ -95,7 +100,7 @@ if(CATKIN_ENABLE_TESTING)
                 triangulation_view robust_ray_intersection lidar_localisation goal_triangulator
                 reference_goal_triangulator estimate_confirmation estimate_gate
                 pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer
-                frontier_score_memory)
+                frontier_score_memory visual_cost_layer)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_include_directories(test_${name} PRIVATE test ${OpenCV_INCLUDE_DIRS})
     target_link_libraries(test_${name} wildos_core gtest_main ${OpenCV_LIBS})
