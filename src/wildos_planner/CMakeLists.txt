@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs wildos_msgs wildos_core)
+  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs wildos_msgs wildos_core wildos_scoring)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(

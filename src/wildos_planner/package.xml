@@ -16,6 +16,7 @@
   <depend>visualization_msgs</depend>
   <depend>wildos_msgs</depend>
   <depend>wildos_core</depend>
+  <depend>wildos_scoring</depend>
   <test_depend>rostest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

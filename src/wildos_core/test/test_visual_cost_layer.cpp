@@ -195,6 +195,43 @@ TEST(VisualCostLayer, ARiverAt30To40MetresBlocksItsCellsAndNothingElse) {
   EXPECT_GT(ground_cells, 1500);
 }
 
+TEST(VisualCostLayer, WithOcclusionAnObstacleMarksItsBaseNotTheGroundBehindIt) {
+  // A wall 20 m ahead, taller than the camera: in its columns every pixel from its base
+  // up to the horizon looks untraversable. On flat ground those pixels would lie 20-80 m
+  // away: a false wall behind it. A river (flat) still counts whole with occlusion.
+  const RiverScene scene;
+  cv::Mat T = scene.dry_T.clone();
+  const Eigen::Matrix3d M = scene.cam.pose().linear() * scene.cam.K().inverse();
+  const double height = scene.cam.position().z() - scene.ground_z;
+  for (int r = 0; r < T.rows; ++r)
+    for (int c = 200; c < 280; ++c) {
+      const Eigen::Vector3d ray = M * Eigen::Vector3d(c, r, 1.0);
+      if (ray.z() >= 0.0 || height / -ray.z() * ray.head<2>().norm() >= 20.0) T.at<float>(r, c) = 0.1f;
+    }
+  VisualCostLayerParams with = riverParams(), without = riverParams();
+  with.occlusion = true;
+  VisualCostLayer occluding(with), naive(without);
+  for (int k = 0; k < 3; ++k) {
+    occluding.integrate({{scene.cam, &T}}, scene.robot(), scene.ground_z);
+    naive.integrate({{scene.cam, &T}}, scene.robot(), scene.ground_z);
+  }
+  // Straight along the tree's bearing (the image centre column is the camera's yaw).
+  const Eigen::Vector2d ahead(std::cos(scene.yaw), std::sin(scene.yaw));
+  const Eigen::Vector2d base = scene.robot() + 20.5 * ahead, behind = scene.robot() + 45.0 * ahead;
+  EXPECT_TRUE(occluding.blocked(base)) << occluding.logOdds(base) << " " << occluding.observations(base);
+  EXPECT_TRUE(naive.blocked(behind));          // the false wall
+  EXPECT_FALSE(occluding.blocked(behind));     // hidden: no evidence at all
+  EXPECT_EQ(occluding.observations(behind), 0);
+  // Ground beside the tree is seen as before.
+  const Eigen::Vector2d beside = scene.robot() + 45.0 * Eigen::Vector2d(std::cos(scene.yaw + 0.3),
+                                                                      std::sin(scene.yaw + 0.3));
+  EXPECT_EQ(occluding.observations(beside), 3);
+  EXPECT_FALSE(occluding.blocked(beside));
+  VisualCostLayer river(with);
+  for (int k = 0; k < 3; ++k) scene.observe(river, scene.river_T);
+  EXPECT_TRUE(river.blocked(scene.robot() + 35.0 * ahead));
+}
+
 TEST(VisualCostLayer, TheSkyAboveTheHorizonAddsNoEvidence) {
   // T_vis = 0 above the horizon, traversable ground below, and a range limit far
   // beyond any ground ray: only the ground may be seen, and it is free.

@@ -15,6 +15,15 @@ coarse_margin: 10.0     # [m] around the graph
 commitment: true        # hold the chosen frontier against oscillation (measured: docs/RESULTS.md)
 commitment_cost_ratio: 1.2
 commitment_radius: 10.0 # [m] a frontier this near the held one inherits its commitment (authors' hold: 10 m)
+# Long-range visual traversability (PlannerNodelet's VisualCostLayer; beyond the paper): T_vis of
+# the cameras projected onto flat ground beyond the local map, fused over frames; d~ never passes
+# what it marks untraversable with confidence. rviz: visual_cost (OccupancyGrid).
+visual_layer: true
+visual_r_min: 8.0        # [m] nearer, the local map knows better
+visual_r_max: 80.0       # [m] farther, flat ground stops holding
+visual_stride: 4         # [px] one sample per 4 x 4 pixel block
+visual_tau_block: 0.5    # a cell's mean T_vis below this is evidence of "untraversable"
+visual_occlusion: true   # a run of untraversable pixels up to the horizon (a wall, a tree) counts at its base only
 # Blacklisting (PlannerNodelet)
 progress_timeout: 20.0  # [s] without progress_distance of robot motion
 progress_distance: 1.0  # [m]

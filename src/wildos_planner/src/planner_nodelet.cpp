@@ -7,11 +7,14 @@
 
 #include <boost/make_shared.hpp>
 #include <geometry_msgs/PointStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <visualization_msgs/MarkerArray.h>
 #include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/PlanningDecision.h>
+
+#include "wildos_scoring/vision_maps_conversion.h"
 
 namespace wildos_planner {
 namespace {
@@ -99,6 +102,23 @@ void PlannerNodelet::onInit() {
     NODELET_ERROR("%s; goal supervision with its defaults", e.what());
     goals_.emplace();
   }
+  bool visual_layer = false;
+  pnh.param("visual_layer", visual_layer, visual_layer);
+  if (visual_layer) {
+    wildos::VisualCostLayerParams v;
+    pnh.param("visual_r_min", v.r_min, v.r_min);
+    pnh.param("visual_r_max", v.r_max, v.r_max);
+    pnh.param("visual_stride", v.stride, v.stride);
+    pnh.param("visual_tau_block", v.tau_block, v.tau_block);
+    pnh.param("visual_occlusion", v.occlusion, true);
+    pnh.param("visual_window", v.window_size, v.window_size);
+    pnh.param("coarse_cell_size", v.cell_size, v.cell_size);
+    try {
+      visual_layer_.emplace(v);
+    } catch (const std::invalid_argument& e) {
+      NODELET_ERROR("%s; planning without the visual layer", e.what());
+    }
+  }
   std::string decision_log;
   pnh.param<std::string>("decision_log", decision_log, "");
   if (!decision_log.empty()) {
@@ -124,6 +144,12 @@ void PlannerNodelet::onInit() {
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("planner_markers", 1, true);
   decision_pub_ = nh.advertise<wildos_msgs::PlanningDecision>("planning_decision", 10);
   given_up_pub_ = nh.advertise<geometry_msgs::PointStamped>("goal_given_up", 10);
+  if (visual_layer_) {
+    visual_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("visual_cost", 1, true);
+    vision_sub_ = nh.subscribe("vision_maps", 1, &PlannerNodelet::onVisionMaps, this);
+    NODELET_INFO("visual layer: T_vis beyond %.0f m up to %.0f m on %.0f m cells blocks d~",
+                 visual_layer_->params().r_min, visual_layer_->params().r_max, visual_layer_->cellSize());
+  }
   reset_srv_ = pnh.advertiseService("reset", &PlannerNodelet::onReset, this);
   prior_sub_ = nh.subscribe("prior_goal", 1, &PlannerNodelet::onPriorGoal, this);
   estimate_sub_ = nh.subscribe("goal_estimate", 1, &PlannerNodelet::onGoalEstimate, this);
@@ -180,6 +206,56 @@ void PlannerNodelet::onGoalEstimateSource(const std_msgs::String::ConstPtr& sour
   goal_event_ = "goal estimate withdrawn by the triangulation";
   NODELET_INFO("goal estimate (%.1f, %.1f) withdrawn by the triangulation; planning on %s again",
                g.x(), g.y(), goals_->goal().source.c_str());
+}
+
+void PlannerNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!have_ground_) return;  // the robot's ground height comes with the first graph
+  if (msg->header.frame_id != fixed_frame_) {
+    NODELET_ERROR_THROTTLE(kThrottle, "vision maps in frame '%s', not '%s'; not in the visual layer",
+                           msg->header.frame_id.c_str(), fixed_frame_.c_str());
+    return;
+  }
+  std::vector<std::string> errors;
+  const std::vector<wildos_scoring::CameraMaps> maps = wildos_scoring::toCameraMaps(*msg, errors);
+  for (const std::string& e : errors) NODELET_ERROR_THROTTLE(kThrottle, "visual layer: %s; skipping that camera", e.c_str());
+  if (maps.empty()) return;
+  std::vector<wildos::TraversabilityView> views;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const wildos_scoring::CameraMaps& m : maps) {
+    views.push_back({m.camera, &m.traversability});
+    centre += m.camera.position().head<2>();
+  }
+  try {
+    visual_layer_->integrate(views, centre / static_cast<double>(maps.size()), ground_height_);
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR_THROTTLE(kThrottle, "visual layer refused these vision maps (%s); skipping them", e.what());
+  }
+}
+
+void PlannerNodelet::publishVisualLayer(const std_msgs::Header& header) {
+  // At most once a second: the grid is 400 x 400 cells.
+  if (!visual_published_.isZero() && header.stamp >= visual_published_ &&
+      (header.stamp - visual_published_).toSec() < 1.0)
+    return;
+  visual_published_ = header.stamp;
+  auto grid = boost::make_shared<nav_msgs::OccupancyGrid>();
+  grid->header = header;
+  grid->header.frame_id = fixed_frame_;
+  const wildos::VisualCostLayer& layer = *visual_layer_;
+  const int n = layer.windowCells();
+  grid->info.resolution = static_cast<float>(layer.cellSize());
+  grid->info.width = grid->info.height = static_cast<uint32_t>(n);
+  grid->info.origin.position = point(layer.windowOrigin());
+  grid->info.origin.orientation.w = 1.0;
+  grid->data.resize(size_t(n) * size_t(n), -1);
+  for (int iy = 0; iy < n; ++iy)
+    for (int ix = 0; ix < n; ++ix) {
+      if (layer.observationsAt(ix, iy) == 0) continue;  // unknown
+      const double p = 1.0 / (1.0 + std::exp(-layer.logOddsAt(ix, iy)));
+      grid->data[size_t(iy) * n + ix] = layer.blockedAt(ix, iy) ? 100 : static_cast<int8_t>(std::lround(90.0 * p));
+    }
+  visual_pub_.publish(grid);
 }
 
 void PlannerNodelet::onGoalEstimateEvidence(const std_msgs::String::ConstPtr& evidence) {
@@ -258,6 +334,15 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
                           "bins; those nodes plan with s_def", bad_scores, n_bins);
   problem.blacklist.assign(blacklist_.begin(), blacklist_.end());
   problem.blacklisted_regions = blacklisted_regions_;
+  if (std::isfinite(graph.robot_position.z)) {
+    ground_height_ = graph.robot_position.z;
+    have_ground_ = true;
+  }
+  if (visual_layer_) {
+    visual_layer_->contradict(problem.graph);  // geometry wins where the graph has been
+    problem.visual_layer = &*visual_layer_;
+    if (visual_pub_.getNumSubscribers() > 0) publishVisualLayer(graph.header);
+  }
   problem.blacklist_radius = blacklist_radius_;
 
   PlannerStatus result = PlannerStatus::kInvalidProblem;

@@ -35,6 +35,7 @@ PlannerStatus ScoredGraphPlannerPlugin::solve(const TerminationCondition& done) 
   if (!planner_) configure({});
   if (done && done()) return PlannerStatus::kTimeout;
   planner_->setBlacklist(problem_.blacklist);
+  planner_->setVisualCostLayer(problem_.visual_layer);
   try {
     result_ = planner_->plan(problem_.graph, problem_.robot, problem_.goal, problem_.goal_mode);
   } catch (const std::exception& e) {  // e.g. a goal so far away the coarse grid would not fit

@@ -194,13 +194,14 @@ size_t VisualCostLayer::splatView(const TraversabilityView& view, double ground_
   const Eigen::Vector2d cam_xy = c.head<2>();
   const Eigen::Vector2d to_cells = (cam_xy - windowOrigin()) / cs;
   const double half_block = 0.5 * (s - 1);
+  if (params_.occlusion) hideBehindTallObstacles(block_rows, block_cols, s * s);
   size_t samples = 0;
   for (int by = 0; by < block_rows; ++by) {
     const double v = by * s + half_block;
     const Eigen::Vector3d row_ray = M.col(1) * v + M.col(2);
     for (int bx = 0; bx < block_cols; ++bx) {
       const size_t block = size_t(by) * block_cols + bx;
-      if (block_counts_per_block_[block] == 0) continue;  // all sky
+      if (block_counts_per_block_[block] == 0) continue;  // all sky, or hidden
       const double u = bx * s + half_block;
       const Eigen::Vector3d ray = row_ray + M.col(0) * u;
       const double planar = ray.head<2>().norm();
@@ -225,6 +226,30 @@ size_t VisualCostLayer::splatView(const TraversabilityView& view, double ground_
     }
   }
   return samples;
+}
+
+void VisualCostLayer::hideBehindTallObstacles(int block_rows, int block_cols, int block_pixels) {
+  auto count = [&](int by, int bx) -> int& { return block_counts_per_block_[size_t(by) * block_cols + bx]; };
+  auto untraversable = [&](int by, int bx) {
+    return count(by, bx) > 0 && block_means_[size_t(by) * block_cols + bx] < params_.tau_block;
+  };
+  for (int bx = 0; bx < block_cols; ++bx) {
+    for (int by = block_rows - 1; by >= 0; --by) {  // from the near ground up
+      if (!untraversable(by, bx)) continue;
+      int top = by;  // the run of untraversable blocks by .. top
+      while (top > 0 && untraversable(top - 1, bx)) --top;
+      // A run up to the horizon stands taller than the camera: only its base is on the
+      // ground, and it hides the rest of the column. A run that ends in traversable
+      // ground below the horizon lies flat (a river) and counts whole.
+      const bool tall = top == 0 || count(top - 1, bx) == 0 || count(top, bx) < block_pixels;
+      if (!tall) {
+        by = top;
+        continue;
+      }
+      for (int h = by - 1; h >= 0; --h) count(h, bx) = 0;
+      break;
+    }
+  }
 }
 
 void VisualCostLayer::splatQuad(const Eigen::Vector2d (&q)[4], float t_vis) {

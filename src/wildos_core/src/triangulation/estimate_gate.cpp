@@ -58,7 +58,7 @@ bool EstimateGate::replaces(const EstimateEvidence& c, const std::optional<Estim
   }
   const double moved = (c.position - current->position).head<2>().norm();
   if (moved <= params_.same_goal_radius) {
-    why = format("the same goal, moved %.1f m%s", moved, "");
+    why = format("the same goal, moved %.1f m (%.0f m allowed)", moved, params_.same_goal_radius);
     return true;
   }
   const double ec = evidence(c), eo = evidence(*current);

@@ -36,6 +36,9 @@ struct PlanningProblem {
   // frontiers within blacklist_radius of these.
   std::vector<Eigen::Vector2d> blacklisted_regions;
   double blacklist_radius = 5.0;
+  // Long-range visual traversability for d~ (the nodelet's, alive while it plans; none:
+  // geometry only). Planners that have no use for it ignore it.
+  const wildos::VisualCostLayer* visual_layer = nullptr;
 };
 
 // OMPL: PlannerStatus, plus what exploration adds.

@@ -25,9 +25,11 @@
 #include <wildos_msgs/NavGraph.h>
 #include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/ScoredNavGraph.h>
+#include <wildos_msgs/VisionMaps.h>
 
 #include "wildos_core/planning/decision_trace.h"
 #include "wildos_core/planning/goal_supervisor.h"
+#include "wildos_core/planning/visual_cost_layer.h"
 #include "wildos_planner/global_planner.h"
 
 namespace wildos_planner {
@@ -45,6 +47,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   void onGoalEstimate(const geometry_msgs::PoseStamped::ConstPtr& goal);
   // "none" (the triangulation reset, e.g. its goal was not the object): back to g0.
   void onGoalEstimateSource(const std_msgs::String::ConstPtr& source);
+  // Long-range visual traversability: T_vis of every camera into the visual layer.
+  void onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg);
+  void publishVisualLayer(const std_msgs::Header& header);
   // Why the triangulation's goal is the goal: the cause of a goal switch in the trace.
   void onGoalEstimateEvidence(const std_msgs::String::ConstPtr& evidence);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
@@ -78,10 +83,16 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::set<wildos::NodeId> blacklist_;
   std::vector<Eigen::Vector2d> blacklisted_regions_;
   wildos::DecisionTrace trace_;
+  std::optional<wildos::VisualCostLayer> visual_layer_;  // ~visual_layer
+  double ground_height_ = 0.0;   // [m] the robot's base in the fixed frame (the last graph's)
+  bool have_ground_ = false;
+  ros::Time visual_published_;
   std::ofstream decision_log_;  // decisions.jsonl, when ~decision_log names a file
 
+  ros::Subscriber vision_sub_;
   ros::Subscriber graph_sub_, prior_sub_, estimate_sub_, estimate_source_sub_, estimate_evidence_sub_;
-  ros::Publisher path_pub_, local_goal_pub_, status_pub_, marker_pub_, decision_pub_, given_up_pub_;
+  ros::Publisher path_pub_, local_goal_pub_, status_pub_, marker_pub_, decision_pub_, given_up_pub_,
+      visual_pub_;
   ros::ServiceServer reset_srv_;
 };
 

@@ -32,6 +32,13 @@ struct VisualCostLayerParams {
   // look at the ground (sky pixels of a block across the horizon are left out).
   int stride = 4;
   double tau_block = 0.5;  // a cell's mean T_vis below this is evidence for "untraversable"
+  // In each image column, a run of untraversable blocks that reaches the horizon is an
+  // obstacle taller than the camera (a tree, a wall, a fence higher than the mount):
+  // only its lowest block stands on the ground and it hides the rest of the column —
+  // its upper pixels would otherwise project onto the ground behind it as a false wall.
+  // A run that ends in traversable ground below the horizon lies flat (a river) and
+  // counts whole. false: every block counts.
+  bool occlusion = false;
   float hit_log_odds = 0.7f;    // added by a frame that sees the cell untraversable
   float miss_log_odds = -0.4f;  // added by a frame that sees it traversable
   float min_log_odds = -2.0f;   // clamps: old evidence can be overturned in a few frames
@@ -138,6 +145,8 @@ class VisualCostLayer {
            observations_[i] >= params_.min_observations;
   }
   void validate(const TraversabilityView& view) const;
+  // With occlusion: zeroes the counts of the blocks hidden behind tall obstacles.
+  void hideBehindTallObstacles(int block_rows, int block_cols, int block_pixels);
   size_t splatView(const TraversabilityView& view, double ground_height);
   // Adds one footprint (a convex quadrilateral in window-cell coordinates) to the
   // frame's sums of every cell it overlaps.
