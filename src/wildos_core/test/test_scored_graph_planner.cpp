@@ -8,6 +8,7 @@
 
 #include "wildos_core/graph/nav_graph.h"
 #include "wildos_core/planning/scored_graph_planner.h"
+#include "wildos_core/planning/visual_cost_layer.h"
 #include "wildos_core/synthetic/synthetic_scene.h"
 
 using namespace wildos;
@@ -730,6 +731,28 @@ TEST(ScoredGraphPlanner, SearchAroundAReachedGoalExploresItsNearestFrontiers) {
   PlanningGraph done;
   done.addNode(0, {0.5, 0.5}, 3.0f, false);
   EXPECT_EQ(planner.plan(done, goal, goal, GoalMode::kSearchAround).status, PlanStatus::kExhausted);
+}
+
+TEST(ScoredGraphPlanner, FallsBackToGeometryWhenTheVisualLayerLeavesNoWay) {
+  // A closed visual ring around the goal (seen three times): no frontier has a way in.
+  TwoFrontiers t;
+  VisualCostLayer layer;
+  std::vector<GroundSample> ring;
+  for (int k = 0; k < 360; ++k) {
+    const double a = k * M_PI / 180.0;
+    ring.push_back({t.goal + 6.0 * Eigen::Vector2d(std::cos(a), std::sin(a)), 0.0f});
+  }
+  layer.recenter(t.goal);
+  for (int k = 0; k < 3; ++k) layer.integrate(ring);
+  ScoredGraphPlanner planner;
+  const PlanResult plain = planner.plan(t.graph, t.robot, t.goal);
+  planner.setVisualCostLayer(&layer);
+  const PlanResult r = planner.plan(t.graph, t.robot, t.goal);
+  EXPECT_EQ(r.status, PlanStatus::kApproximateSolution);
+  EXPECT_TRUE(r.visual_layer_ignored);
+  EXPECT_EQ(r.chosen_frontier, plain.chosen_frontier);
+  EXPECT_NEAR(r.cost, plain.cost, 1e-6);
+  EXPECT_FALSE(plain.visual_layer_ignored);
 }
 
 TEST(ScoredGraphPlanner, RejectsParametersOutsideTheirDomain) {

@@ -424,6 +424,10 @@ void PlannerNodelet::recordDecision(wildos::DecisionRecord& d, const PlannerData
   d.chosen = data.chosen;
   d.runner_up = data.runner_up;
   d.held_by_commitment = data.held_by_commitment;
+  d.visual_layer_ignored = data.visual_layer_ignored;
+  if (d.visual_layer_ignored)
+    NODELET_WARN_THROTTLE(30.0, "the visual layer leaves no frontier a way to the goal; planning on "
+                          "geometry alone while it does");
   d.goal_event = goal_event_;
   goal_event_.clear();
   trace_.add(d);

@@ -73,6 +73,7 @@ PlannerData ScoredGraphPlannerPlugin::plannerData() const {
   data.chosen = result_.chosen;
   data.runner_up = result_.runner_up;
   data.held_by_commitment = result_.held_by_commitment;
+  data.visual_layer_ignored = result_.visual_layer_ignored;
   return data;
 }
 

@@ -60,8 +60,6 @@ void DecisionTrace::add(DecisionRecord& r) {
         (r.chosen->position - l.chosen->position).norm() > params_.frontier_separation) {
       r.frontier_switch = true;
       if (!r.goal_switch) {
-        const bool gone = !l.runner_up || true;
-        (void)gone;
         r.why = r.blacklisted.empty() ? "frontier " + std::to_string(l.chosen->id) + " -> " +
                                             std::to_string(r.chosen->id) + " (cheaper now)"
                                       : "frontier " + std::to_string(l.chosen->id) +
@@ -98,6 +96,7 @@ std::string toJsonLine(const DecisionRecord& r) {
                   {"chosen", choice(r.chosen)},
                   {"runner_up", choice(r.runner_up)},
                   {"held_by_commitment", r.held_by_commitment},
+                  {"visual_layer_ignored", r.visual_layer_ignored},
                   {"blacklisted", blacklisted},
                   {"rejected_goals", rejected},
                   {"first", r.first},

@@ -140,6 +140,20 @@ void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::V
   // One search from the goal gives d~ of every frontier (DESIGN principle 6).
   grid_.build(graph);
   grid_.computeDistances(goal);
+  // Vision is a preference, not a proof: when what it blocks leaves no frontier a way
+  // to the goal (a false wall, or a barrier whose opening it has not seen), d~ falls
+  // back to geometry alone rather than stop the robot.
+  if (const VisualCostLayer* layer = grid_.visualCostLayer()) {
+    bool any = false;
+    for (NodeIndex i : frontiers) any = any || std::isfinite(grid_.safeDistance(graph, i));
+    if (!any) {
+      grid_.setVisualCostLayer(nullptr);
+      grid_.build(graph);
+      grid_.computeDistances(goal);
+      grid_.setVisualCostLayer(layer);
+      result.visual_layer_ignored = true;
+    }
+  }
   result.frontier_edges.reserve(frontiers.size());
   for (NodeIndex i : frontiers) {
     const PlanningNode& v = graph.node(i);

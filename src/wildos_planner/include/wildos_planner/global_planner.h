@@ -71,6 +71,7 @@ struct PlannerData {
   // For the decision trace: the chosen exit's cost terms, the runner-up, the commitment.
   std::optional<wildos::FrontierChoice> chosen, runner_up;
   bool held_by_commitment = false;
+  bool visual_layer_ignored = false;  // it left no way to the goal: geometry alone planned
 };
 
 class GlobalPlanner {

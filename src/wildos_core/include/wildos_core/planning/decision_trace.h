@@ -26,6 +26,7 @@ struct DecisionRecord {
   std::string status;       // the planner's status name
   std::optional<FrontierChoice> chosen, runner_up;
   bool held_by_commitment = false;
+  bool visual_layer_ignored = false;  // it left no way to the goal this cycle
   std::vector<NodeId> blacklisted;                 // frontier nodes blacklisted this cycle
   std::vector<Eigen::Vector2d> rejected_goals;     // goals given up this cycle
   std::string goal_event;   // why the goal changed this cycle, when the caller knows

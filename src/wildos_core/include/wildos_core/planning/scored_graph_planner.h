@@ -143,6 +143,8 @@ struct PlanResult {
   // Total cost to the auxiliary goal node; +inf without a path, 0 at the goal.
   double cost = std::numeric_limits<double>::infinity();
   bool held_by_commitment = false;           // the commitment kept the previous frontier
+  // The visual layer left no frontier a way to the goal: d~ of this plan is geometry's.
+  bool visual_layer_ignored = false;
   std::optional<FrontierChoice> chosen;      // the exit frontier, with its terms
   // The best exit at least runner_up_separation from the chosen one (a frontier or the
   // goal itself), among those costing up to twice as much; none beyond that.
