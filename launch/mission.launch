@@ -36,6 +36,7 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="planner_params" value="$(arg planner_params)"/>
     <arg name="decision_log" value="$(eval arg('out_dir') + '/decisions.jsonl' if arg('out_dir') else '')"/>
+    <arg name="visual_snapshot" value="$(eval arg('out_dir') + '/visual_layer.pgm' if arg('out_dir') else '')"/>
     <arg name="explorfm" value="$(eval vision == 'explorfm')"/>
     <arg name="explorfm_model" value="$(arg explorfm_model)"/>
     <!-- One inference per rendered camera set (the simulator renders at the paper's 1.4 Hz),

@@ -37,6 +37,7 @@
   <arg name="goal_estimate_topic" default="goal_estimate" doc="the triangulated goal (PoseStamped) the planner uses instead of g0"/>
   <arg name="planner_params" default="{}"  doc="YAML overriding the planner config, e.g. '{commitment: true}'"/>
   <arg name="decision_log" default=""       doc="file the planner appends one JSON line per planning decision to (empty: none)"/>
+  <arg name="visual_snapshot" default=""    doc="PGM file the planner writes its visual cost layer to every 5 s (empty: none)"/>
   <arg name="rviz" default="false"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
@@ -98,6 +99,7 @@
     <rosparam subst_value="true">$(arg planner_params)</rosparam>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
     <param name="decision_log" value="$(arg decision_log)"/>
+    <param name="visual_snapshot" value="$(arg visual_snapshot)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
     <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
     <remap from="goal_estimate" to="$(arg goal_estimate_topic)"/>

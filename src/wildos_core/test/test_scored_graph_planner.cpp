@@ -681,6 +681,37 @@ TEST(ScoredGraphPlanner, CommitmentPassesToTheFrontierThatCarriesOnTheHeldOne) {
   EXPECT_EQ(literal.plan(explored, f.robot, f.goal).chosen_frontier, NodeId(2));
 }
 
+TEST(ScoredGraphPlanner, GraceKeepsTheLastPathUntilTheNextFrontierAppears) {
+  // A is explored and no frontier has appeared near it yet: without grace the planner
+  // turns round to B at once; with grace it keeps on A's path for grace_plans plans.
+  ScoredGraphPlannerParams params;
+  params.commitment.enabled = true;
+  params.commitment.radius = 10.0;
+  params.commitment.grace_plans = 2;
+  ScoredGraphPlanner planner(params);
+  Fork f;
+  f.score(0.9f, 0.5f);
+  const PlanResult first = planner.plan(f.graph, f.robot, f.goal);
+  ASSERT_EQ(first.chosen_frontier, NodeId(1));
+  PlanningGraph explored;
+  explored.addNode(0, {0.5, 0.5}, 0.0f, false);
+  explored.addNode(5, {0.5, 5.5}, 0.0f, false);
+  explored.addNode(1, {0.5, 10.5}, 0.0f, false);
+  explored.addNode(2, {0.5, -9.5}, 0.0f, true, at(0.5, -10.5));
+  explored.addEdge(0, 5, 10.0f);
+  explored.addEdge(5, 1, 10.0f);
+  explored.addEdge(0, 2, 10.0f);
+  const Eigen::Vector2d robot(0.5, 6.5);
+  for (int k = 0; k < 2; ++k) {
+    const PlanResult kept = planner.plan(explored, robot, f.goal);
+    EXPECT_EQ(kept.chosen_frontier, NodeId(1)) << k;
+    EXPECT_TRUE(kept.held_by_commitment);
+    EXPECT_EQ(kept.path.back(), first.path.back());
+    EXPECT_GT(kept.local_goal.y(), robot.y());  // still ahead, not back to B
+  }
+  EXPECT_EQ(planner.plan(explored, robot, f.goal).chosen_frontier, NodeId(2));  // grace over
+}
+
 TEST(ScoredGraphPlanner, ReportsTheChosenFrontiersTermsAndTheRunnerUp) {
   ScoredGraphPlanner planner;
   Fork f;

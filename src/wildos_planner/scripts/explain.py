@@ -64,6 +64,37 @@ def summary(records):
     }
 
 
+def overlay_visual_layer(img, path, px, scale):
+    """The planner's last visual cost layer (visual_layer.pgm): blocked cells red,
+    evidence of untraversable ground pink, over the mission picture."""
+    if not os.path.isfile(path):
+        return
+    from PIL import Image, ImageDraw
+    with open(path, "rb") as f:
+        data = f.read()
+    lines = data.split(b"\n", 4)
+    try:
+        _, comment, size, _, pixels = lines
+        words = comment.decode().split()
+        x0, y0, cell = float(words[2]), float(words[3]), float(words[5])
+        w, h = (int(v) for v in size.split())
+    except (ValueError, IndexError):
+        print(f"explain: {path} is not a visual layer snapshot; skipped", file=sys.stderr)
+        return
+    layer = Image.new("RGBA", img.size, (0, 0, 0, 0))
+    d = ImageDraw.Draw(layer)
+    half = max(1, int(round(0.5 * cell * scale)))
+    for row in range(h):
+        for col in range(w):
+            v = pixels[row * w + col]
+            if v == 128 or v < 110:  # unknown, or seen traversable
+                continue
+            cx, cy = px((x0 + (col + 0.5) * cell, y0 + (h - row - 0.5) * cell))
+            colour = (220, 0, 0, 150) if v == 255 else (255, 120, 160, 90)
+            d.rectangle([cx - half, cy - half, cx + half, cy + half], fill=colour)
+    img.paste(Image.alpha_composite(img.convert("RGBA"), layer).convert("RGB"))
+
+
 def draw(run_dir, records, turning):
     """Turning points on a copy of mission.png: reversals red, frontier switches yellow
     (a line from the robot to the new frontier), goal switches cyan, goals given up black."""
@@ -86,6 +117,7 @@ def draw(run_dir, records, turning):
     (x0, y0), (x1, y1) = res["world_min"], res["world_max"]
     sx, sy = img.width / (x1 - x0), img.height / (y1 - y0)
     px = lambda p: ((p[0] - x0) * sx, (y1 - p[1]) * sy)
+    overlay_visual_layer(img, os.path.join(run_dir, "visual_layer.pgm"), px, sx)
     d = ImageDraw.Draw(img)
     r = max(4, int(1.0 * sx))
     for k, rec in enumerate(turning, 1):
@@ -132,7 +164,8 @@ def main():
     out = draw(args.run_dir, records, turning)
     if out:
         print(f"picture: {out} (numbers: the turning points above; red x: reversals; yellow: new "
-              f"frontier; cyan: new goal; black x: goal given up)")
+              f"frontier; cyan: new goal; black x: goal given up; red/pink cells: the visual layer blocked/"
+              f"untraversable)")
 
 
 if __name__ == "__main__":

@@ -113,6 +113,7 @@ void PlannerNodelet::onInit() {
     pnh.param("visual_occlusion", v.occlusion, true);
     pnh.param("visual_window", v.window_size, v.window_size);
     pnh.param("coarse_cell_size", v.cell_size, v.cell_size);
+    pnh.param<std::string>("visual_snapshot", visual_snapshot_, "");
     try {
       visual_layer_.emplace(v);
     } catch (const std::invalid_argument& e) {
@@ -258,6 +259,28 @@ void PlannerNodelet::publishVisualLayer(const std_msgs::Header& header) {
   visual_pub_.publish(grid);
 }
 
+void PlannerNodelet::writeVisualSnapshot(const ros::Time& stamp) {
+  if (!visual_written_.isZero() && stamp >= visual_written_ && (stamp - visual_written_).toSec() < 5.0) return;
+  visual_written_ = stamp;
+  const wildos::VisualCostLayer& layer = *visual_layer_;
+  const int n = layer.windowCells();
+  std::ofstream out(visual_snapshot_ + ".tmp", std::ios::binary);
+  out << "P5\n# origin " << layer.windowOrigin().x() << " " << layer.windowOrigin().y() << " cell "
+      << layer.cellSize() << "\n" << n << " " << n << "\n255\n";
+  std::vector<unsigned char> row(static_cast<size_t>(n));
+  for (int iy = n - 1; iy >= 0; --iy) {  // the image's top row is the window's north edge
+    for (int ix = 0; ix < n; ++ix) {
+      const double p = 1.0 / (1.0 + std::exp(-layer.logOddsAt(ix, iy)));
+      row[size_t(ix)] = layer.blockedAt(ix, iy) ? 255 : layer.observationsAt(ix, iy) == 0
+                                                      ? 128
+                                                      : static_cast<unsigned char>(std::lround(200.0 * p));
+    }
+    out.write(reinterpret_cast<const char*>(row.data()), n);
+  }
+  out.close();
+  if (out) std::rename((visual_snapshot_ + ".tmp").c_str(), visual_snapshot_.c_str());
+}
+
 void PlannerNodelet::onGoalEstimateEvidence(const std_msgs::String::ConstPtr& evidence) {
   std::lock_guard<std::mutex> lock(mutex_);
   estimate_evidence_ = evidence->data;
@@ -342,6 +365,7 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
     visual_layer_->contradict(problem.graph);  // geometry wins where the graph has been
     problem.visual_layer = &*visual_layer_;
     if (visual_pub_.getNumSubscribers() > 0) publishVisualLayer(graph.header);
+    if (!visual_snapshot_.empty()) writeVisualSnapshot(graph.header.stamp);
   }
   problem.blacklist_radius = blacklist_radius_;
 

@@ -22,6 +22,7 @@ void ScoredGraphPlannerPlugin::initialize(const std::string&, const ros::NodeHan
   nh.param("commitment", p.commitment.enabled, p.commitment.enabled);
   nh.param("commitment_cost_ratio", p.commitment.cost_ratio, p.commitment.cost_ratio);
   nh.param("commitment_radius", p.commitment.radius, p.commitment.radius);
+  nh.param("commitment_grace_plans", p.commitment.grace_plans, p.commitment.grace_plans);
   configure(p);
 }
 

@@ -100,6 +100,7 @@ ScoredGraphPlanner::ScoredGraphPlanner(const ScoredGraphPlannerParams& params)
           "constant_z must be > 0");
   require(params.commitment.radius >= 0.0 && std::isfinite(params.commitment.radius),
           "commitment radius must be >= 0");
+  require(params.commitment.grace_plans >= 0, "commitment grace_plans must be >= 0");
   require(params.runner_up_separation >= 0.0, "runner_up_separation must be >= 0");
 }
 
@@ -276,6 +277,7 @@ std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph
   if (!held || exact_exit_[exit] || graph.node(exit).id == *held) return std::nullopt;
   const double radius = commitment_.params().radius;
   nearby_.clear();
+  held_orphaned_ = false;
   const std::optional<NodeIndex> h = graph.indexOf(*held);
   if (h && graph.node(*h).is_frontier) {
     nearby_.push_back(*h);
@@ -299,6 +301,7 @@ std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph
     }
   }
   if (kept && commitment_.keep(kept_cost, best)) return kept;
+  held_orphaned_ = !(h && graph.node(*h).is_frontier) && !kept;
   return std::nullopt;
 }
 
@@ -397,9 +400,23 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
     commitment_.record(std::nullopt);
     return result;
   }
+  held_orphaned_ = false;
   if (const std::optional<NodeIndex> held = heldExit(graph, *exit)) {
     exit = held;
     result.held_by_commitment = true;
+  } else if (held_orphaned_ && grace_left_ > 0 && last_.path.size() >= 2) {
+    // Keep on along the last plan's path until the next frontier near it appears.
+    --grace_left_;
+    result.status = PlanStatus::kApproximateSolution;
+    result.node_path = last_.node_path;
+    result.path = last_.path;
+    result.path.front() = robot;
+    result.local_goal = carrotAlongPath(result.path, params_.d_local);
+    result.chosen_frontier = last_.chosen_frontier;
+    result.chosen = last_.chosen;
+    result.cost = last_.cost;
+    result.held_by_commitment = true;
+    return result;
   }
 
   result.cost = dist_[*exit] + exit_cost_[*exit];
@@ -413,6 +430,12 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
   commitment_.record(result.chosen_frontier, graph.node(*exit).position);
   finishPath(graph, robot, goal, *exit, result);
   findRunnerUp(graph, *exit, result);
+  grace_left_ = params_.commitment.grace_plans;
+  last_.node_path = result.node_path;
+  last_.path = result.path;
+  last_.chosen_frontier = result.chosen_frontier;
+  last_.chosen = result.chosen;
+  last_.cost = result.cost;
   return result;
 }
 

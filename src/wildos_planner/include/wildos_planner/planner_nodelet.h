@@ -50,6 +50,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   // Long-range visual traversability: T_vis of every camera into the visual layer.
   void onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg);
   void publishVisualLayer(const std_msgs::Header& header);
+  // The layer as a PGM (255 blocked, 0-200 evidence, 128 unknown) with its origin in a
+  // comment, every 5 s of graph time, for ./wildos explain.
+  void writeVisualSnapshot(const ros::Time& stamp);
   // Why the triangulation's goal is the goal: the cause of a goal switch in the trace.
   void onGoalEstimateEvidence(const std_msgs::String::ConstPtr& evidence);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
@@ -86,7 +89,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   std::optional<wildos::VisualCostLayer> visual_layer_;  // ~visual_layer
   double ground_height_ = 0.0;   // [m] the robot's base in the fixed frame (the last graph's)
   bool have_ground_ = false;
-  ros::Time visual_published_;
+  ros::Time visual_published_, visual_written_;
+  std::string visual_snapshot_;  // ~visual_snapshot: the PGM file (empty: none)
   std::ofstream decision_log_;  // decisions.jsonl, when ~decision_log names a file
 
   ros::Subscriber vision_sub_;

@@ -31,6 +31,11 @@ struct CommitmentParams {
   // let go each time the robot explored what it drove to, and the next choice lay
   // behind it as often as ahead. The authors' hold uses 10 m. 0: the held node only.
   double radius = 0.0;
+  // Plans for which the last plan's path is kept when the held node stopped being a
+  // frontier and none has appeared near it yet: the graph adds the next frontier ahead
+  // a few graphs later, and meanwhile the best frontier elsewhere (often behind the
+  // robot) won for one cycle — a reversal each time. 0: none.
+  int grace_plans = 0;
 };
 
 class CommitmentPolicy {
@@ -216,6 +221,10 @@ class ScoredGraphPlanner {
   std::vector<NodeIndex> near_goal_;
   std::vector<NodeIndex> nearby_;
   std::vector<int32_t> edge_of_;  // per node: its index in result.frontier_edges or -1
+  // The held frontier is gone and nothing near it inherits (set by heldExit).
+  bool held_orphaned_ = false;
+  int grace_left_ = 0;
+  PlanResult last_;  // the last plan that chose a frontier afresh, for the grace
   std::vector<QueueEntry> queue_;
 };
 
