@@ -232,6 +232,27 @@ TEST(VisualCostLayer, WithOcclusionAnObstacleMarksItsBaseNotTheGroundBehindIt) {
   EXPECT_TRUE(river.blocked(scene.robot() + 35.0 * ahead));
 }
 
+TEST(VisualCostLayer, AFarTallObstacleLeavesNoStreakBehindIt) {
+  // A wall 50 m ahead: its base block straddles rows whose upper edge meets the ground
+  // far behind it (or never). Its evidence stays within a cell of its base.
+  const RiverScene scene;
+  cv::Mat T = scene.dry_T.clone();
+  const Eigen::Matrix3d M = scene.cam.pose().linear() * scene.cam.K().inverse();
+  const double height = scene.cam.position().z() - scene.ground_z;
+  for (int r = 0; r < T.rows; ++r)
+    for (int c = 160; c < 320; ++c) {
+      const Eigen::Vector3d ray = M * Eigen::Vector3d(c, r, 1.0);
+      if (ray.z() >= 0.0 || height / -ray.z() * ray.head<2>().norm() >= 50.0) T.at<float>(r, c) = 0.1f;
+    }
+  VisualCostLayerParams p;  // stride 4: coarse blocks near the horizon
+  p.occlusion = true;
+  VisualCostLayer layer(p);
+  for (int k = 0; k < 3; ++k) layer.integrate({{scene.cam, &T}}, scene.robot(), scene.ground_z);
+  const Eigen::Vector2d ahead(std::cos(scene.yaw), std::sin(scene.yaw));
+  for (double d : {53.0, 60.0, 70.0, 78.0}) EXPECT_FALSE(layer.blocked(scene.robot() + d * ahead)) << d;
+  EXPECT_FALSE(layer.blocked(scene.robot() + 30.0 * ahead));
+}
+
 TEST(VisualCostLayer, TheSkyAboveTheHorizonAddsNoEvidence) {
   // T_vis = 0 above the horizon, traversable ground below, and a range limit far
   // beyond any ground ray: only the ground may be seen, and it is free.

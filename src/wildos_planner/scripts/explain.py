@@ -51,7 +51,21 @@ def describe(r):
     return "\n".join(lines)
 
 
-def summary(records):
+def false_estimates(records, goal, radius=10.0):
+    """Goal switches to an estimate farther than radius from the object (results.json's
+    goal_position): the masks fired on something else."""
+    if goal is None:
+        return None
+    n = 0
+    for r in records:
+        g = r.get("goal")
+        if (r.get("goal_switch") and r.get("goal_source") not in ("g0", "g0_search") and g and
+                None not in g and ((g[0] - goal[0]) ** 2 + (g[1] - goal[1]) ** 2) ** 0.5 > radius):
+            n += 1
+    return n
+
+
+def summary(records, goal=None):
     count = lambda k: sum(1 for r in records if r.get(k))
     return {
         "decisions": len(records),
@@ -61,6 +75,8 @@ def summary(records):
         "held_by_commitment": count("held_by_commitment"),
         "blacklisted_nodes": sum(len(r.get("blacklisted", [])) for r in records),
         "goals_given_up": sum(len(r.get("rejected_goals", [])) for r in records),
+        "false_estimates": false_estimates(records, goal),
+        "visual_layer_ignored": count("visual_layer_ignored"),
     }
 
 
@@ -154,7 +170,12 @@ def main():
     records = load(args.run_dir)
     turning = [r for r in records if args.all or r.get("first") or r.get("goal_switch") or
                r.get("frontier_switch") or r.get("reversal") or r.get("rejected_goals")]
-    s = summary(records)
+    goal = None
+    results = os.path.join(args.run_dir, "results.json")
+    if os.path.isfile(results):
+        with open(results) as f:
+            goal = json.load(f).get("goal_position")
+    s = summary(records, goal)
     if args.json:
         print(json.dumps(s))
         return

@@ -194,6 +194,7 @@ size_t VisualCostLayer::splatView(const TraversabilityView& view, double ground_
   const Eigen::Vector2d cam_xy = c.head<2>();
   const Eigen::Vector2d to_cells = (cam_xy - windowOrigin()) / cs;
   const double half_block = 0.5 * (s - 1);
+  obstacle_base_.assign(block_means_.size(), 0);
   if (params_.occlusion) hideBehindTallObstacles(block_rows, block_cols, s * s);
   size_t samples = 0;
   for (int by = 0; by < block_rows; ++by) {
@@ -211,7 +212,11 @@ size_t VisualCostLayer::splatView(const TraversabilityView& view, double ground_
       const double lower = groundRange(M * Eigen::Vector3d(u, v + 0.5 * s, 1.0), height);
       const double upper = groundRange(M * Eigen::Vector3d(u, v - 0.5 * s, 1.0), height);
       const double near = std::max(params_.r_min, std::min(lower, upper));
-      const double far = std::min(params_.r_max, std::max(lower, upper));
+      double far = std::min(params_.r_max, std::max(lower, upper));
+      // A tall obstacle stands where its lowest pixels meet the ground: its base block
+      // reaches one cell beyond that, not as far as its upper edge would on flat ground
+      // (to r_max when that edge is at the horizon: a streak behind every far fence).
+      if (obstacle_base_[block]) far = std::min(far, near + cs);
       if (!(far > near)) continue;
       // Across: the block's width s / f times the slant range at each end.
       const Eigen::Vector2d heading = ray.head<2>() / planar;
@@ -247,6 +252,7 @@ void VisualCostLayer::hideBehindTallObstacles(int block_rows, int block_cols, in
         continue;
       }
       for (int h = by - 1; h >= 0; --h) count(h, bx) = 0;
+      obstacle_base_[size_t(by) * block_cols + bx] = 1;
       break;
     }
   }

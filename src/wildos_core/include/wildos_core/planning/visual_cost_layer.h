@@ -172,6 +172,7 @@ class VisualCostLayer {
   std::vector<double> block_sums_;
   std::vector<int> block_counts_;
   std::vector<int> block_counts_per_block_;  // ground pixels of each block
+  std::vector<uint8_t> obstacle_base_;       // the block is a tall obstacle's base (occlusion)
 };
 
 }  // namespace wildos
