@@ -73,6 +73,21 @@ TEST(EstimateGate, SwitchesGoalOnlyOnEvidenceBeyondTheMargin) {
   EXPECT_GT(gate.evidence(lidar), gate.evidence(triangulated({20, -20, 0.5}, 6, 12.0)));
 }
 
+TEST(EstimateGate, AFirstEstimateFarFromG0NeedsMoreEvidence) {
+  EstimateGate gate;
+  std::string why;
+  const Eigen::Vector2d g0(-5.0, 108.0);
+  // The look-alike of fence_corridor: 57 m from g0, 4 views at 50 m: g0 holds.
+  EstimateEvidence lookalike = triangulated({23.6, 58.6, 0.7}, 4, 14.7, 2.2);
+  lookalike.range = 50.0;
+  EXPECT_FALSE(gate.replaces(lookalike, std::nullopt, why, g0));
+  EXPECT_NE(why.find("g0 holds"), std::string::npos) << why;
+  EXPECT_TRUE(gate.replaces(lookalike, std::nullopt, why));  // without g0: taken
+  // Near g0 any plausible estimate is taken; far from it, enough evidence is.
+  EXPECT_TRUE(gate.replaces(triangulated({0.0, 95.0, 0.7}, 3, 8.0), std::nullopt, why, g0));
+  EXPECT_TRUE(gate.replaces(triangulated({23.6, 58.6, 0.7}, 12, 14.7), std::nullopt, why, g0));
+}
+
 TEST(EstimateGate, ParallaxOfTheInlierViews) {
   const Eigen::Vector3d object(20, 0, 0.5);
   // Two cameras 20 m from it, seen 90 degrees apart; a third ray misses it (an outlier).

@@ -72,3 +72,5 @@ parallax_full_deg: 10.0   # parallax at which the evidence stops growing
 lidar_evidence_weight: 3.0  # a LiDAR fix counts as this many inlier views
 same_goal_radius: 5.0     # [m] an estimate this close to the published goal updates it
 switch_margin: 2.0        # a goal elsewhere needs this times the published goal's evidence
+prior_radius: 30.0        # [m] a first estimate farther than this from g0 ...
+prior_evidence: 6.0       # ... needs this much evidence (inlier views at full parallax); 0: off

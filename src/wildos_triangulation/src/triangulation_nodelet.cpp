@@ -74,6 +74,8 @@ void TriangulationNodelet::onInit() {
   pnh.param("lidar_evidence_weight", gate.lidar_weight, gate.lidar_weight);
   pnh.param("same_goal_radius", gate.same_goal_radius, gate.same_goal_radius);
   pnh.param("switch_margin", gate.switch_margin, gate.switch_margin);
+  pnh.param("prior_radius", gate.prior_radius, gate.prior_radius);
+  pnh.param("prior_evidence", gate.prior_evidence, gate.prior_evidence);
   pnh.param("camera_height", camera_height_, camera_height_);
   pnh.param("mask_threshold", mask_threshold_, mask_threshold_);
   pnh.param("max_cloud_age", max_cloud_age_, max_cloud_age_);
@@ -130,11 +132,18 @@ void TriangulationNodelet::onInit() {
   cloud_sub_ = nh.subscribe("lidar/points", 1, &TriangulationNodelet::onCloud, this);
   vision_sub_ = nh.subscribe("vision_maps", 1, &TriangulationNodelet::onVisionMaps, this);
   given_up_sub_ = nh.subscribe("goal_given_up", 10, &TriangulationNodelet::onGoalGivenUp, this);
+  prior_sub_ = nh.subscribe("prior_goal", 1, &TriangulationNodelet::onPriorGoal, this);
 }
 
 void TriangulationNodelet::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud) {
   std::lock_guard<std::mutex> lock(mutex_);
   cloud_ = cloud;  // transformed only when a view needs it, by then its TF has arrived
+}
+
+void TriangulationNodelet::onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& g0) {
+  const Eigen::Vector2d p(g0->pose.position.x, g0->pose.position.y);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (p.allFinite()) prior_goal_ = p;  // (the planner logs a bad g0)
 }
 
 void TriangulationNodelet::onGoalGivenUp(const geometry_msgs::PointStamped::ConstPtr& place) {
@@ -361,7 +370,7 @@ void TriangulationNodelet::publish(const std_msgs::Header& stamp_header) {
     return;
   }
   std::string why;
-  if (!gate_->replaces(evidence, published_evidence_, why)) {
+  if (!gate_->replaces(evidence, published_evidence_, why, prior_goal_)) {
     NODELET_INFO_THROTTLE(kThrottle, "goal estimate from %s at (%.1f, %.1f) not published: %s", source.c_str(),
                           goal->x(), goal->y(), why.c_str());
     return;

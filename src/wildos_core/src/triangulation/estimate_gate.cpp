@@ -22,8 +22,9 @@ EstimateGate::EstimateGate(const EstimateGateParams& p) : params_(p) {
   const bool ok = std::isfinite(p.min_height) && std::isfinite(p.max_height) && p.min_height < p.max_height &&
                   p.max_spread_fraction > 0.0 && p.min_parallax_deg >= 0.0 &&
                   p.parallax_full_deg > 0.0 && p.lidar_weight > 0.0 && p.same_goal_radius >= 0.0 &&
-                  p.switch_margin >= 1.0 && std::isfinite(p.max_spread_fraction + p.parallax_full_deg +
-                                                          p.lidar_weight + p.same_goal_radius + p.switch_margin);
+                  p.switch_margin >= 1.0 && p.prior_radius >= 0.0 && p.prior_evidence >= 0.0 &&
+                  std::isfinite(p.max_spread_fraction + p.parallax_full_deg + p.lidar_weight +
+                                p.same_goal_radius + p.switch_margin + p.prior_radius + p.prior_evidence);
   if (!ok)
     throw std::invalid_argument("EstimateGate: need min_height < max_height, max_spread_fraction, "
                                 "parallax_full_deg, lidar_weight > 0, switch_margin >= 1, all finite");
@@ -51,8 +52,13 @@ double EstimateGate::evidence(const EstimateEvidence& e) const {
 }
 
 bool EstimateGate::replaces(const EstimateEvidence& c, const std::optional<EstimateEvidence>& current,
-                            std::string& why) const {
+                            std::string& why, const std::optional<Eigen::Vector2d>& prior) const {
   if (!current) {
+    const double from_prior = prior ? (c.position.head<2>() - *prior).norm() : 0.0;
+    if (from_prior > params_.prior_radius && evidence(c) < params_.prior_evidence) {
+      why = format("%.0f m from g0 with evidence %.1f: g0 holds", from_prior, evidence(c));
+      return false;
+    }
     why = "no goal estimate yet";
     return true;
   }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include <geometry_msgs/PointStamped.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -37,6 +38,7 @@ class TriangulationNodelet : public nodelet::Nodelet {
   void onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg);
   // The planner gave a goal up: no goal near it is published again (for this query).
   void onGoalGivenUp(const geometry_msgs::PointStamped::ConstPtr& place);
+  void onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& g0);
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void resetLocked(const std::string& why);
@@ -77,7 +79,8 @@ class TriangulationNodelet : public nodelet::Nodelet {
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Subscriber vision_sub_, cloud_sub_, given_up_sub_;
+  ros::Subscriber vision_sub_, cloud_sub_, given_up_sub_, prior_sub_;
+  std::optional<Eigen::Vector2d> prior_goal_;  // g0, a goal the first estimate must beat
   ros::Publisher pose_pub_, point_pub_, spread_pub_, particles_pub_, marker_pub_, source_pub_,
       evidence_pub_, time_pub_;
   ros::ServiceServer reset_srv_;

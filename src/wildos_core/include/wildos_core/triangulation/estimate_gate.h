@@ -40,6 +40,11 @@ struct EstimateGateParams {
   double lidar_weight = 3.0;         // evidence of one LiDAR fix, in inlier views
   double same_goal_radius = 5.0;     // [m] a move within this updates the same goal
   double switch_margin = 2.0;        // a different goal must have this times the evidence
+  // g0 is a goal too: a first estimate farther than prior_radius from it must bring at
+  // least prior_evidence (a mask on a look-alike 57 m from g0, from 4 views at 50 m,
+  // took a robot 90 m out of its way on fence_corridor). 0 evidence: off.
+  double prior_radius = 30.0;   // [m]
+  double prior_evidence = 6.0;  // in inlier views at full parallax
 };
 
 class EstimateGate {
@@ -51,9 +56,10 @@ class EstimateGate {
   // ground_height: the ground's height under the robot [m] in the estimate's frame.
   std::optional<std::string> implausible(const EstimateEvidence& e, double ground_height) const;
   double evidence(const EstimateEvidence& e) const;
-  // Whether `candidate` replaces `current` (none: there is no goal now). Sets `why`.
+  // Whether `candidate` replaces `current` (none: there is no goal estimate now; then
+  // the prior g0, when known, is the goal it must beat). Sets `why`.
   bool replaces(const EstimateEvidence& candidate, const std::optional<EstimateEvidence>& current,
-                std::string& why) const;
+                std::string& why, const std::optional<Eigen::Vector2d>& prior = std::nullopt) const;
 
   const EstimateGateParams& params() const { return params_; }
 
