@@ -33,6 +33,7 @@ add_library(wildos_sim_core
   src/world/world_raster.cpp
   src/world/world_loader.cpp
   src/world/procedural.cpp
+  src/world/mission_seed.cpp
   src/sensors/obstacle_index.cpp
   src/sensors/camera_rig.cpp
   src/sensors/camera_renderer.cpp

@@ -492,6 +492,36 @@ mission:
   d_reach: 0
 )",
        6, "d_reach must be greater than 0"},
+      {R"(mission:
+  start: [0, 0]
+  goal_point: [1, 1]
+  start_jitter: [2, 2]
+)",
+       6, "start_jitter must be [dx, dy, dyaw_deg]"},
+      {R"(mission:
+  start: [0, 0]
+  goal_point: [1, 1]
+  start_jitter: [2, -1, 10]
+)",
+       6, "start_jitter dy must not be negative"},
+      {R"(mission:
+  start: [0, 0]
+  goal_point: [1, 1]
+  prior_goal: [2, 2]
+  prior_goal_error: [15, 30]
+)",
+       7, "prior_goal (g0 fixed) or prior_goal_error (g0 drawn per seed), not both"},
+      {R"(mission:
+  start: [0, 0]
+  goal_point: [1, 1]
+  prior_goal_error: [30, 15]
+)",
+       6, "min <= max"},
+      {R"(procedural:
+  seed: from_the_mission
+  rocks: {count: 3}
+)",
+       4, "seed (or from_mission) must be a whole number"},
   };
   for (const Case& c : cases) {
     const bool has_mission = c.body.find("mission:") != std::string::npos;
@@ -509,6 +539,30 @@ mission:
   EXPECT_NE(errorOf("name: t\n" + kMission).find("bad.yaml:1: the world needs 'extent'"),
             std::string::npos);
   EXPECT_NE(errorOf("").find("bad.yaml:0: the world file is empty"), std::string::npos);
+}
+
+TEST(WorldLoader, ReadsTheSeedVariationKeys) {
+  const World w = parseWorld(kHeader +
+                                 "procedural:\n  seed: from_mission\n  rocks: {count: 5}\n"
+                                 "mission:\n  start: [-15, -15]\n  goal_point: [15, 15]\n"
+                                 "  start_jitter: [2, 1.5, 30]\n  prior_goal_error: [15, 30]\n",
+                             "seeded.yaml");
+  const MissionVariation& v = w.mission.variation;
+  EXPECT_TRUE(v.any());
+  EXPECT_EQ(v.start_jitter, Vec2(2.0, 1.5));
+  EXPECT_NEAR(v.start_yaw_jitter, 30.0 * kPi / 180.0, 1e-12);
+  ASSERT_TRUE(v.prior_goal_error);
+  EXPECT_EQ(v.prior_goal_error->first, 15.0);
+  EXPECT_EQ(v.prior_goal_error->second, 30.0);
+  ASSERT_TRUE(v.seeded_clutter);
+  EXPECT_EQ(v.seeded_clutter->rocks, 5);
+  // The clutter waits for the mission seed: the file's world has none of it.
+  EXPECT_TRUE(w.obstacles.empty());
+  // Without the keys there is no variation, and a numbered seed scatters at once.
+  const World plain = parseWorld(kHeader + "procedural:\n  seed: 3\n  rocks: {count: 5}\n" + kMission,
+                                 "plain.yaml");
+  EXPECT_FALSE(plain.mission.variation.any());
+  EXPECT_FALSE(plain.obstacles.empty());
 }
 
 TEST(WorldLoader, NamesAFileItCannotOpen) {

@@ -105,12 +105,13 @@ class SimNode {
       ROS_FATAL("wildos_sim: cannot make the world: %s", e.what());
       return 1;
     }
-    ROS_INFO("wildos_sim: world '%s' (%.0f x %.0f m, %zu obstacles), goal '%s' at (%.1f, %.1f), "
-             "g0 (%.1f, %.1f), %s",
+    ROS_INFO("wildos_sim: world '%s' (%.0f x %.0f m, %zu obstacles), start (%.1f, %.1f, %.0f deg), "
+             "goal '%s' at (%.1f, %.1f), g0 (%.1f, %.1f), %s",
              world.name.c_str(), world.max.x() - world.min.x(), world.max.y() - world.min.y(),
-             world.obstacles.size(), world.mission.goal_object.c_str(), world.goalPosition().x(),
-             world.goalPosition().y(), world.mission.prior_goal.x(), world.mission.prior_goal.y(),
-             lockstep_ ? "lockstep" : "real time");
+             world.obstacles.size(), world.mission.start.x(), world.mission.start.y(),
+             world.mission.start_yaw * 180.0 / M_PI, world.mission.goal_object.c_str(),
+             world.goalPosition().x(), world.goalPosition().y(), world.mission.prior_goal.x(),
+             world.mission.prior_goal.y(), lockstep_ ? "lockstep" : "real time");
     track_ = std::make_unique<GoalEstimateTrack>(world.goalPosition());
     sim_ = std::make_unique<Simulation>(std::move(world), config);
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "wildos_sim/world/mission_seed.h"
 #include "wildos_sim/world/procedural.h"
 #include "wildos_sim/world/world_loader.h"
 
@@ -25,6 +26,8 @@ World worldFromParams(const ros::NodeHandle& pnh, uint32_t seed) {
     world = generateWorld(spec);
   } else {
     world = loadWorld(world_file);
+    // The file's optional per-seed start, g0 and clutter (none: the file's mission).
+    applyMissionSeed(world, seed);
   }
   std::string goal_object;
   pnh.param<std::string>("goal_object", goal_object, "");

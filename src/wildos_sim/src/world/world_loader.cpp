@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -20,6 +21,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kRingSpacing = 0.5;  // largest gap between the points of a fence ring [m]
 constexpr double kFarthest = 1e6;     // [m]
+constexpr const char* kSeedFromMission = "from_mission";  // procedural.seed: per mission seed
 
 struct NamedColour {
   const char* name;
@@ -136,7 +138,15 @@ class WorldParser {
     }
     const YAML::Node mission = require(root, "mission", "the world");
     parseMission(mission, w);
-    if (root["procedural"]) scatterClutter(parseProcedural(root["procedural"]), w);
+    if (root["procedural"]) {
+      ClutterSpec clutter = parseProcedural(root["procedural"]);
+      const YAML::Node seed = root["procedural"]["seed"];
+      // `seed: from_mission`: each mission seed scatters its own clutter (applyMissionSeed).
+      if (seed.IsScalar() && seed.Scalar() == kSeedFromMission)
+        w.mission.variation.seeded_clutter = std::make_shared<const ClutterSpec>(std::move(clutter));
+      else
+        scatterClutter(clutter, w);
+    }
     checkMission(mission, w);
     return w;
   }
@@ -482,7 +492,7 @@ class WorldParser {
   void parseMission(const YAML::Node& n, World& w) const {
     checkKeys(n,
               {"start", "start_yaw_deg", "goal_object", "goal_point", "prior_goal", "d_reach",
-               "time_limit"},
+               "time_limit", "start_jitter", "prior_goal_error"},
               "mission");
     Mission& m = w.mission;
     m.start = vec2(require(n, "start", "mission"), "mission.start");
@@ -506,6 +516,26 @@ class WorldParser {
     m.prior_goal = n["prior_goal"] ? vec2(n["prior_goal"], "prior_goal") : w.goalPosition();
     if (n["d_reach"]) m.d_reach = positive(n["d_reach"], "d_reach");
     if (n["time_limit"]) m.time_limit = positive(n["time_limit"], "time_limit");
+    parseVariation(n, m.variation);
+  }
+
+  // The per-seed keys (applyMissionSeed() draws from them).
+  void parseVariation(const YAML::Node& n, MissionVariation& v) const {
+    if (const YAML::Node j = n["start_jitter"]) {
+      if (!j.IsSequence() || j.size() != 3)
+        fail(j, "start_jitter must be [dx, dy, dyaw_deg]: the start moves within +-dx, +-dy [m] "
+                "and its heading within +-dyaw_deg");
+      v.start_jitter = Vec2(nonNegative(j[0], "start_jitter dx"), nonNegative(j[1], "start_jitter dy"));
+      v.start_yaw_jitter = nonNegative(j[2], "start_jitter dyaw_deg") * kDeg;
+      if (v.start_yaw_jitter > kPi) fail(j[2], "start_jitter dyaw_deg must be at most 180");
+    }
+    if (const YAML::Node e = n["prior_goal_error"]) {
+      if (n["prior_goal"])
+        fail(e, "give the mission prior_goal (g0 fixed) or prior_goal_error (g0 drawn per seed), "
+                "not both");
+      const Range r = range(e, "prior_goal_error", false);
+      v.prior_goal_error = std::make_pair(r.min, r.max);
+    }
   }
 
   // Checks that need the whole world, including the expanded procedural clutter.
@@ -533,8 +563,9 @@ class WorldParser {
     checkKeys(n, {"seed", "area", "on", "tree_clusters", "bushes", "rocks", "keep_clear"},
               "procedural");
     ClutterSpec c;
-    c.seed =
-        static_cast<uint32_t>(integer(require(n, "seed", "procedural"), "seed", 0, 4294967295LL));
+    const YAML::Node seed = require(n, "seed", "procedural");
+    if (!(seed.IsScalar() && seed.Scalar() == kSeedFromMission))
+      c.seed = static_cast<uint32_t>(integer(seed, "seed (or from_mission)", 0, 4294967295LL));
     if (const YAML::Node a = n["area"]) {
       checkKeys(a, {"min", "max"}, "procedural.area");
       c.area_min = vec2(require(a, "min", "procedural.area"), "area.min");

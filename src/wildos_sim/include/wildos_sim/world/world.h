@@ -7,8 +7,10 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -73,6 +75,25 @@ struct TargetObject {
   double height = 1.0;
 };
 
+struct ClutterSpec;  // procedural.h
+
+// How a mission differs from seed to seed (the world file's optional keys under mission:,
+// applied by applyMissionSeed() in mission_variation.h). All unset: every seed gets the
+// file's mission unchanged.
+struct MissionVariation {
+  Vec2 start_jitter = Vec2::Zero();  // [m] the start moves uniformly within +- this in x and y
+  double start_yaw_jitter = 0.0;     // [rad] the start heading turns within +- this
+  // [m] g0 lies this far from the goal in a seeded direction; unset: the file's prior_goal.
+  std::optional<std::pair<double, double>> prior_goal_error;
+  // The procedural block written with `seed: from_mission`: scattered per mission seed.
+  std::shared_ptr<const ClutterSpec> seeded_clutter;
+
+  bool any() const {
+    return start_jitter != Vec2::Zero() || start_yaw_jitter != 0.0 || prior_goal_error ||
+           seeded_clutter;
+  }
+};
+
 struct Mission {
   Vec2 start = Vec2::Zero();
   double start_yaw = 0.0;
@@ -81,6 +102,7 @@ struct Mission {
   Vec2 prior_goal = Vec2::Zero();    // g0: the coarse prior given at mission start
   double d_reach = 0.5;              // [m] success radius around the goal (paper: 0.5 m)
   double time_limit = 900.0;         // [s] of simulated time
+  MissionVariation variation;
 };
 
 struct World {
