@@ -17,7 +17,7 @@
   <arg name="realtime_factor" default="1.0"/>
   <arg name="cameras" default="true"/>
   <arg name="vision" default="oracle" doc="oracle: vision maps from the simulator's truth | explorfm: the model on the rendered cameras"/>
-  <arg name="oracle_vision" default="none" doc="the oracle's degradation: none | mild | strong"/>
+  <arg name="oracle_vision" default="none" doc="the oracle's degradation: none | mild | strong (pixel noise, new every frame) | correlated (a model's kind of errors, fixed in the world for seconds)"/>
   <arg name="explorfm_model" default="$(find wildos_explorfm)/models/explorfm_lite.pt"/>
   <arg name="explorfm_input_width" default="256" doc="[px] model input (the default model's training size); 0: the camera's"/>
   <arg name="explorfm_input_height" default="144"/>

@@ -40,6 +40,7 @@ add_library(wildos_sim_core
   src/sensors/lidar.cpp
   src/sensors/local_map_sensor.cpp
   src/sensors/oracle_vision.cpp
+  src/sensors/correlated_vision_errors.cpp
   src/robot/unicycle.cpp
   src/planning/collision_guard.cpp
   src/planning/local_planner.cpp

@@ -115,3 +115,28 @@ TEST(OracleVision, RejectsBadParameters) {
   p.blur_sigma = -1.0;
   EXPECT_THROW(OracleVision{p}, std::invalid_argument);
 }
+
+TEST(OracleVision, TheCorrelatedPresetPlacesItsErrorsOnlyWithTheView) {
+  const OracleVisionParams p = OracleVisionParams::preset("correlated", 5);
+  ASSERT_TRUE(p.correlated.has_value());
+  // A frame whose lower half is ground 5 m ahead, the upper half ground 100 m ahead (beyond
+  // the frontier range), frontier everywhere on it.
+  CameraFrame f = scene();
+  for (int v = 0; v < 100; ++v)
+    for (int u = 0; u < 160; ++u) {
+      const size_t i = f.index(u, v);
+      f.depth[i] = v < 50 ? 100.0f : 5.0f;
+      f.label[i] = static_cast<uint8_t>(GroundClass::kGrass);
+      f.instance[i] = -1;
+      f.frontier[i] = 1;
+      f.traversability[i] = 0.9f;
+    }
+  const PinholeCamera camera = PinholeCamera::fromFov(160, 100, 1.2);
+  OracleVision with_view(p), without_view(p);
+  VisionMapsImage a, b;
+  with_view.makeMaps(f, camera, Eigen::Isometry3d::Identity(), 0.0, a);
+  without_view.makeMaps(f, b);
+  EXPECT_LT(a.frontiers[f.index(80, 10)], 0.05f);  // far: no frontier
+  EXPECT_GT(a.frontiers[f.index(80, 90)], 0.5f);   // near: kept
+  EXPECT_GT(b.frontiers[f.index(80, 10)], 0.5f);   // no view, no correlated errors
+}

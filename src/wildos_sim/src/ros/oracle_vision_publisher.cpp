@@ -23,13 +23,13 @@ void OracleVisionPublisher::publish(const ros::Time& stamp, const std::vector<Ca
   msg->header.frame_id = fixed_frame_;
   msg->query = query;
   for (size_t i = 0; i < frames.size() && i < rig.size() && i < optical_frames_.size(); ++i) {
-    oracle_.makeMaps(frames[i], maps_);
+    const Eigen::Isometry3d pose = rig.opticalInWorld(i, robot);
+    oracle_.makeMaps(frames[i], rig.camera(i), pose, stamp.toSec(), maps_);
     std_msgs::Header header;
     header.stamp = stamp;
     header.frame_id = optical_frames_[i];
     wildos_msgs::CameraVisionMaps camera;
     camera.camera_info = cameraInfo(header, rig.camera(i));
-    const Eigen::Isometry3d pose = rig.opticalInWorld(i, robot);
     const Eigen::Quaterniond q(pose.rotation());
     camera.camera_pose.position.x = pose.translation().x();
     camera.camera_pose.position.y = pose.translation().y();

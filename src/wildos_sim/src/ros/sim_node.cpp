@@ -145,7 +145,7 @@ class SimNode {
       cameras_.push_back(pubs);
     }
     // Oracle vision: the vision maps from the ground truth, degraded by a preset
-    // (none | mild | strong), or off when a vision model publishes them.
+    // (none | mild | strong | correlated), or off when a vision model publishes them.
     std::string oracle_level;
     pnh_.param<std::string>("oracle_vision", oracle_level, "none");
     if (config.cameras && oracle_level != "off") {

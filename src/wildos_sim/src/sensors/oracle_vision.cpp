@@ -28,7 +28,17 @@ OracleVisionParams OracleVisionParams::preset(const std::string& level, uint32_t
     p.false_frontiers = 3.0;
     return p;
   }
-  throw std::invalid_argument("oracle vision level '" + level + "' is not none, mild or strong");
+  if (level == "correlated") {
+    // A model's errors are mostly where it misreads the scene, not per pixel: the blur of
+    // its coarse features stays, the i.i.d. noise and frontier drops give way to errors
+    // anchored in the world (CorrelatedErrorParams' defaults).
+    p.blur_sigma = 2.0;
+    p.noise_sigma = 0.02;
+    p.correlated = CorrelatedErrorParams();
+    return p;
+  }
+  throw std::invalid_argument("oracle vision level '" + level +
+                              "' is not none, mild, strong or correlated");
 }
 
 OracleVision::OracleVision(const OracleVisionParams& params) : params_(params), rng_(params.seed) {
@@ -37,6 +47,11 @@ OracleVision::OracleVision(const OracleVisionParams& params) : params_(params), 
     throw std::invalid_argument("oracle vision: negative blur, noise, count or radius");
   if (params.missed_frontier_rate < 0.0 || params.missed_frontier_rate > 1.0)
     throw std::invalid_argument("oracle vision: missed_frontier_rate outside [0, 1]");
+  if (params.correlated) {
+    CorrelatedErrorParams correlated = *params.correlated;
+    correlated.seed = params.seed;
+    correlated_.emplace(correlated);
+  }
 }
 
 namespace {
@@ -48,6 +63,17 @@ void clampUnit(cv::Mat& m) { cv::min(cv::max(m, 0.0), 1.0, m); }
 }  // namespace
 
 void OracleVision::makeMaps(const CameraFrame& frame, VisionMapsImage& out) {
+  makeMaps(frame, nullptr, out);
+}
+
+void OracleVision::makeMaps(const CameraFrame& frame, const PinholeCamera& camera,
+                            const Eigen::Isometry3d& world_from_optical, double time,
+                            VisionMapsImage& out) {
+  const View view{camera, world_from_optical, time};
+  makeMaps(frame, &view, out);
+}
+
+void OracleVision::makeMaps(const CameraFrame& frame, const View* view, VisionMapsImage& out) {
   const int w = frame.width, h = frame.height;
   out.width = w;
   out.height = h;
@@ -69,6 +95,7 @@ void OracleVision::makeMaps(const CameraFrame& frame, VisionMapsImage& out) {
   if (r > 0)
     cv::dilate(front, front, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
 
+  if (correlated_ && view) correlated_->apply(frame, view->camera, view->world_from_optical, view->time, out);
   if (params_.missed_frontier_rate > 0.0) {
     cv::Mat binary = front > 0.5f, labels;
     const int n = cv::connectedComponents(binary, labels, 8, CV_32S);

@@ -4,15 +4,19 @@
 // perception quality measured. The degradations, in order: a Gaussian blur (a
 // model's coarse stride-16 features), additive Gaussian noise, missed frontiers
 // (whole connected frontier regions dropped) and false frontiers (blobs of
-// frontier confidence on random pixels).
+// frontier confidence on random pixels). These are independent from frame to frame;
+// the "correlated" preset adds errors that stick to places in the world and last
+// (correlated_vision_errors.h), made before the blur and the noise.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "wildos_sim/sensors/camera_renderer.h"
+#include "wildos_sim/sensors/correlated_vision_errors.h"
 
 namespace wildos_sim {
 
@@ -33,9 +37,12 @@ struct OracleVisionParams {
   double false_frontiers = 0.0;      // mean number of false frontier blobs per image
   double false_frontier_radius = 0.02;  // blob radius as a fraction of the image width
   uint32_t seed = 0;
+  // Errors anchored in the world and in time (its seed is replaced by `seed`); unset: none.
+  std::optional<CorrelatedErrorParams> correlated;
 
-  // "none", "mild" or "strong" (the levels of docs/RESULTS.md); throws
-  // std::invalid_argument for another name.
+  // "none", "mild", "strong" (the levels of docs/RESULTS.md) or "correlated" (a model's
+  // kind of errors: persistent world blobs, misread regions, no far frontiers, look-alike
+  // masks); throws std::invalid_argument for another name.
   static OracleVisionParams preset(const std::string& level, uint32_t seed = 0);
 };
 
@@ -54,12 +61,25 @@ class OracleVision {
   explicit OracleVision(const OracleVisionParams& params = OracleVisionParams());
 
   // The maps of one rendered frame; each call draws new noise (deterministic from
-  // the seed and the call count).
+  // the seed and the call count). Without the view's pose and time the correlated errors
+  // cannot be placed: this overload leaves them out.
   void makeMaps(const CameraFrame& frame, VisionMapsImage& out);
+  // The same with the correlated errors, for a frame seen by `camera` at world_from_optical
+  // at simulated time `time` [s].
+  void makeMaps(const CameraFrame& frame, const PinholeCamera& camera,
+                const Eigen::Isometry3d& world_from_optical, double time, VisionMapsImage& out);
 
  private:
+  struct View {
+    const PinholeCamera& camera;
+    const Eigen::Isometry3d& world_from_optical;
+    double time;
+  };
+  void makeMaps(const CameraFrame& frame, const View* view, VisionMapsImage& out);
+
   OracleVisionParams params_;
   std::mt19937 rng_;
+  std::optional<CorrelatedVisionErrors> correlated_;
 };
 
 }  // namespace wildos_sim
