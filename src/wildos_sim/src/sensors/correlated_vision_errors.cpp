@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "wildos_sim/sensors/oracle_vision.h"
 
@@ -68,16 +69,22 @@ std::optional<CorrelatedVisionErrors::Blob> CorrelatedVisionErrors::cellBlob(int
   return b;
 }
 
-std::optional<CorrelatedVisionErrors::Blob> CorrelatedVisionErrors::blobAt(const Vec2& p,
-                                                                           double time) const {
+template <class CellBlob>
+std::optional<CorrelatedVisionErrors::Blob> CorrelatedVisionErrors::coveringBlob(
+    const Vec2& p, CellBlob&& cell_blob) const {
   // A blob no larger than its cell reaches at most into the neighbouring cells.
   const int64_t cx = static_cast<int64_t>(std::floor(p.x() / params_.blob_cell));
   const int64_t cy = static_cast<int64_t>(std::floor(p.y() / params_.blob_cell));
   for (int64_t dy = -1; dy <= 1; ++dy)
     for (int64_t dx = -1; dx <= 1; ++dx)
-      if (const std::optional<Blob> b = cellBlob(cx + dx, cy + dy, time))
+      if (const std::optional<Blob>& b = cell_blob(cx + dx, cy + dy))
         if ((b->center - p).squaredNorm() <= b->radius * b->radius) return b;
   return std::nullopt;
+}
+
+std::optional<CorrelatedVisionErrors::Blob> CorrelatedVisionErrors::blobAt(const Vec2& p,
+                                                                           double time) const {
+  return coveringBlob(p, [&](int64_t cx, int64_t cy) { return cellBlob(cx, cy, time); });
 }
 
 std::optional<GroundClass> CorrelatedVisionErrors::flippedClass(const Vec2& p) const {
@@ -105,6 +112,14 @@ void CorrelatedVisionErrors::apply(const CameraFrame& frame, const PinholeCamera
     throw std::invalid_argument("correlated vision errors: the camera, the frame and the maps "
                                 "differ in size");
   const uint8_t object = obstacleLabel(ObstacleKind::kObject), car = obstacleLabel(ObstacleKind::kCar);
+  // A frame sees a few hundred cells at most: draw each once, not once per pixel.
+  std::unordered_map<uint64_t, std::optional<Blob>> cells;
+  auto cached = [&](int64_t cx, int64_t cy) -> const std::optional<Blob>& {
+    const uint64_t key = (static_cast<uint64_t>(cx) << 32) ^ static_cast<uint32_t>(cy);
+    auto it = cells.find(key);
+    if (it == cells.end()) it = cells.emplace(key, cellBlob(cx, cy, time)).first;
+    return it->second;
+  };
   for (int v = 0; v < frame.height; ++v) {
     for (int u = 0; u < frame.width; ++u) {
       const size_t i = frame.index(u, v);
@@ -123,7 +138,7 @@ void CorrelatedVisionErrors::apply(const CameraFrame& frame, const PinholeCamera
       if (const std::optional<GroundClass> flipped = flippedClass(p))
         if (static_cast<uint8_t>(*flipped) == label)
           maps.traversability[i] = 1.0f - maps.traversability[i];
-      if (const std::optional<Blob> blob = blobAt(p, time)) {
+      if (const std::optional<Blob> blob = coveringBlob(p, cached)) {
         switch (blob->kind) {
           case BlobKind::kFalseObstacle: maps.traversability[i] = 0.0f; break;
           case BlobKind::kFalseFree: maps.traversability[i] = 1.0f; break;

@@ -70,6 +70,9 @@ class CorrelatedVisionErrors {
 
  private:
   std::optional<Blob> cellBlob(int64_t cx, int64_t cy, double time) const;
+  // The blob covering p among those that `cell_blob(cx, cy)` gives for the cells around it.
+  template <class CellBlob>
+  std::optional<Blob> coveringBlob(const Vec2& p, CellBlob&& cell_blob) const;
 
   CorrelatedErrorParams params_;
 };
