@@ -89,7 +89,6 @@ TEST(MissionSeed, TenSeedsGiveTenDifferentSolvableMissions) {
     const World file = scenario(name);
     const MissionVariation& v = file.mission.variation;
     ASSERT_TRUE(v.any());
-    ASSERT_TRUE(v.prior_goal_error);
     std::set<std::pair<double, double>> starts, priors, first_trees;
     for (uint32_t seed = 1; seed <= 10; ++seed) {
       SCOPED_TRACE("seed " + std::to_string(seed));
@@ -106,8 +105,12 @@ TEST(MissionSeed, TenSeedsGiveTenDifferentSolvableMissions) {
       EXPECT_LE(std::abs(m.start.y() - file.mission.start.y()), v.start_jitter.y() + 1e-9);
       EXPECT_LE(std::abs(m.start_yaw - file.mission.start_yaw), v.start_yaw_jitter + 1e-9);
       const double error = (m.prior_goal - w.goalPosition()).norm();
-      EXPECT_GE(error, v.prior_goal_error->first - 1e-9);
-      EXPECT_LE(error, v.prior_goal_error->second + 1e-9);
+      if (v.prior_goal_error) {
+        EXPECT_GE(error, v.prior_goal_error->first - 1e-9);
+        EXPECT_LE(error, v.prior_goal_error->second + 1e-9);
+      } else {
+        EXPECT_EQ(m.prior_goal, file.mission.prior_goal);
+      }
       // Never inside an obstacle or on untraversable ground, and the goal reachable.
       EXPECT_TRUE(bodyClear(w, m.start, 0.6));
       EXPECT_TRUE(isTraversable(w.groundAt(m.prior_goal)));
@@ -115,7 +118,7 @@ TEST(MissionSeed, TenSeedsGiveTenDifferentSolvableMissions) {
       EXPECT_TRUE(goalReachable(w, 0.6, 0.25));
     }
     EXPECT_EQ(starts.size(), 10u);
-    EXPECT_EQ(priors.size(), 10u);
+    EXPECT_EQ(priors.size(), v.prior_goal_error ? 10u : 1u);
     EXPECT_EQ(first_trees.size(), 10u);
   }
 }

@@ -2,8 +2,8 @@
 # and the garbage container, 90 m north. Its one gate, 4 m wide with a dirt track through
 # it, lies 50 m west of the straight line; the rest of the fence is unbroken to the edges of
 # the map. The fence is plain to the cameras from the start, the gap in it only to vision
-# until the robot is near. Start, g0 (15-30 m off the container) and the trees vary with the
-# mission seed.
+# until the robot is near. g0 is the container itself, so that the baselines, which plan on
+# g0, are judged on the way alone; the start and the trees vary with the mission seed.
 name: fence_gate
 extent: {min: [-80, -15], max: [80, 105]}
 default_ground: grass
@@ -46,6 +46,5 @@ mission:
   start_yaw_deg: 90
   start_jitter: [5, 4, 20]
   goal_object: garbage container
-  prior_goal_error: [15, 30]
   d_reach: 0.5
   time_limit: 420

@@ -3,8 +3,8 @@
 # (untraversable) that closes the whole north-east of the field, from the map's east edge
 # to 40 m west of the straight line. The left branch heads north-west, round the hedge's
 # west end, and back east to the flag. The hedge is in plain view from the fork; the LiDAR
-# meets it only at its foot. Start, g0 (5-15 m off the flag) and the trees vary with the
-# mission seed.
+# meets it only at its foot. g0 is the flag itself, so that the baselines, which plan on g0,
+# are judged on the way alone; the start and the trees vary with the mission seed.
 name: visible_dead_end
 extent: {min: [-80, -15], max: [70, 110]}
 default_ground: grass
@@ -54,6 +54,5 @@ mission:
   start_yaw_deg: 90
   start_jitter: [3, 3, 15]
   goal_object: orange flag
-  prior_goal_error: [5, 15]
   d_reach: 0.5
   time_limit: 440
