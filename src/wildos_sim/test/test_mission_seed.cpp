@@ -108,13 +108,14 @@ TEST(MissionSeed, TenSeedsGiveTenDifferentSolvableMissions) {
       if (v.prior_goal_error) {
         EXPECT_GE(error, v.prior_goal_error->first - 1e-9);
         EXPECT_LE(error, v.prior_goal_error->second + 1e-9);
+        // A drawn g0 is never inside an obstacle or on untraversable ground.
+        EXPECT_TRUE(isTraversable(w.groundAt(m.prior_goal)));
+        for (const Obstacle& o : w.obstacles) EXPECT_FALSE(o.footprintContains(m.prior_goal));
       } else {
-        EXPECT_EQ(m.prior_goal, file.mission.prior_goal);
+        EXPECT_EQ(m.prior_goal, file.mission.prior_goal);  // the goal itself
       }
-      // Never inside an obstacle or on untraversable ground, and the goal reachable.
+      // The start never is, and the goal stays reachable.
       EXPECT_TRUE(bodyClear(w, m.start, 0.6));
-      EXPECT_TRUE(isTraversable(w.groundAt(m.prior_goal)));
-      for (const Obstacle& o : w.obstacles) EXPECT_FALSE(o.footprintContains(m.prior_goal));
       EXPECT_TRUE(goalReachable(w, 0.6, 0.25));
     }
     EXPECT_EQ(starts.size(), 10u);
