@@ -33,12 +33,14 @@ add_library(wildos_sim_core
   src/world/world_raster.cpp
   src/world/world_loader.cpp
   src/world/procedural.cpp
+  src/world/mission_seed.cpp
   src/sensors/obstacle_index.cpp
   src/sensors/camera_rig.cpp
   src/sensors/camera_renderer.cpp
   src/sensors/lidar.cpp
   src/sensors/local_map_sensor.cpp
   src/sensors/oracle_vision.cpp
+  src/sensors/correlated_vision_errors.cpp
   src/robot/unicycle.cpp
   src/planning/collision_guard.cpp
   src/planning/local_planner.cpp
