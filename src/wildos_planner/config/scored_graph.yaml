@@ -19,7 +19,7 @@ commitment_grace_plans: 8   # plans (~1.6 s at 5 Hz) on the last path while the 
 # Long-range visual traversability (PlannerNodelet's VisualCostLayer; beyond the paper): T_vis of
 # the cameras projected onto flat ground beyond the local map, fused over frames; d~ never passes
 # what it marks untraversable with confidence. rviz: visual_cost (OccupancyGrid).
-visual_layer: false      # off: in closed loop it walled the robot in on dead_end (docs/RESULTS.md); on: the layer below
+visual_layer: true
 visual_r_min: 8.0        # [m] nearer, the local map knows better
 visual_r_max: 80.0       # [m] farther, flat ground stops holding
 visual_stride: 4         # [px] one sample per 4 x 4 pixel block
