@@ -556,6 +556,19 @@ struct Fork {
   }
 };
 
+// The Fork once A has been explored: A is no longer a frontier, B still is.
+PlanningGraph exploredFork() {
+  PlanningGraph g;
+  g.addNode(0, {0.5, 0.5}, 0.0f, false);
+  g.addNode(5, {0.5, 5.5}, 0.0f, false);
+  g.addNode(1, {0.5, 10.5}, 0.0f, false);
+  g.addNode(2, {0.5, -9.5}, 0.0f, true, at(0.5, -10.5));
+  g.addEdge(0, 5, 10.0f);
+  g.addEdge(5, 1, 10.0f);
+  g.addEdge(0, 2, 10.0f);
+  return g;
+}
+
 }  // namespace
 
 TEST(ScoredGraphPlanner, CommitmentKeepsThePreviousFrontierWhileItCostsLittleMore) {
@@ -614,14 +627,7 @@ TEST(ScoredGraphPlanner, CommitmentLetsGoOfAFrontierThatIsGoneOrBlacklisted) {
   ScoredGraphPlanner again(params);
   f.score(0.9f, 0.5f);
   ASSERT_EQ(again.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
-  PlanningGraph explored;
-  explored.addNode(0, {0.5, 0.5}, 0.0f, false);
-  explored.addNode(5, {0.5, 5.5}, 0.0f, false);
-  explored.addNode(1, {0.5, 10.5}, 0.0f, false);
-  explored.addNode(2, {0.5, -9.5}, 0.0f, true, at(0.5, -10.5));
-  explored.addEdge(0, 5, 10.0f);
-  explored.addEdge(5, 1, 10.0f);
-  explored.addEdge(0, 2, 10.0f);
+  PlanningGraph explored = exploredFork();
   EXPECT_EQ(again.plan(explored, f.robot, f.goal).chosen_frontier, NodeId(2));
 
   // A way to the goal itself always wins over a held frontier, even one that
@@ -659,16 +665,9 @@ TEST(ScoredGraphPlanner, CommitmentPassesToTheFrontierThatCarriesOnTheHeldOne) {
   f.score(0.9f, 0.5f);
   ASSERT_EQ(planner.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
   ASSERT_EQ(literal.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
-  PlanningGraph explored;
-  explored.addNode(0, {0.5, 0.5}, 0.0f, false);
-  explored.addNode(5, {0.5, 5.5}, 0.0f, false);
-  explored.addNode(1, {0.5, 10.5}, 0.0f, false);
+  PlanningGraph explored = exploredFork();
   explored.addNode(3, {0.5, 14.5}, 0.0f, true, at(0.5, 15.5));
-  explored.addNode(2, {0.5, -9.5}, 0.0f, true, at(0.5, -10.5));
-  explored.addEdge(0, 5, 10.0f);
-  explored.addEdge(5, 1, 10.0f);
   explored.addEdge(1, 3, 4.0f);
-  explored.addEdge(0, 2, 10.0f);
   explored.setScores(3, std::vector<float>(16, 0.5f), 1.0f);
   explored.setScores(2, std::vector<float>(16, 0.51f), 1.0f);
   const PlanResult carried = planner.plan(explored, f.robot, f.goal);
@@ -693,14 +692,7 @@ TEST(ScoredGraphPlanner, GraceKeepsTheLastPathUntilTheNextFrontierAppears) {
   f.score(0.9f, 0.5f);
   const PlanResult first = planner.plan(f.graph, f.robot, f.goal);
   ASSERT_EQ(first.chosen_frontier, NodeId(1));
-  PlanningGraph explored;
-  explored.addNode(0, {0.5, 0.5}, 0.0f, false);
-  explored.addNode(5, {0.5, 5.5}, 0.0f, false);
-  explored.addNode(1, {0.5, 10.5}, 0.0f, false);
-  explored.addNode(2, {0.5, -9.5}, 0.0f, true, at(0.5, -10.5));
-  explored.addEdge(0, 5, 10.0f);
-  explored.addEdge(5, 1, 10.0f);
-  explored.addEdge(0, 2, 10.0f);
+  PlanningGraph explored = exploredFork();
   const Eigen::Vector2d robot(0.5, 6.5);
   for (int k = 0; k < 2; ++k) {
     const PlanResult kept = planner.plan(explored, robot, f.goal);

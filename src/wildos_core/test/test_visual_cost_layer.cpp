@@ -53,6 +53,19 @@ struct RiverScene {
   cv::Mat river_T = groundTruthTvis(cam, ground_z, river);
   cv::Mat dry_T = groundTruthTvis(cam, ground_z, dryGround);
   Eigen::Vector2d robot() const { return cam.position().head<2>(); }
+  // Dry ground with a wall taller than the camera in image columns [c0, c1): from its
+  // base `range` metres away up to the horizon, every pixel looks untraversable.
+  cv::Mat wall(int c0, int c1, double range) const {
+    cv::Mat T = dry_T.clone();
+    const Eigen::Matrix3d M = cam.pose().linear() * cam.K().inverse();
+    const double height = cam.position().z() - ground_z;
+    for (int r = 0; r < T.rows; ++r)
+      for (int c = c0; c < c1; ++c) {
+        const Eigen::Vector3d ray = M * Eigen::Vector3d(c, r, 1.0);
+        if (ray.z() >= 0.0 || height / -ray.z() * ray.head<2>().norm() >= range) T.at<float>(r, c) = 0.1f;
+      }
+    return T;
+  }
   VisualFrameStats observe(VisualCostLayer& layer, const cv::Mat& T) const {
     return layer.integrate({{cam, &T}}, robot(), ground_z);
   }
@@ -200,14 +213,7 @@ TEST(VisualCostLayer, WithOcclusionAnObstacleMarksItsBaseNotTheGroundBehindIt) {
   // up to the horizon looks untraversable. On flat ground those pixels would lie 20-80 m
   // away: a false wall behind it. A river (flat) still counts whole with occlusion.
   const RiverScene scene;
-  cv::Mat T = scene.dry_T.clone();
-  const Eigen::Matrix3d M = scene.cam.pose().linear() * scene.cam.K().inverse();
-  const double height = scene.cam.position().z() - scene.ground_z;
-  for (int r = 0; r < T.rows; ++r)
-    for (int c = 200; c < 280; ++c) {
-      const Eigen::Vector3d ray = M * Eigen::Vector3d(c, r, 1.0);
-      if (ray.z() >= 0.0 || height / -ray.z() * ray.head<2>().norm() >= 20.0) T.at<float>(r, c) = 0.1f;
-    }
+  const cv::Mat T = scene.wall(200, 280, 20.0);
   VisualCostLayerParams with = riverParams(), without = riverParams();
   with.occlusion = true;
   VisualCostLayer occluding(with), naive(without);
@@ -236,14 +242,7 @@ TEST(VisualCostLayer, AFarTallObstacleLeavesNoStreakBehindIt) {
   // A wall 50 m ahead: its base block straddles rows whose upper edge meets the ground
   // far behind it (or never). Its evidence stays within a cell of its base.
   const RiverScene scene;
-  cv::Mat T = scene.dry_T.clone();
-  const Eigen::Matrix3d M = scene.cam.pose().linear() * scene.cam.K().inverse();
-  const double height = scene.cam.position().z() - scene.ground_z;
-  for (int r = 0; r < T.rows; ++r)
-    for (int c = 160; c < 320; ++c) {
-      const Eigen::Vector3d ray = M * Eigen::Vector3d(c, r, 1.0);
-      if (ray.z() >= 0.0 || height / -ray.z() * ray.head<2>().norm() >= 50.0) T.at<float>(r, c) = 0.1f;
-    }
+  const cv::Mat T = scene.wall(160, 320, 50.0);
   VisualCostLayerParams p;  // stride 4: coarse blocks near the horizon
   p.occlusion = true;
   VisualCostLayer layer(p);
