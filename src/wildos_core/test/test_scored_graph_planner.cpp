@@ -778,6 +778,30 @@ TEST(ScoredGraphPlanner, FallsBackToGeometryWhenTheVisualLayerLeavesNoWay) {
   EXPECT_FALSE(plain.visual_layer_ignored);
 }
 
+TEST(ScoredGraphPlanner, AStartRadiusKeepsTheWayOutFromFlippingWithTheNearestNode) {
+  // A hedge between A and B, 1 m apart: from A the way to the frontier goes west, from
+  // B east, 0.3 m shorter. The robot jitters 4 cm either side of the middle.
+  PlanningGraph g;
+  g.addNode(1, {-0.5, 0.0}, 0.4f, false);
+  g.addNode(2, {0.5, 0.0}, 0.4f, false);
+  g.addNode(3, {-10.0, 10.0}, 1.0f, false);
+  g.addNode(4, {10.0, 10.0}, 1.0f, false);
+  g.addNode(5, {0.0, 20.0}, 1.0f, true, at(0.0, 21.0));
+  g.addEdge(1, 3, 14.2f);
+  g.addEdge(3, 5, 14.2f);
+  g.addEdge(2, 4, 14.05f);
+  g.addEdge(4, 5, 14.05f);
+  const Eigen::Vector2d goal(0.0, 40.0), west(-0.02, 0.0), east(0.02, 0.0);
+  ScoredGraphPlanner nearest_only;
+  EXPECT_EQ(nearest_only.plan(g, west, goal).node_path.front(), NodeId(1));
+  EXPECT_EQ(nearest_only.plan(g, east, goal).node_path.front(), NodeId(2));
+  ScoredGraphPlannerParams p;
+  p.start_radius = 2.0;
+  ScoredGraphPlanner planner(p);
+  EXPECT_EQ(planner.plan(g, west, goal).node_path, (std::vector<NodeId>{2, 4, 5}));
+  EXPECT_EQ(planner.plan(g, east, goal).node_path, (std::vector<NodeId>{2, 4, 5}));
+}
+
 TEST(ScoredGraphPlanner, RejectsParametersOutsideTheirDomain) {
   auto bad = [](auto change) {
     ScoredGraphPlannerParams p;

@@ -15,6 +15,7 @@ void ScoredGraphPlannerPlugin::initialize(const std::string&, const ros::NodeHan
   nh.param("goal_join_clearance", p.goal_join_clearance, p.goal_join_clearance);
   nh.param("d_reach", p.d_reach, p.d_reach);
   nh.param("max_start_distance", p.max_start_distance, p.max_start_distance);
+  nh.param("start_radius", p.start_radius, p.start_radius);
   nh.param("coarse_cell_size", p.coarse_grid.cell_size, p.coarse_grid.cell_size);
   nh.param("coarse_margin", p.coarse_grid.margin, p.coarse_grid.margin);
   double z = 0.0;

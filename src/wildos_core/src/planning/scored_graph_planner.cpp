@@ -102,6 +102,7 @@ ScoredGraphPlanner::ScoredGraphPlanner(const ScoredGraphPlannerParams& params)
           "commitment radius must be >= 0");
   require(params.commitment.grace_plans >= 0, "commitment grace_plans must be >= 0");
   require(params.runner_up_separation >= 0.0, "runner_up_separation must be >= 0");
+  require(params.start_radius >= 0.0 && std::isfinite(params.start_radius), "start_radius must be >= 0");
 }
 
 void ScoredGraphPlanner::setBlacklist(const std::vector<NodeId>& ids) {
@@ -227,7 +228,8 @@ void ScoredGraphPlanner::settle(const PlanningGraph& graph, NodeIndex u, double 
   }
 }
 
-std::optional<NodeIndex> ScoredGraphPlanner::search(const PlanningGraph& graph, NodeIndex start) {
+std::optional<NodeIndex> ScoredGraphPlanner::search(const PlanningGraph& graph, const Eigen::Vector2d& robot,
+                                                    NodeIndex start) {
   const NodeIndex goal_node = static_cast<NodeIndex>(graph.numNodes());
   dist_.assign(graph.numNodes(), kInf);
   parent_.assign(graph.numNodes(), kNoParent);
@@ -245,6 +247,21 @@ std::optional<NodeIndex> ScoredGraphPlanner::search(const PlanningGraph& graph, 
   std::optional<NodeIndex> exit;
   dist_[start] = 0.0;
   push(0.0, start);
+  // With a start radius every node that near starts the search at its distance from the
+  // robot: the way out no longer jumps when the nearest node changes as the robot moves
+  // (two routes round a hedge traded places 60 times in one mission, the robot between).
+  if (params_.start_radius > 0.0) {
+    nearby_.clear();
+    graph.nodesWithin(robot, params_.start_radius, nearby_);
+    const double base = (graph.node(start).position - robot).norm();
+    for (NodeIndex v : nearby_) {
+      const double d = std::max(0.0, (graph.node(v).position - robot).norm() - base);
+      if (d < dist_[v]) {
+        dist_[v] = d;
+        push(d, v);
+      }
+    }
+  }
   while (!queue_.empty()) {
     const QueueEntry e = pop();
     if (e.node == goal_node) return exit;
@@ -393,7 +410,7 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
   result.start_node = graph.node(*start).id;
 
   addExitEdges(graph, goal, mode, result);
-  std::optional<NodeIndex> exit = search(graph, *start);
+  std::optional<NodeIndex> exit = search(graph, robot, *start);
   if (!exit) {
     const bool exhausted = graph.numFrontierNodes() == 0 && near_goal_.empty();
     result.status = exhausted ? PlanStatus::kExhausted : PlanStatus::kNoSolution;

@@ -87,6 +87,9 @@ struct ScoredGraphPlannerParams {
   double goal_join_clearance = 1.0;  // [m]
   double d_reach = 0.5;              // d_reach [m]: goal acceptance radius
   double max_start_distance = 10.0;  // [m] (r_max): farther from every node = no start
+  // [m] nodes this near the robot start the search too, at their distance beyond the
+  // nearest node's (0: the nearest node alone, Algorithm 9).
+  double start_radius = 0.0;
   CoarseGridParams coarse_grid;      // 1 m cells, 10 m margin
   // When set, z(s) = constant_z for every frontier: 2.0 is Vanilla GraphNav.
   std::optional<double> constant_z;
@@ -198,7 +201,7 @@ class ScoredGraphPlanner {
   void findRunnerUp(const PlanningGraph& graph, NodeIndex exit, PlanResult& result);
   // Dijkstra from `start` to the auxiliary goal node; returns the exit node (the
   // last graph node of the best path) or none. Leaves the queue for resumeUntil.
-  std::optional<NodeIndex> search(const PlanningGraph& graph, NodeIndex start);
+  std::optional<NodeIndex> search(const PlanningGraph& graph, const Eigen::Vector2d& robot, NodeIndex start);
   // Continues the search until `node` is settled or the queue's next cost exceeds
   // `bound`; returns whether `node` is settled.
   bool resumeUntil(const PlanningGraph& graph, NodeIndex node, double bound);
