@@ -249,6 +249,9 @@ TEST(VisualCostLayer, AFarTallObstacleLeavesNoStreakBehindIt) {
   for (int k = 0; k < 3; ++k) layer.integrate({{scene.cam, &T}}, scene.robot(), scene.ground_z);
   const Eigen::Vector2d ahead(std::cos(scene.yaw), std::sin(scene.yaw));
   for (double d : {53.0, 60.0, 70.0, 78.0}) EXPECT_FALSE(layer.blocked(scene.robot() + d * ahead)) << d;
+  // Its base is where it is, within a cell, though one 4 px block spans 40-70 m there.
+  EXPECT_TRUE(layer.blocked(scene.robot() + 49.5 * ahead));
+  EXPECT_FALSE(layer.blocked(scene.robot() + 47.5 * ahead));
   EXPECT_FALSE(layer.blocked(scene.robot() + 30.0 * ahead));
 }
 

@@ -9,7 +9,6 @@ goal_radius: 3.0        # [m] nodes this close to the goal join it directly ...
 goal_join_clearance: 1.0  # [m] ... if it lies within their explored radius plus this
 d_reach: 0.5            # d_reach [m]: goal reached
 max_start_distance: 10.0  # [m] the robot must be this close to some node
-start_radius: 2.0       # [m] nodes this near the robot start the search too (the way out does not flip with the nearest node)
 coarse_cell_size: 1.0   # [m] cells of the unexplored grid for d~
 coarse_margin: 10.0     # [m] around the graph
 commitment: true        # hold the chosen frontier against oscillation (measured: docs/RESULTS.md)

@@ -195,7 +195,14 @@ size_t VisualCostLayer::splatView(const TraversabilityView& view, double ground_
   const Eigen::Vector2d to_cells = (cam_xy - windowOrigin()) / cs;
   const double half_block = 0.5 * (s - 1);
   obstacle_base_.assign(block_means_.size(), 0);
-  if (params_.occlusion) hideBehindTallObstacles(block_rows, block_cols, s * s);
+  base_range_.assign(size_t(block_cols), std::numeric_limits<double>::infinity());
+  if (params_.occlusion) {
+    hideBehindTallObstacles(block_rows, block_cols, s * s);
+    for (int by = 0; by < block_rows; ++by)
+      for (int bx = 0; bx < block_cols; ++bx)
+        if (obstacle_base_[size_t(by) * block_cols + bx])
+          base_range_[bx] = groundRange(M * Eigen::Vector3d(bx * s + half_block, baseRow(T, by, bx) + 0.5, 1.0), height);
+  }
   size_t samples = 0;
   for (int by = 0; by < block_rows; ++by) {
     const double v = by * s + half_block;
@@ -209,14 +216,19 @@ size_t VisualCostLayer::splatView(const TraversabilityView& view, double ground_
       if (!(planar > 1e-9)) continue;  // straight down: no heading (and inside r_min)
       // Along the ray: between where the block's lower and upper edges meet the
       // ground (+inf for an edge that misses it), clipped to [r_min, r_max].
-      const double lower = groundRange(M * Eigen::Vector3d(u, v + 0.5 * s, 1.0), height);
-      const double upper = groundRange(M * Eigen::Vector3d(u, v - 0.5 * s, 1.0), height);
+      double lower = groundRange(M * Eigen::Vector3d(u, v + 0.5 * s, 1.0), height);
+      double upper = groundRange(M * Eigen::Vector3d(u, v - 0.5 * s, 1.0), height);
+      // A tall obstacle's base to the pixel row: near the horizon one block spans tens of
+      // metres of ground, and the block grid put a fence 25 m away 10-20 m behind itself.
+      // Nothing of its column reaches beyond it, the ground of a mixed block below neither.
+      if (obstacle_base_[block]) lower = upper = base_range_[bx];
+      else upper = std::min(upper, base_range_[bx]), lower = std::min(lower, base_range_[bx]);
       const double near = std::max(params_.r_min, std::min(lower, upper));
       double far = std::min(params_.r_max, std::max(lower, upper));
       // A tall obstacle stands where its lowest pixels meet the ground: its base block
       // reaches one cell beyond that, not as far as its upper edge would on flat ground
       // (to r_max when that edge is at the horizon: a streak behind every far fence).
-      if (obstacle_base_[block]) far = std::min(far, near + cs);
+      if (obstacle_base_[block]) far = std::min(params_.r_max, near + cs);
       if (!(far > near)) continue;
       // Across: the block's width s / f times the slant range at each end.
       const Eigen::Vector2d heading = ray.head<2>() / planar;
@@ -231,6 +243,20 @@ size_t VisualCostLayer::splatView(const TraversabilityView& view, double ground_
     }
   }
   return samples;
+}
+
+int VisualCostLayer::baseRow(const cv::Mat& T, int by, int bx) const {
+  const int s = params_.stride;
+  auto untraversable = [&](int r) {
+    const float* row = T.ptr<float>(r);
+    double sum = 0.0;
+    for (int c = bx * s; c < (bx + 1) * s; ++c) sum += row[c];
+    return sum < params_.tau_block * s;
+  };
+  int r = by * s + s - 1;  // the base block's bottom row
+  while (r > by * s && !untraversable(r)) --r;  // its lowest rows may be ground
+  while (r + 1 < std::min(T.rows, (by + 2) * s) && untraversable(r + 1)) ++r;  // or it starts below
+  return r;
 }
 
 void VisualCostLayer::hideBehindTallObstacles(int block_rows, int block_cols, int block_pixels) {

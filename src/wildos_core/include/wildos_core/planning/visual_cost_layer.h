@@ -147,6 +147,8 @@ class VisualCostLayer {
   void validate(const TraversabilityView& view) const;
   // With occlusion: zeroes the counts of the blocks hidden behind tall obstacles.
   void hideBehindTallObstacles(int block_rows, int block_cols, int block_pixels);
+  // The lowest pixel row of the obstacle whose base block is (by, bx): where it meets the ground.
+  int baseRow(const cv::Mat& T, int by, int bx) const;
   size_t splatView(const TraversabilityView& view, double ground_height);
   // Adds one footprint (a convex quadrilateral in window-cell coordinates) to the
   // frame's sums of every cell it overlaps.
@@ -173,6 +175,7 @@ class VisualCostLayer {
   std::vector<int> block_counts_;
   std::vector<int> block_counts_per_block_;  // ground pixels of each block
   std::vector<uint8_t> obstacle_base_;       // the block is a tall obstacle's base (occlusion)
+  std::vector<double> base_range_;           // per block column: ground range of its obstacle's base
 };
 
 }  // namespace wildos
