@@ -86,6 +86,9 @@ if(benchmark_FOUND)
   add_executable(visual_cost_layer_benchmark bench/visual_cost_layer_benchmark.cpp)
   target_include_directories(visual_cost_layer_benchmark PRIVATE ${OpenCV_INCLUDE_DIRS} test)
   target_link_libraries(visual_cost_layer_benchmark wildos_core ${OpenCV_LIBS} benchmark::benchmark)
+  install(TARGETS navgraph_benchmark planner_benchmark triangulation_benchmark scoring_benchmark
+                  visual_cost_layer_benchmark
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 install(TARGETS wildos_core navgraph_demo triangulate score_frame

@@ -15,7 +15,8 @@ find_package(Eigen3 REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_planner_interface
-  CATKIN_DEPENDS roscpp pluginlib wildos_msgs wildos_core
+  CATKIN_DEPENDS roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs
+                 wildos_msgs wildos_core wildos_scoring
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -38,6 +39,7 @@ install(TARGETS wildos_planner_interface wildos_planner_plugins wildos_planner_n
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES planner_plugins.xml nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 catkin_install_python(PROGRAMS scripts/explain.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
