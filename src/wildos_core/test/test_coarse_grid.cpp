@@ -372,6 +372,60 @@ TEST(CoarseGrid, AGoalOutsideTheGridIsReachedThroughTheBorderFacingIt) {
   EXPECT_GT(around, (q - west).norm() + 1.0);
 }
 
+TEST(CoarseGrid, TheRoutePointLeadsRoundAWallNotAtIt) {
+  // The wall of the detour test: from west of it, the way to the goal east of it
+  // first runs north to the wall's top end (y = 7).
+  PlanningGraph g;
+  for (int k = -20; k <= 6; ++k) g.addNode(NodeId(k + 20), {0.5, k + 0.5}, 0.4f, false);
+  CoarseGrid grid;
+  grid.build(g);
+  const Eigen::Vector2d goal(6.5, 0.5), p(-5.5, 0.5);
+  grid.computeDistances(goal);
+  const auto along = grid.routePoint({p.cast<float>()}, 4.0);
+  ASSERT_TRUE(along.has_value());
+  EXPECT_GT(along->y() - p.y(), 2.0);   // north ...
+  EXPECT_LT(along->x(), 0.0);           // ... still west of the wall
+  // Farther than the whole way: the goal itself.
+  const auto whole = grid.routePoint({p.cast<float>()}, 100.0);
+  ASSERT_TRUE(whole.has_value());
+  EXPECT_NEAR((*whole - goal).norm(), 0.0, 1e-9);
+}
+
+TEST(CoarseGrid, TheRoutePointLiesOnAShortestWayOnRandomLayouts) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(-25.0, 25.0);
+  int checked = 0;
+  for (int layout = 0; layout < 20; ++layout) {
+    const PlanningGraph g = randomLayout(rng, 30, 20.0, 4.0);
+    CoarseGrid grid;
+    grid.build(g);
+    const Eigen::Vector2d goal(coord(rng), coord(rng));
+    grid.computeDistances(goal);
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::Vector2f p(coord(rng), coord(rng));
+      const double d = grid.safeDistance({p});
+      const double lookahead = 6.0;
+      const auto along = grid.routePoint({p}, lookahead);
+      ASSERT_EQ(along.has_value(), std::isfinite(d));
+      if (!std::isfinite(d) || d < lookahead + 3.0) continue;
+      // lookahead metres of the way are behind: what is left is d~ less about that.
+      // Slack: the descent walks cell centres, and d~ adds the hop from a point to a
+      // cell of its 3 x 3 neighbourhood (up to 1.5 cell diagonals) at either end.
+      const double rest = grid.safeDistance({along->cast<float>()});
+      const double slack = 3.0 * std::sqrt(2.0);
+      EXPECT_LE(rest, d - lookahead + slack) << "layout " << layout;
+      EXPECT_GE(rest, d - lookahead - slack) << "layout " << layout;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(CoarseGrid, NoRoutePointWithoutAWay) {
+  CoarseGrid grid;
+  EXPECT_FALSE(grid.routePoint({Eigen::Vector2f(1.0f, 1.0f)}, 5.0).has_value());  // no search yet
+}
+
 TEST(CoarseGrid, AGoalInExploredSpaceIsReachedThroughItsOwnExploredRegionOnly) {
   PlanningGraph g;
   g.addNode(0, {0.5, 0.5}, 4.0f, false);    // the goal's explored region

@@ -195,6 +195,33 @@ TEST(FrontierScorer, InvalidNodesAreNotScoredAndBuffersAreReused) {
   EXPECT_EQ(scorer.score({f.view()}, nodes, f.camera.position())[1].scores, first[1].scores);
 }
 
+TEST(FrontierScorer, ANodeUnderTheRobotIsScoredFromTheCamerasFootprint) {
+  const scenes::Scripted f = scenes::scriptedFrame();
+  const Eigen::Vector3d robot = f.camera.position();
+  FrontierNode under;  // 1 m behind the camera, on the ground: not in the image
+  under.position = robot + Eigen::Vector3d(-1.0, 0.0, -robot.z());
+  FrontierNode behind;  // 5 m behind: beyond the footprint
+  behind.position = robot + Eigen::Vector3d(-5.0, 0.0, -robot.z());
+  const std::vector<FrontierNode> nodes{under, behind};
+  ASSERT_FALSE(f.camera.projectToPixel(under.position).has_value());
+  // Algorithm 8: neither is scored.
+  EXPECT_FALSE(FrontierScorer().score({f.view()}, nodes, robot)[0].valid);
+  ScoringParams p;
+  p.footprint_radius = 3.0;
+  FrontierScorer scorer(p);
+  const auto r = scorer.score({f.view()}, nodes, robot);
+  ASSERT_TRUE(r[0].valid);
+  EXPECT_FALSE(r[1].valid);
+  // The same as a node standing on the bottom-centre pixel, and as the reference.
+  const auto at_bottom =
+      scorer.score({f.view()}, {f.nodeAt(3, f.camera.height() - 1, f.camera.width() / 2)}, robot);
+  ASSERT_TRUE(at_bottom[0].valid);
+  for (size_t k = 0; k < r[0].scores.size(); ++k)
+    EXPECT_NEAR(r[0].scores[k], at_bottom[0].scores[k], 0.02) << "bin " << k;
+  EXPECT_GT(maxScore(r[0]), 0.3f);
+  EXPECT_LE(compare(p, {f.view()}, nodes, robot), 0.02);
+}
+
 TEST(FrontierScorer, NaNPixelsAreUntraversableAndBadInputThrows) {
   FrontierScorer scorer;
   scenes::Scripted f = scenes::scriptedFrame();

@@ -417,6 +417,60 @@ TEST(ScoredGraphPlanner, AZeroScoreIsALastResortUnlessEpsilonIsZero) {
 
 // The plain statement of the search: the auxiliary costs from their definition,
 // and an O(V^2) Dijkstra without a heap over the graph plus the goal node.
+TEST(ScoredGraphPlanner, AScoreHorizonKeepsASmallScoreDifferenceFromOutweighingTheWay) {
+  TwoFrontiers t;
+  t.graph.setScores(1, scoresWith(t.bin_a, 0.8f), 3.0f);
+  t.graph.setScores(2, scoresWith(t.bin_b, 0.95f), 3.0f);
+  // Algorithm 9: z d~ over the whole way; B's better score wins over 13 m more way.
+  ScoredGraphPlanner paper;
+  const double paper_a = t.local_a + zPaper(0.8) * t.d_a;    // 10 + 5.46 * 29  = 168.3
+  const double paper_b = t.local_b + zPaper(0.95) * t.d_b;   // 30 + 2.03 * 42.4 = 116.2
+  ASSERT_LT(paper_b, paper_a);
+  EXPECT_EQ(paper.plan(t.graph, t.robot, t.goal).chosen_frontier, NodeId(2));
+  // H = 5 m: the scores weigh the first 5 m only, and the shorter way wins.
+  ScoredGraphPlannerParams params;
+  params.score_horizon = 5.0;
+  ScoredGraphPlanner bounded(params);
+  const double cost_a = t.local_a + t.d_a + (zPaper(0.8) - 1.0) * 5.0;    // 61.3
+  const double cost_b = t.local_b + t.d_b + (zPaper(0.95) - 1.0) * 5.0;   // 77.6
+  const PlanResult r = bounded.plan(t.graph, t.robot, t.goal);
+  EXPECT_EQ(r.chosen_frontier, NodeId(1));
+  EXPECT_NEAR(r.cost, cost_a, 1e-2);
+  const FrontierEdge* b = edgeOf(r, 2);
+  ASSERT_TRUE(b);
+  EXPECT_NEAR(b->cost, cost_b - t.local_b, 1e-2);
+  // d~ shorter than H: z d~ as in the paper.
+  params.score_horizon = 1000.0;
+  EXPECT_NEAR(ScoredGraphPlanner(params).plan(t.graph, t.robot, t.goal).cost, paper_b, 1e-2);
+}
+
+TEST(ScoredGraphPlanner, ABinLookaheadScoresTheWayRoundABarrierNotTheStraightHeading) {
+  // A wall of explored cells x in [0, 1), y in [-20, 7) between the frontier F and
+  // the goal east of it: d~ leaves F northward, to the wall's top end.
+  PlanningGraph g;
+  for (int k = -20; k <= 6; ++k) g.addNode(NodeId(k + 20), {0.5, k + 0.5}, 0.4f, false);
+  const Eigen::Vector2d f(-5.5, 0.5), goal(6.5, 0.5);
+  g.addNode(100, f, 0.0f, true, at(f.x(), f.y()));
+  // Open ground every way but east, where the wall is: bin 0 is low.
+  g.setScores(100, scoresWith(0, 0.05f, 0.9f), 1.0f);
+  ScoredGraphPlanner straight;
+  const PlanResult paper = straight.plan(g, f, goal);
+  const FrontierEdge* e = edgeOf(paper, 100);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->bin, 0);
+  EXPECT_NEAR(e->score, 0.05, 1e-6);
+  ScoredGraphPlannerParams params;
+  params.bin_lookahead = 4.0;
+  ScoredGraphPlanner along(params);
+  const PlanResult r = along.plan(g, f, goal);
+  e = edgeOf(r, 100);
+  ASSERT_TRUE(e);
+  EXPECT_GE(e->bin, 1);  // north-east to north-west: toward the wall's end
+  EXPECT_LE(e->bin, 6);
+  EXPECT_NEAR(e->score, 0.9, 1e-6);
+  EXPECT_EQ(r.chosen_frontier, NodeId(100));
+}
+
 TEST(ScoredGraphPlanner, AgreesWithANaiveDijkstraOnRandomGraphs) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -803,6 +857,14 @@ TEST(ScoredGraphPlanner, AStartRadiusKeepsTheWayOutFromFlippingWithTheNearestNod
 }
 
 TEST(ScoredGraphPlanner, RejectsParametersOutsideTheirDomain) {
+  {
+    ScoredGraphPlannerParams p;
+    p.score_horizon = 0.0;
+    EXPECT_THROW(ScoredGraphPlanner{p}, std::invalid_argument);
+    p = ScoredGraphPlannerParams();
+    p.bin_lookahead = -1.0;
+    EXPECT_THROW(ScoredGraphPlanner{p}, std::invalid_argument);
+  }
   auto bad = [](auto change) {
     ScoredGraphPlannerParams p;
     change(p);

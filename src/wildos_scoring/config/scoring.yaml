@@ -12,6 +12,7 @@ frontier_opening: 0.021    # opening of F_conf, fraction of the image width (20 
 s_def_sigma_deg: 80.0      # default score as a Gaussian around the node's frontier heading (0: flat)
 r_removed: 0.75            # [m] frontier nodes this close to a blacklisted one score 0
 keep_left_frontiers: true  # keep scores per node id when its frontier flag flickers (false: literal Alg. 8)
+footprint_radius: 3.0      # [m] a node this near the robot that no camera sees (under it) is scored from each camera's bottom-centre pixel (0: only projected nodes, Alg. 8)
 fuse_views: true           # a node's scores: the 1/d-weighted mean over the views that scored it (false: the nearest view's)
 # Speed (FrontierScorer): MCIP on blocks of 1/downscale px, exact re-scoring where thin gaps decide
 downscale: 0.25

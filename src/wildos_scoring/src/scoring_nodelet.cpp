@@ -33,6 +33,7 @@ void ScoringNodelet::onInit() {
   pnh.param("tau_front_trav", tau_front_trav, tau_front_trav);
   pnh.param("gap_tolerance", gap_tolerance, gap_tolerance);
   pnh.param("downscale", p.downscale, p.downscale);
+  pnh.param("footprint_radius", p.footprint_radius, p.footprint_radius);
   pnh.param("frontier_opening", frontier_opening_fraction_, frontier_opening_fraction_);
   p.tau_trav = static_cast<float>(tau_trav);
   p.tau_front = static_cast<float>(tau_front);

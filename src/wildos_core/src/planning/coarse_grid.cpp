@@ -295,7 +295,7 @@ void CoarseGrid::search() {
   }
 }
 
-double CoarseGrid::pointDistance(const Eigen::Vector2d& p, double best) const {
+double CoarseGrid::pointDistance(const Eigen::Vector2d& p, double best, size_t* cell) const {
   int ix, iy;
   if (!worldToCell(p, ix, iy)) return std::numeric_limits<double>::infinity();
   const double euclidean = (p - goal_).norm();
@@ -308,7 +308,11 @@ double CoarseGrid::pointDistance(const Eigen::Vector2d& p, double best) const {
       if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
       const double d_cell = dist_[padded(nx, ny)];
       if (d_cell >= std::min(d_min, best)) continue;  // the hop only adds to it
-      d_min = std::min(d_min, d_cell + (p - cellCenter(nx, ny)).norm());
+      const double d = d_cell + (p - cellCenter(nx, ny)).norm();
+      if (d < d_min) {
+        d_min = d;
+        if (cell) *cell = padded(nx, ny);
+      }
     }
   }
   return std::max(d_min, euclidean);
@@ -329,6 +333,48 @@ double CoarseGrid::safeDistance(const PlanningGraph& graph, NodeIndex index) con
   if (!v.frontier_points.empty()) return safeDistance(v.frontier_points);
   if (!has_distances_) return std::numeric_limits<double>::infinity();
   return pointDistance(v.position, std::numeric_limits<double>::infinity());
+}
+
+std::optional<Eigen::Vector2d> CoarseGrid::routePoint(const std::vector<Eigen::Vector2f>& points,
+                                                      double lookahead) const {
+  double best = std::numeric_limits<double>::infinity();
+  size_t cell = 0;
+  if (!has_distances_) return std::nullopt;
+  for (const Eigen::Vector2f& p : points) {
+    if (!p.allFinite()) continue;
+    size_t c = 0;
+    const double d = pointDistance(p.cast<double>(), best, &c);
+    if (d < best) {
+      best = d;
+      cell = c;
+    }
+  }
+  if (!std::isfinite(best)) return std::nullopt;
+  const auto centre = [&](size_t c) {
+    const int s = stride_;
+    return cellCenter(static_cast<int>(c % s) - 1, static_cast<int>(c / s) - 1);
+  };
+  // Downhill through the 8 neighbours; the guard ring is never downhill (+inf).
+  const long s = stride_;
+  const long steps[8] = {-1, 1, -s, s, -s - 1, -s + 1, s - 1, s + 1};
+  double walked = 0.0;
+  while (walked < lookahead) {
+    size_t next = cell;
+    for (long step : steps) {
+      const size_t n = static_cast<size_t>(static_cast<long>(cell) + step);
+      if (dist_[n] < dist_[next]) next = n;
+    }
+    // No lower neighbour: a seed (the goal's cell, or a border cell facing the goal),
+    // from which the way runs straight to the goal.
+    if (next == cell) {
+      const Eigen::Vector2d from = centre(cell);
+      const double left = lookahead - walked, to_goal = (goal_ - from).norm();
+      return to_goal <= left ? goal_ : Eigen::Vector2d(from + (goal_ - from) * (left / to_goal));
+    }
+    walked += (centre(next) - centre(cell)).norm();
+    cell = next;
+  }
+  return centre(cell);
 }
 
 }  // namespace wildos

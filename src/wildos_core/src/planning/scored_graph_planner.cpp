@@ -102,6 +102,8 @@ ScoredGraphPlanner::ScoredGraphPlanner(const ScoredGraphPlannerParams& params)
           "commitment radius must be >= 0");
   require(params.commitment.grace_plans >= 0, "commitment grace_plans must be >= 0");
   require(params.runner_up_separation >= 0.0, "runner_up_separation must be >= 0");
+  require(params.bin_lookahead >= 0.0 && std::isfinite(params.bin_lookahead), "bin_lookahead must be >= 0");
+  require(params.score_horizon > 0.0, "score_horizon must be > 0");  // +inf allowed
   require(params.start_radius >= 0.0 && std::isfinite(params.start_radius), "start_radius must be >= 0");
 }
 
@@ -114,6 +116,13 @@ double ScoredGraphPlanner::z(double s) const {
   if (params_.constant_z) return *params_.constant_z;
   const double v = s + params_.epsilon;
   return v > 0.0 ? 1.0 - params_.alpha * std::log(v) : kInf;
+}
+
+double ScoredGraphPlanner::exitCost(double z, double safe_distance) const {
+  // z = inf (a zero score with epsilon = 0) times d~ = 0 would be NaN.
+  if (std::isinf(z) || std::isinf(safe_distance)) return kInf;
+  if (std::isinf(params_.score_horizon)) return z * safe_distance;
+  return safe_distance + (z - 1.0) * std::min(safe_distance, params_.score_horizon);
 }
 
 double ScoredGraphPlanner::scoreOf(const PlanningGraph& graph, NodeIndex index, int bin) const {
@@ -161,15 +170,16 @@ void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::V
     const PlanningNode& v = graph.node(i);
     FrontierEdge e;
     e.id = v.id;
-    e.bin = graph.headingBin(goal - v.position);
+    Eigen::Vector2d heading = goal - v.position;
+    if (params_.bin_lookahead > 0.0 && !v.frontier_points.empty())
+      if (const auto along = grid_.routePoint(v.frontier_points, params_.bin_lookahead))
+        if ((*along - v.position).norm() > 1e-6) heading = *along - v.position;
+    e.bin = graph.headingBin(heading);
     e.score = scoreOf(graph, i, e.bin);
     e.z = z(e.score);
     e.safe_distance = grid_.safeDistance(graph, i);
     e.blacklisted = isBlacklisted(v.id);
-    // z = inf (a zero score with epsilon = 0) times d~ = 0 would be NaN.
-    e.cost = e.blacklisted || std::isinf(e.z) || std::isinf(e.safe_distance)
-                 ? kInf
-                 : e.z * e.safe_distance;
+    e.cost = e.blacklisted ? kInf : exitCost(e.z, e.safe_distance);
     // A frontier node that joins the goal directly keeps that exact exit.
     if (!exact_exit_[i]) exit_cost_[i] = e.cost;
     edge_of_[i] = static_cast<int32_t>(result.frontier_edges.size());

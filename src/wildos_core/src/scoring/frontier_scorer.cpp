@@ -100,7 +100,7 @@ std::vector<NodeScore> FrontierScorer::score(const std::vector<CameraFrame>& cam
     b.visible_pixel.clear();
     for (size_t i = 0; i < nodes.size(); ++i) {
       if (groundDistance(nodes[i].position, robot) > p.d_score_max) continue;
-      if (const auto px = frame.camera.projectToPixel(nodes[i].position)) {
+      if (const auto px = sourcePixel(frame.camera, nodes[i].position, robot, p)) {
         b.visible.push_back(i);
         b.visible_pixel.push_back(*px);
       }

@@ -120,7 +120,7 @@ std::vector<NodeScore> ReferenceFrontierScorer::score(const std::vector<CameraFr
     const double norm = T.h + T.w;  // H + W
     for (size_t i = 0; i < nodes.size(); ++i) {
       if (groundDistance(nodes[i].position, robot) > p.d_score_max) continue;
-      const auto source = frame.camera.projectToPixel(nodes[i].position);
+      const auto source = sourcePixel(frame.camera, nodes[i].position, robot, p);
       if (!source) continue;
       const std::vector<double> cost = mcip(T, *source, p);
       NodeScore& result = out[i];

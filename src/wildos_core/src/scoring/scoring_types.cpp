@@ -42,8 +42,17 @@ void validateScoringParams(const ScoringParams& p) {
   require(std::isfinite(p.downscale) && p.downscale > 0.0 && p.downscale <= 1.0,
           "downscale must be in (0, 1]");
   require(std::isfinite(p.gap_tolerance) && p.gap_tolerance >= 0.0f, "gap_tolerance must be >= 0");
+  require(std::isfinite(p.footprint_radius) && p.footprint_radius >= 0.0,
+          "footprint_radius must be >= 0");
   const double block = std::round(1.0 / p.downscale);
   require(std::abs(block * p.downscale - 1.0) < 1e-9, "downscale must be 1 / an integer");
+}
+
+std::optional<Pixel> sourcePixel(const PinholeCamera& camera, const Eigen::Vector3d& node,
+                                 const Eigen::Vector3d& robot, const ScoringParams& params) {
+  if (const auto px = camera.projectToPixel(node)) return px;
+  if ((node - robot).head<2>().norm() > params.footprint_radius) return std::nullopt;
+  return Pixel{camera.height() - 1, camera.width() / 2};
 }
 
 Eigen::Vector2d binHeading(int k, int n_bins) {

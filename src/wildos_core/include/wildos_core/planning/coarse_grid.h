@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -75,6 +76,13 @@ class CoarseGrid {
   // d~ of a node: over its frontier points, or over its position if it has none.
   double safeDistance(const PlanningGraph& graph, NodeIndex index) const;
 
+  // Where the shortest grid way of safeDistance(points) is `lookahead` metres on from
+  // the cell it starts in (the goal when the way is shorter): the direction in which a
+  // frontier's way to the goal leaves it, round what blocks the straight line. Found by
+  // steepest descent of the distance field. None when no point reaches the goal.
+  std::optional<Eigen::Vector2d> routePoint(const std::vector<Eigen::Vector2f>& points,
+                                            double lookahead) const;
+
   const CoarseGridParams& params() const { return params_; }
   int width() const { return width_; }
   int height() const { return height_; }
@@ -94,7 +102,9 @@ class CoarseGrid {
   // The arrays carry a one-cell blocked guard ring so that the search needs no
   // bounds checks: cell (ix, iy) is at (iy + 1) * stride + ix + 1.
   size_t padded(int ix, int iy) const { return size_t(iy + 1) * size_t(stride_) + size_t(ix + 1); }
-  double pointDistance(const Eigen::Vector2d& p, double best) const;
+  // d~ of one point (+inf when it cannot beat `best`); `cell`, when given, gets the
+  // padded index of the cell its way starts in.
+  double pointDistance(const Eigen::Vector2d& p, double best, size_t* cell = nullptr) const;
   void rasteriseExplored(const PlanningGraph& graph);
   void markVisuallyBlocked();
   void openVisualGoalRegion(const Eigen::Vector2d& goal);

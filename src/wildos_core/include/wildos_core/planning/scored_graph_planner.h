@@ -90,6 +90,17 @@ struct ScoredGraphPlannerParams {
   // [m] nodes this near the robot start the search too, at their distance beyond the
   // nearest node's (0: the nearest node alone, Algorithm 9).
   double start_radius = 0.0;
+  // The heading bin j of a frontier's score. Algorithm 9 takes the straight heading to
+  // the goal. Where d~ goes round a barrier, that heading looks at the barrier (a low
+  // score) from beside it and at open ground (a high score) from far behind it, and the
+  // robot turned back to where the goal only looked open. > 0: the heading to the point
+  // this far along the frontier's own way to the goal (d~'s). 0: the straight heading.
+  double bin_lookahead = 0.0;  // [m]
+  // [m] (H) how far z(s) weighs d~: exit cost d~ + (z - 1) min(d~, H). A score judges
+  // what the cameras saw just beyond the frontier, not the 100 m after it; with all of
+  // d~ scaled, a score change of 0.05 moved a far goal's cost by 100 m, more than any
+  // way through the graph, and the robot crossed the map for it. +inf: z d~ (Alg. 9).
+  double score_horizon = std::numeric_limits<double>::infinity();
   CoarseGridParams coarse_grid;      // 1 m cells, 10 m margin
   // When set, z(s) = constant_z for every frontier: 2.0 is Vanilla GraphNav.
   std::optional<double> constant_z;
@@ -175,6 +186,8 @@ class ScoredGraphPlanner {
 
   // z(s) of Eq. planning_scale_func (or the constant); +inf for s + epsilon <= 0.
   double z(double s) const;
+  // The auxiliary edge's cost: z d~ within the score horizon, d~ beyond it.
+  double exitCost(double z, double safe_distance) const;
 
   const ScoredGraphPlannerParams& params() const { return params_; }
   void setBlacklist(const std::vector<NodeId>& ids);

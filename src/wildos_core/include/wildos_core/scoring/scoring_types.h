@@ -3,6 +3,7 @@
 // nodes F^geo_t with ids and 3D positions; the robot position x_T.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -39,10 +40,23 @@ struct ScoringParams {
   // bin, a gap or barrier narrower than a block decides, and the node is re-scored at
   // full resolution. >= 1 disables the check.
   float gap_tolerance = 0.01f;
+  // [m] Beyond the paper: a node this near the robot that a camera does not see (it is
+  // under or just behind the robot: every node the graph adds where the robot stands)
+  // is scored from that camera's bottom-centre pixel, the ground just ahead of the
+  // robot. In Algorithm 8 such nodes stay unscored (s_def = 0.3 against 0.8-0.95 for
+  // open ground seen), so the newest frontiers cost most and the robot drove back to
+  // old ones it had seen. 0: the paper's (only projected nodes are scored).
+  double footprint_radius = 0.0;
 };
 
 // Throws std::invalid_argument naming the offending parameter.
 void validateScoringParams(const ScoringParams& params);
+
+// The pixel a node's image path starts from in one camera: its projection, else the
+// bottom-centre pixel when the node lies within footprint_radius of the robot; none
+// when the camera does not see the node.
+std::optional<Pixel> sourcePixel(const PinholeCamera& camera, const Eigen::Vector3d& node,
+                                 const Eigen::Vector3d& robot, const ScoringParams& params);
 
 // h^(k)_goal: the unit world heading at the centre of bin k.
 Eigen::Vector2d binHeading(int k, int n_bins);
