@@ -49,6 +49,34 @@ TEST(FrontierScoreMemory, ANewNodeNotSeenGetsSDefAndInfiniteD) {
   EXPECT_FLOAT_EQ(memory.find(7)->D, 2.0f);
 }
 
+TEST(FrontierScoreMemory, ANewNodeTakesTheNearestScoredNodesScoresUntilACameraScoresIt) {
+  FrontierScoreMemoryParams p = flat();
+  p.inherit_radius = 5.0;
+  FrontierScoreMemory memory(p);
+  memory.update({node(1, 0, 0), node(2, 3, 0)}, {fresh(0.9f), fresh(0.5f)}, Eigen::Vector3d::Zero());
+  // Node 1 leaves the frontier (explored); node 3 carries its frontier on, 2 m beyond it
+  // and 1 m from node 2: it takes node 2's; node 4, 6 m from either, gets s_def.
+  memory.update({node(2, 3, 0), node(3, 4, 0), node(4, 9.5, 0)}, {kInvalid, kInvalid, kInvalid},
+                Eigen::Vector3d::Zero());
+  ASSERT_NE(memory.find(3), nullptr);
+  EXPECT_EQ(memory.find(3)->scores, std::vector<float>(16, 0.5f));
+  EXPECT_EQ(memory.find(3)->source, FrontierScoreMemory::Source::kInherited);
+  EXPECT_TRUE(std::isinf(memory.find(3)->D));
+  EXPECT_EQ(memory.find(4)->scores, std::vector<float>(16, 0.3f));
+  // A kept node that left the frontier still lends its scores.
+  memory.update({node(5, -2, 0)}, {kInvalid}, Eigen::Vector3d::Zero());
+  EXPECT_EQ(memory.find(5)->scores, std::vector<float>(16, 0.9f));
+  // The first camera view replaces the inherited scores outright.
+  memory.update({node(3, 4, 0)}, {fresh(0.7f)}, Eigen::Vector3d(20, 0, 0));
+  EXPECT_EQ(memory.find(3)->scores, std::vector<float>(16, 0.7f));
+  EXPECT_EQ(memory.find(3)->source, FrontierScoreMemory::Source::kScored);
+  // Off (the paper): s_def.
+  FrontierScoreMemory paper(flat());
+  paper.update({node(1, 0, 0)}, {fresh(0.9f)}, Eigen::Vector3d::Zero());
+  paper.update({node(3, 1, 0)}, {kInvalid}, Eigen::Vector3d::Zero());
+  EXPECT_EQ(paper.find(3)->scores, std::vector<float>(16, 0.3f));
+}
+
 TEST(FrontierScoreMemory, TheAuthorsDefaultIsAGaussianAroundTheFrontierHeading) {
   FrontierScoreMemory memory;  // sigma 80 deg
   const FrontierNode v = node(1, 0, 0, {0.0, -2.0});  // opens to -y: bin 12

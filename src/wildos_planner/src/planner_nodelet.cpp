@@ -20,6 +20,7 @@ namespace wildos_planner {
 namespace {
 
 constexpr double kThrottle = 5.0;  // [s] one line per kind of bad input per period
+constexpr double kNearbyExitRadius = 15.0;  // [m] exits this near the robot go into its decision record
 
 bool finite(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
@@ -447,6 +448,9 @@ void PlannerNodelet::recordDecision(wildos::DecisionRecord& d, const PlannerData
   d.stamp = header.stamp.toSec();
   d.chosen = data.chosen;
   d.runner_up = data.runner_up;
+  for (const PlannerData::GoalEdge& e : data.goal_edges)
+    if ((e.position - d.robot).norm() <= kNearbyExitRadius)
+      d.nearby.push_back({e.node, e.position, e.score, e.safe_distance, e.cost});
   d.held_by_commitment = data.held_by_commitment;
   d.visual_layer_ignored = data.visual_layer_ignored;
   if (d.visual_layer_ignored)

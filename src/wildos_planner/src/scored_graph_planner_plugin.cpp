@@ -66,7 +66,8 @@ PlannerData ScoredGraphPlannerPlugin::plannerData() const {
   for (const wildos::FrontierEdge& e : result_.frontier_edges) {
     const auto index = problem_.graph.indexOf(e.id);
     if (!index) continue;
-    data.goal_edges.push_back({e.id, problem_.graph.node(*index).position, e.cost});
+    data.goal_edges.push_back({e.id, problem_.graph.node(*index).position, e.cost, e.score,
+                               e.safe_distance});
   }
   if (result_.chosen_frontier) {
     data.has_chosen_frontier = true;

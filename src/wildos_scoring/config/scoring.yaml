@@ -13,6 +13,7 @@ s_def_sigma_deg: 80.0      # default score as a Gaussian around the node's front
 r_removed: 0.75            # [m] frontier nodes this close to a blacklisted one score 0
 keep_left_frontiers: true  # keep scores per node id when its frontier flag flickers (false: literal Alg. 8)
 footprint_radius: 3.0      # [m] a node this near the robot that no camera sees (under it) is scored from each camera's bottom-centre pixel (0: only projected nodes, Alg. 8)
+inherit_radius: 5.0        # [m] a new frontier node no camera has scored yet takes the nearest scored node's scores this close (0: s_def, Alg. 8)
 fuse_views: true           # a node's scores: the 1/d-weighted mean over the views that scored it (false: the nearest view's)
 # Speed (FrontierScorer): MCIP on blocks of 1/downscale px, exact re-scoring where thin gaps decide
 downscale: 0.25

@@ -49,6 +49,7 @@ void ScoringNodelet::onInit() {
   pnh.param("r_removed", m.r_removed, m.r_removed);
   pnh.param("keep_left_frontiers", m.keep_left_frontiers, m.keep_left_frontiers);
   pnh.param("fuse_views", m.fuse_views, m.fuse_views);
+  pnh.param("inherit_radius", m.inherit_radius, m.inherit_radius);
   pnh.param("node_height", node_height_, node_height_);
   pnh.param("max_vision_age", max_vision_age_, max_vision_age_);
   try {

@@ -2,8 +2,9 @@
 # branch points at the orange flag and runs 45 m straight into a thick hedge of bushes
 # (untraversable) that closes the whole north-east of the field, from the map's east edge
 # to 40 m west of the straight line. The left branch heads north-west, round the hedge's
-# west end, and back east to the flag. The hedge is in plain view from the fork; the LiDAR
-# meets it only at its foot. g0 is the flag itself, so that the baselines, which plan on g0,
+# west end, and back east to the flag. The hedge stands 1.8 m high (a wall of foliage over
+# the bush ground), so it is in plain view from the fork, 40 m before the LiDAR meets it;
+# bush ground alone is flat and, from a camera 0.7 m up, under a pixel thick beyond 20 m. g0 is the flag itself, so that the baselines, which plan on g0,
 # are judged on the way alone; the start and the trees vary with the mission seed.
 name: visible_dead_end
 extent: {min: [-80, -15], max: [70, 110]}
@@ -26,6 +27,9 @@ ground:
              [12, 99]]
 
 obstacles:
+  # The hedge's foliage, along the middle of the bush ground.
+  - {kind: wall, points: [[70, 59.5], [40, 60.5], [18, 60], [5, 59.5], [-20, 61], [-38, 61]],
+     thickness: 3.0, height: 1.8, colour: dark_green}
   - {kind: tree, center: [10, 52], radius: 0.4, height: 9}
   - {kind: tree, center: [26, 52], radius: 0.5, height: 10}
   - {kind: rock, center: [-6, 30], radius: 0.5, height: 0.7}

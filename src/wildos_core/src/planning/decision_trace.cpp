@@ -87,6 +87,10 @@ std::string toJsonLine(const DecisionRecord& r) {
   for (NodeId id : r.blacklisted) blacklisted.push_back(id);
   json rejected = json::array();
   for (const Eigen::Vector2d& g : r.rejected_goals) rejected.push_back(point(g));
+  json nearby = json::array();
+  for (const DecisionRecord::NearbyExit& e : r.nearby)
+    nearby.push_back({{"id", e.id}, {"position", point(e.position)}, {"s", number(e.score)},
+                      {"d_safe", number(e.safe_distance)}, {"exit_cost", number(e.exit_cost)}});
   const json j = {{"stamp", number(r.stamp)},
                   {"robot", point(r.robot)},
                   {"goal", point(r.goal)},
@@ -95,6 +99,7 @@ std::string toJsonLine(const DecisionRecord& r) {
                   {"local_goal", point(r.local_goal)},
                   {"chosen", choice(r.chosen)},
                   {"runner_up", choice(r.runner_up)},
+                  {"nearby", nearby},
                   {"held_by_commitment", r.held_by_commitment},
                   {"visual_layer_ignored", r.visual_layer_ignored},
                   {"blacklisted", blacklisted},

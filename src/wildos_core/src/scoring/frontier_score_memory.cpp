@@ -18,6 +18,8 @@ FrontierScoreMemory::FrontierScoreMemory(const FrontierScoreMemoryParams& params
     throw std::invalid_argument("FrontierScoreMemory: s_def_sigma_deg must be >= 0");
   if (!(std::isfinite(params.r_removed) && params.r_removed >= 0.0))
     throw std::invalid_argument("FrontierScoreMemory: r_removed must be >= 0");
+  if (!(std::isfinite(params.inherit_radius) && params.inherit_radius >= 0.0))
+    throw std::invalid_argument("FrontierScoreMemory: inherit_radius must be >= 0");
 }
 
 bool FrontierScoreMemory::wantsScore(const FrontierNode& node, const Eigen::Vector3d& robot) const {
@@ -62,17 +64,34 @@ void FrontierScoreMemory::update(const std::vector<FrontierNode>& frontiers,
     Entry e;
     if (fresh[i].valid && (is_new || d < previous->second.D))
       e = scored(is_new ? nullptr : &previous->second, fresh[i].scores, d);
-    else if (is_new)
+    else if (!is_new)
+      e = previous->second;
+    else if (const Entry* near = nearestScored(v.position.head<2>()))
+      e = {near->scores, std::numeric_limits<float>::infinity(), Source::kInherited};
+    else
       e = {defaultScores(v.frontier_heading), std::numeric_limits<float>::infinity(),
            Source::kDefault};
-    else
-      e = previous->second;
     // D = 0 can never be undercut: a removed neighbourhood is never re-scored.
     if (e.source != Source::kRemoved && nearRemoved(v.position))
       e = {std::vector<float>(params_.n_bins, 0.0f), 0.0f, Source::kRemoved};
+    e.position = v.position.head<2>();
     next[v.id] = std::move(e);
   }
   entries_ = std::move(next);
+}
+
+const FrontierScoreMemory::Entry* FrontierScoreMemory::nearestScored(const Eigen::Vector2d& position) const {
+  const Entry* best = nullptr;
+  double best_distance = params_.inherit_radius;
+  if (!(best_distance > 0.0)) return nullptr;
+  for (const auto& [id, e] : entries_) {
+    const double d = (e.position - position).norm();
+    if (e.source == Source::kScored && d <= best_distance) {
+      best = &e;
+      best_distance = d;
+    }
+  }
+  return best;
 }
 
 FrontierScoreMemory::Entry FrontierScoreMemory::scored(const Entry* previous,

@@ -61,7 +61,8 @@ struct PlannerData {
   struct GoalEdge {
     wildos::NodeId node;
     Eigen::Vector2d position;
-    double cost;  // z(s) * d~ (+inf when unreachable)
+    double cost;  // the auxiliary edge: z(s) d~ (+inf when unreachable)
+    double score = 0.0, safe_distance = 0.0;  // s and d~ of it
   };
   std::vector<GoalEdge> goal_edges;
   bool has_chosen_frontier = false;

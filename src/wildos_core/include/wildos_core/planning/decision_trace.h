@@ -25,6 +25,14 @@ struct DecisionRecord {
   std::string goal_source;  // g0, g0_search, triangulation, lidar, ... ("" = no goal)
   std::string status;       // the planner's status name
   std::optional<FrontierChoice> chosen, runner_up;
+  // The exits near the robot (the frontiers it could carry on with), with the terms of
+  // their auxiliary edge: why it chose to go elsewhere when it turned back.
+  struct NearbyExit {
+    NodeId id = 0;
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();
+    double score = 0.0, safe_distance = 0.0, exit_cost = 0.0;
+  };
+  std::vector<NearbyExit> nearby;
   bool held_by_commitment = false;
   bool visual_layer_ignored = false;  // it left no way to the goal this cycle
   std::vector<NodeId> blacklisted;                 // frontier nodes blacklisted this cycle

@@ -39,16 +39,24 @@ struct FrontierScoreMemoryParams {
   // winning, one noisy frame moved a score by 0.3 and, through alpha = 20, the planner's
   // choice; false = Algorithm 8's replacement.
   bool fuse_views = false;
+  // [m] Beyond the paper: a new frontier node that no camera has scored yet takes the
+  // scores of the nearest scored node this close (until a camera scores it). The graph
+  // adds the next node of a frontier where the robot stands, a frame or more before a
+  // camera scores it; at s_def (0.3 against 0.8-0.95 for the open ground it carries on)
+  // the frontier ahead cost three times more for that moment, and the robot turned
+  // back. 0: the paper's s_def.
+  double inherit_radius = 0.0;
 };
 
 class FrontierScoreMemory {
  public:
-  enum class Source { kDefault, kScored, kRemoved };
+  enum class Source { kDefault, kInherited, kScored, kRemoved };
   struct Entry {
     std::vector<float> scores;  // S(v): N_bins values
     float D = 0.0f;             // D(v): robot distance when scored; +inf for a default
     Source source = Source::kDefault;
     float weight = 0.0f;        // sum of the fused views' weights (fuse_views)
+    Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the node's, at its last update
   };
 
   // Throws std::invalid_argument for invalid parameters.
@@ -73,6 +81,9 @@ class FrontierScoreMemory {
   const Entry* find(NodeId id) const;
   const std::unordered_map<NodeId, Entry>& entries() const { return entries_; }
   size_t size() const { return entries_.size(); }
+
+  // The nearest entry scored by a camera within inherit_radius of `position`, or nullptr.
+  const Entry* nearestScored(const Eigen::Vector2d& position) const;
 
   // s_def per bin for a node with this frontier heading (zero = unknown).
   std::vector<float> defaultScores(const Eigen::Vector2d& frontier_heading) const;
