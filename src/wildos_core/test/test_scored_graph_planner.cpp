@@ -734,6 +734,28 @@ TEST(ScoredGraphPlanner, CommitmentPassesToTheFrontierThatCarriesOnTheHeldOne) {
   EXPECT_EQ(literal.plan(explored, f.robot, f.goal).chosen_frontier, NodeId(2));
 }
 
+TEST(ScoredGraphPlanner, CommitmentPassesToANeighbourWhenTheHeldFrontierGetsDear) {
+  // A stays a frontier but its score drops (its d~ or score jumped as the map changed
+  // under it); A', 4 m beyond it, carries the frontier on and costs a little more than B.
+  ScoredGraphPlannerParams params;
+  params.commitment.enabled = true;
+  params.commitment.radius = 10.0;
+  ScoredGraphPlanner planner(params);
+  Fork f;
+  f.score(0.9f, 0.5f);
+  ASSERT_EQ(planner.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
+  f.graph.addNode(3, {0.5, 14.5}, 0.0f, true, at(0.5, 15.5));
+  f.graph.addEdge(1, 3, 4.0f);
+  f.graph.setScores(1, std::vector<float>(16, 0.05f), 1.0f);
+  f.graph.setScores(3, std::vector<float>(16, 0.5f), 1.0f);
+  f.graph.setScores(2, std::vector<float>(16, 0.51f), 1.0f);
+  const PlanResult r = planner.plan(f.graph, f.robot, f.goal);
+  EXPECT_EQ(r.chosen_frontier, NodeId(3));
+  EXPECT_TRUE(r.held_by_commitment);
+  ASSERT_TRUE(r.runner_up);
+  EXPECT_EQ(r.runner_up->id, NodeId(2));
+}
+
 TEST(ScoredGraphPlanner, GraceKeepsTheLastPathUntilTheNextFrontierAppears) {
   // A is explored and no frontier has appeared near it yet: without grace the planner
   // turns round to B at once; with grace it keeps on A's path for grace_plans plans.

@@ -306,13 +306,14 @@ std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph
   nearby_.clear();
   held_orphaned_ = false;
   const std::optional<NodeIndex> h = graph.indexOf(*held);
-  if (h && graph.node(*h).is_frontier) {
-    nearby_.push_back(*h);
-  } else if (radius > 0.0) {
+  if (radius > 0.0) {
     // The best choice carries on the held frontier itself: nothing to hold.
     if ((graph.node(exit).position - commitment_.heldPosition()).norm() <= radius) return std::nullopt;
+    // The held node's neighbours carry its frontier on too, whether it went (explored)
+    // or stayed but got dear (its d~ jumped as the layer or the map changed under it).
     graph.nodesWithin(commitment_.heldPosition(), radius, nearby_);
   }
+  if (h && graph.node(*h).is_frontier) nearby_.push_back(*h);
   const double best = dist_[exit] + exit_cost_[exit];
   std::optional<NodeIndex> kept;
   double kept_cost = kInf;

@@ -25,9 +25,10 @@ namespace wildos {
 struct CommitmentParams {
   bool enabled = false;
   double cost_ratio = 1.2;  // >= 1; 1 keeps the frontier only on a tie
-  // [m] When the held node is no longer a frontier (its flag flickered, or it was
-  // explored and a neighbour carries on the same frontier), the best frontier within
-  // this distance of where it was inherits the commitment. Without it the commitment
+  // [m] The best frontier within this distance of where the held node was holds the
+  // commitment with it: the held node may have been explored (a neighbour carries on
+  // the same frontier), its flag may have flickered, or its d~ may have jumped as the
+  // map or the visual layer changed under it. Without it the commitment
   // let go each time the robot explored what it drove to, and the next choice lay
   // behind it as often as ahead. The authors' hold uses 10 m. 0: the held node only.
   double radius = 0.0;
