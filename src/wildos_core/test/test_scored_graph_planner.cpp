@@ -442,6 +442,20 @@ TEST(ScoredGraphPlanner, AScoreHorizonKeepsASmallScoreDifferenceFromOutweighingT
   // d~ shorter than H: z d~ as in the paper.
   params.score_horizon = 1000.0;
   EXPECT_NEAR(ScoredGraphPlanner(params).plan(t.graph, t.robot, t.goal).cost, paper_b, 1e-2);
+  // w = 2: the way weighs as in Vanilla GraphNav (z = 2), the scores add to it.
+  params.score_horizon = 5.0;
+  params.distance_weight = 2.0;
+  const PlanResult w2 = ScoredGraphPlanner(params).plan(t.graph, t.robot, t.goal);
+  EXPECT_EQ(w2.chosen_frontier, NodeId(1));
+  EXPECT_NEAR(w2.cost, t.local_a + 2.0 * t.d_a + (zPaper(0.8) - 1.0) * 5.0, 1e-2);
+  // Perfect scores (z = 1): exactly Vanilla GraphNav's costs.
+  t.graph.setScores(1, std::vector<float>(16, 1.0f), 3.0f);
+  t.graph.setScores(2, std::vector<float>(16, 1.0f), 3.0f);
+  params.epsilon = 0.0;
+  ScoredGraphPlannerParams vanilla;
+  vanilla.constant_z = 2.0;
+  EXPECT_NEAR(ScoredGraphPlanner(params).plan(t.graph, t.robot, t.goal).cost,
+              ScoredGraphPlanner(vanilla).plan(t.graph, t.robot, t.goal).cost, 1e-6);
 }
 
 TEST(ScoredGraphPlanner, ABinLookaheadScoresTheWayRoundABarrierNotTheStraightHeading) {
@@ -885,6 +899,9 @@ TEST(ScoredGraphPlanner, RejectsParametersOutsideTheirDomain) {
     EXPECT_THROW(ScoredGraphPlanner{p}, std::invalid_argument);
     p = ScoredGraphPlannerParams();
     p.bin_lookahead = -1.0;
+    EXPECT_THROW(ScoredGraphPlanner{p}, std::invalid_argument);
+    p = ScoredGraphPlannerParams();
+    p.distance_weight = 0.0;
     EXPECT_THROW(ScoredGraphPlanner{p}, std::invalid_argument);
   }
   auto bad = [](auto change) {

@@ -11,7 +11,8 @@ goal_join_clearance: 1.0  # [m] ... if it lies within their explored radius plus
 d_reach: 0.5            # d_reach [m]: goal reached
 max_start_distance: 10.0  # [m] the robot must be this close to some node
 bin_lookahead: 10.0     # [m] a frontier's score bin: the heading 10 m along its way to the goal (d~'s), not the straight one (0: Algorithm 9)
-score_horizon: 10.0     # [m] (H) z(s) weighs d~ this far: exit cost d~ + (z - 1) min(d~, H) (0: z d~, Algorithm 9)
+score_horizon: 10.0     # [m] (H) z(s) weighs d~ this far: exit cost w d~ + (z - 1) min(d~, H) (0: z d~, Algorithm 9)
+distance_weight: 2.0    # (w) d~'s own weight in the exit cost, as Vanilla GraphNav's z = 2 (1 with H = 0: Algorithm 9)
 start_radius: 2.0       # [m] nodes this near the robot start the search too (the way out does not flip with the nearest node)
 coarse_cell_size: 1.0   # [m] cells of the unexplored grid for d~
 coarse_margin: 10.0     # [m] around the graph

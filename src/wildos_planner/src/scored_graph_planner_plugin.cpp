@@ -17,6 +17,7 @@ void ScoredGraphPlannerPlugin::initialize(const std::string&, const ros::NodeHan
   nh.param("max_start_distance", p.max_start_distance, p.max_start_distance);
   nh.param("start_radius", p.start_radius, p.start_radius);
   nh.param("bin_lookahead", p.bin_lookahead, p.bin_lookahead);
+  nh.param("distance_weight", p.distance_weight, p.distance_weight);
   double horizon = 0.0;  // 0: none, z d~ (Algorithm 9)
   if (nh.getParam("score_horizon", horizon) && horizon > 0.0) p.score_horizon = horizon;
   nh.param("coarse_cell_size", p.coarse_grid.cell_size, p.coarse_grid.cell_size);

@@ -2,9 +2,9 @@
 # north. A row of buildings 25 m ahead closes the way north, and two hedges run 55 m south
 # from its ends, so the pocket opens only behind the robot. The way to the cart begins by
 # turning away from it: south out of the pocket onto a road, round the west hedge and up a
-# lane to the plaza behind the buildings. The buildings stand in plain view; the hedges and
-# the pocket's closed end are in the LiDAR's reach only near them. Start, g0 (15-30 m off the
-# cart) and the trees vary with the mission seed.
+# lane to the plaza behind the buildings. The buildings and the hedges (1.8 m high) stand in
+# plain view; the pocket's closed end is in the LiDAR's reach only near it. Start, g0
+# (15-30 m off the cart) and the trees vary with the mission seed.
 name: turn_away_detour
 extent: {min: [-65, -50], max: [60, 95]}
 default_ground: grass
@@ -18,6 +18,10 @@ ground:
   - {class: concrete, shape: rectangle, center: [0, 62], size: [70, 26]}       # the plaza
 
 obstacles:
+  # The hedges' foliage, 1.8 m high over their bush ground: from a camera 0.7 m up, bush
+  # ground alone is flat and under a pixel thick beyond 20 m.
+  - {kind: wall, points: [[-31.5, 25], [-31.5, -30]], thickness: 2.5, height: 1.8, colour: dark_green}
+  - {kind: wall, points: [[31.5, 25], [31.5, -30]], thickness: 2.5, height: 1.8, colour: dark_green}
   # The building row, end to end with no gap, 25-45 m north of the start.
   - {kind: building, center: [-20, 35], size: [26, 20], height: 14, colour: grey}
   - {kind: building, center: [4, 35], size: [22, 20], height: 18, colour: beige}

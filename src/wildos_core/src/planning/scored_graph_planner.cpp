@@ -104,6 +104,8 @@ ScoredGraphPlanner::ScoredGraphPlanner(const ScoredGraphPlannerParams& params)
   require(params.runner_up_separation >= 0.0, "runner_up_separation must be >= 0");
   require(params.bin_lookahead >= 0.0 && std::isfinite(params.bin_lookahead), "bin_lookahead must be >= 0");
   require(params.score_horizon > 0.0, "score_horizon must be > 0");  // +inf allowed
+  require(params.distance_weight > 0.0 && std::isfinite(params.distance_weight),
+          "distance_weight must be > 0");
   require(params.start_radius >= 0.0 && std::isfinite(params.start_radius), "start_radius must be >= 0");
 }
 
@@ -121,8 +123,9 @@ double ScoredGraphPlanner::z(double s) const {
 double ScoredGraphPlanner::exitCost(double z, double safe_distance) const {
   // z = inf (a zero score with epsilon = 0) times d~ = 0 would be NaN.
   if (std::isinf(z) || std::isinf(safe_distance)) return kInf;
-  if (std::isinf(params_.score_horizon)) return z * safe_distance;
-  return safe_distance + (z - 1.0) * std::min(safe_distance, params_.score_horizon);
+  const double w = params_.distance_weight;
+  if (std::isinf(params_.score_horizon)) return (w - 1.0 + z) * safe_distance;
+  return w * safe_distance + (z - 1.0) * std::min(safe_distance, params_.score_horizon);
 }
 
 double ScoredGraphPlanner::scoreOf(const PlanningGraph& graph, NodeIndex index, int bin) const {

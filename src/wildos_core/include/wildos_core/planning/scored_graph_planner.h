@@ -97,11 +97,15 @@ struct ScoredGraphPlannerParams {
   // robot turned back to where the goal only looked open. > 0: the heading to the point
   // this far along the frontier's own way to the goal (d~'s). 0: the straight heading.
   double bin_lookahead = 0.0;  // [m]
-  // [m] (H) how far z(s) weighs d~: exit cost d~ + (z - 1) min(d~, H). A score judges
+  // [m] (H) how far z(s) weighs d~: exit cost w d~ + (z - 1) min(d~, H). A score judges
   // what the cameras saw just beyond the frontier, not the 100 m after it; with all of
   // d~ scaled, a score change of 0.05 moved a far goal's cost by 100 m, more than any
   // way through the graph, and the robot crossed the map for it. +inf: z d~ (Alg. 9).
   double score_horizon = std::numeric_limits<double>::infinity();
+  // (w) d~'s weight of its own: exit cost w d~ + (z - 1) min(d~, H). 1 with H = +inf is
+  // Algorithm 9's z d~; 2 weighs the way to the goal as Vanilla GraphNav does (z = 2), so
+  // that with equal scores WildOS plans as Vanilla does and the scores only add to it.
+  double distance_weight = 1.0;
   CoarseGridParams coarse_grid;      // 1 m cells, 10 m margin
   // When set, z(s) = constant_z for every frontier: 2.0 is Vanilla GraphNav.
   std::optional<double> constant_z;
