@@ -794,6 +794,35 @@ TEST(ScoredGraphPlanner, GraceKeepsTheLastPathUntilTheNextFrontierAppears) {
   EXPECT_EQ(planner.plan(explored, robot, f.goal).chosen_frontier, NodeId(2));  // grace over
 }
 
+TEST(ScoredGraphPlanner, GraceDebouncesASwitchAwayFromAFrontierThatGotDearForAMoment) {
+  ScoredGraphPlannerParams params;
+  params.commitment.enabled = true;
+  params.commitment.radius = 10.0;
+  params.commitment.grace_plans = 2;
+  ScoredGraphPlanner planner(params);
+  Fork f;
+  f.score(0.9f, 0.5f);
+  ASSERT_EQ(planner.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
+  f.score(0.05f, 0.5f);  // A's score drops for a moment: B is far cheaper
+  for (int k = 0; k < 2; ++k) {
+    const PlanResult kept = planner.plan(f.graph, f.robot, f.goal);
+    EXPECT_EQ(kept.chosen_frontier, NodeId(1)) << k;
+    EXPECT_TRUE(kept.held_by_commitment);
+  }
+  f.score(0.9f, 0.5f);  // back: A again, and the grace is full again
+  EXPECT_EQ(planner.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
+  f.score(0.05f, 0.5f);
+  planner.plan(f.graph, f.robot, f.goal);
+  planner.plan(f.graph, f.robot, f.goal);
+  EXPECT_EQ(planner.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(2));  // it lasted
+  // A blacklisted frontier is let go at once.
+  ScoredGraphPlanner other(params);
+  f.score(0.9f, 0.5f);
+  ASSERT_EQ(other.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
+  other.setBlacklist({1});
+  EXPECT_EQ(other.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(2));
+}
+
 TEST(ScoredGraphPlanner, ReportsTheChosenFrontiersTermsAndTheRunnerUp) {
   ScoredGraphPlanner planner;
   Fork f;

@@ -307,7 +307,7 @@ std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph
   if (!held || exact_exit_[exit] || graph.node(exit).id == *held) return std::nullopt;
   const double radius = commitment_.params().radius;
   nearby_.clear();
-  held_orphaned_ = false;
+  held_let_go_ = false;
   const std::optional<NodeIndex> h = graph.indexOf(*held);
   if (radius > 0.0) {
     // The best choice carries on the held frontier itself: nothing to hold.
@@ -332,7 +332,10 @@ std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph
     }
   }
   if (kept && commitment_.keep(kept_cost, best)) return kept;
-  held_orphaned_ = !(h && graph.node(*h).is_frontier) && !kept;
+  // Let go (unless the held node was blacklisted): the grace keeps the last path a few
+  // plans more, against frontiers that flicker — the next one ahead not added yet, or
+  // the held one dear for a moment as the map changed under it.
+  held_let_go_ = !(h && isBlacklisted(graph.node(*h).id));
   return std::nullopt;
 }
 
@@ -431,11 +434,11 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
     commitment_.record(std::nullopt);
     return result;
   }
-  held_orphaned_ = false;
+  held_let_go_ = false;
   if (const std::optional<NodeIndex> held = heldExit(graph, *exit)) {
     exit = held;
     result.held_by_commitment = true;
-  } else if (held_orphaned_ && grace_left_ > 0 && last_.path.size() >= 2) {
+  } else if (held_let_go_ && grace_left_ > 0 && last_.path.size() >= 2) {
     // Keep on along the last plan's path until the next frontier near it appears.
     --grace_left_;
     result.status = PlanStatus::kApproximateSolution;

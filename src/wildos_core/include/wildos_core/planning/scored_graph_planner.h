@@ -32,10 +32,12 @@ struct CommitmentParams {
   // let go each time the robot explored what it drove to, and the next choice lay
   // behind it as often as ahead. The authors' hold uses 10 m. 0: the held node only.
   double radius = 0.0;
-  // Plans for which the last plan's path is kept when the held node stopped being a
-  // frontier and none has appeared near it yet: the graph adds the next frontier ahead
-  // a few graphs later, and meanwhile the best frontier elsewhere (often behind the
-  // robot) won for one cycle — a reversal each time. 0: none.
+  // Plans for which the last plan's path is kept when the commitment lets go (not for a
+  // blacklisted frontier): a switch must win this many plans in a row. The graph adds
+  // the next frontier ahead a few graphs after the robot explored the held one, and a
+  // frontier's d~ or score jumps for a plan as the map changes; meanwhile the best
+  // frontier elsewhere (often behind the robot) won for one cycle — a reversal each
+  // time. 0: none.
   int grace_plans = 0;
 };
 
@@ -242,8 +244,8 @@ class ScoredGraphPlanner {
   std::vector<NodeIndex> near_goal_;
   std::vector<NodeIndex> nearby_;
   std::vector<int32_t> edge_of_;  // per node: its index in result.frontier_edges or -1
-  // The held frontier is gone and nothing near it inherits (set by heldExit).
-  bool held_orphaned_ = false;
+  // The commitment let go of a frontier that was not blacklisted (set by heldExit).
+  bool held_let_go_ = false;
   int grace_left_ = 0;
   PlanResult last_;  // the last plan that chose a frontier afresh, for the grace
   std::vector<QueueEntry> queue_;
