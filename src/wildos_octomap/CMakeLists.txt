@@ -20,7 +20,7 @@ find_package(benchmark QUIET)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_octomap_core
-  CATKIN_DEPENDS wildos_planner
+  CATKIN_DEPENDS wildos_planner wildos_core
   DEPENDS EIGEN3 OCTOMAP
 )
 
@@ -41,7 +41,8 @@ add_library(wildos_octomap_core
   src/core/grid_planner.cpp
   src/core/frontier_cluster_selector.cpp
 )
-target_link_libraries(wildos_octomap_core ${OCTOMAP_LIBRARIES})
+# wildos_core: its atomic file replace for the .bt (ROS-free like this library).
+target_link_libraries(wildos_octomap_core ${OCTOMAP_LIBRARIES} ${wildos_core_LIBRARIES})
 
 # The GlobalPlanner plugin: loaded by pluginlib only, never linked.
 add_library(wildos_octomap_planner_plugin

@@ -1,10 +1,15 @@
 // OccupancyOctree: a scan of a known wall gives occupied voxels at the wall, free
 // voxels before it, unknown behind it; bad points are skipped; max range
-// truncates beams; the .bt round trip keeps every voxel's state.
+// truncates beams; the .bt round trip keeps every voxel's state, and a save
+// that fails (full disk) leaves the previous file as it was.
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "file_size_limit.h"
 #include "scan_fixture.h"
 #include "wildos_octomap/occupancy_octree.h"
 
@@ -94,6 +99,49 @@ TEST(OccupancyOctree, BinaryRoundTripKeepsEveryVoxel) {
   EXPECT_FALSE(loaded.readBinary(testing::TempDir() + "/does_not_exist.bt"));
   EXPECT_DOUBLE_EQ(loaded.resolution(), 0.1);  // unchanged after a failed read
   std::remove(path.c_str());
+}
+
+namespace {
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+// The .bt is replaced atomically: a write that fails part way (here at the
+// kernel's file size limit, which fails write() as a full disk does) leaves the
+// previous file intact and no temporary file behind.
+TEST(OccupancyOctree, BinarySaveOnAFullDiskKeepsTheOldFileAndLeavesNoTemp) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(testing::TempDir()) / "octree_full_disk";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "map.bt").string();
+  OccupancyOctree small;
+  small.insertScan({{3.0f, 0.0f, 0.5f}}, kSensor);
+  ASSERT_TRUE(small.writeBinary(path));
+  const std::string old_bytes = readAll(path);
+  ASSERT_FALSE(old_bytes.empty());
+  const OccupancyOctree wall = scannedWall();
+  for (rlim_t limit : {rlim_t(0), rlim_t(100), rlim_t(old_bytes.size())}) {
+    SCOPED_TRACE(testing::Message() << "file size limit " << limit << " bytes");
+    {
+      test::FileSizeLimit full(limit);
+      ASSERT_TRUE(full.ok());
+      std::string error;
+      EXPECT_FALSE(wall.writeBinary(path, &error));
+      EXPECT_NE(error.find(path), std::string::npos) << error;
+    }
+    EXPECT_EQ(readAll(path), old_bytes) << "the previous .bt was damaged";
+    EXPECT_FALSE(fs::exists(path + ".tmp")) << "a failed save left its temporary file";
+  }
+  ASSERT_TRUE(wall.writeBinary(path));
+  OccupancyOctree loaded;
+  ASSERT_TRUE(loaded.readBinary(path));
+  EXPECT_EQ(loaded.state({5.05, 0.0, 0.6}), VoxelState::kOccupied);
+  fs::remove_all(dir);
 }
 
 TEST(OccupancyOctree, MarkOccupiedNeedsNoRay) {

@@ -72,7 +72,9 @@ class OccupancyOctree {
   const OccupancyOctreeParams& params() const { return params_; }
 
   // OctoMap's own compact binary format (.bt: free/occupied bits, max-likelihood).
-  bool writeBinary(const std::string& path) const;
+  // Replaces the file atomically; false (the old file unchanged) on failure, with
+  // the reason in *error if given.
+  bool writeBinary(const std::string& path, std::string* error = nullptr) const;
   // Replaces the tree; false (tree unchanged) when the file is not a readable .bt.
   bool readBinary(const std::string& path);
   void clear() { tree_->clear(); }

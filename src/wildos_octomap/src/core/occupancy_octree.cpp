@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+
+#include "wildos_core/util/atomic_file.h"
 
 namespace wildos_octomap {
 
@@ -112,9 +115,19 @@ void OccupancyOctree::occupiedLeaves(std::vector<Eigen::Vector3d>& centres,
   }
 }
 
-bool OccupancyOctree::writeBinary(const std::string& path) const {
-  // The const variant: writeBinary() would first turn this tree to max-likelihood.
-  return tree_->writeBinaryConst(path);
+bool OccupancyOctree::writeBinary(const std::string& path, std::string* error) const {
+  try {
+    // Atomic: a failed save (disk full) leaves the previous .bt as it was.
+    wildos::writeFileAtomically(path, [&](std::ostream& out) {
+      // The const variant: writeBinary() would first turn this tree to max-likelihood.
+      if (!tree_->writeBinaryConst(out))
+        throw std::runtime_error("cannot save " + path + ": OctoMap could not write the tree");
+    });
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    return false;
+  }
 }
 
 bool OccupancyOctree::readBinary(const std::string& path) {

@@ -169,8 +169,9 @@ void OctomapFrontierPlanner::insertPending() {
 
 bool OctomapFrontierPlanner::onSave(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   std::lock_guard<std::mutex> lock(map_mutex_);
-  res.success = map_->writeBinary(octomap_file_);
-  res.message = (res.success ? "wrote " : "cannot write ") + octomap_file_;
+  std::string error;
+  res.success = map_->writeBinary(octomap_file_, &error);
+  res.message = res.success ? "wrote " + octomap_file_ : error;
   if (res.success)
     ROS_INFO("octomap: %s", res.message.c_str());
   else
