@@ -28,6 +28,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_navgraph_pipeline ${catkin_LIBRARIES})
   add_rostest_gtest(test_navgraph_bad_input test/navgraph_bad_input.test test/test_navgraph_bad_input.cpp)
   target_link_libraries(test_navgraph_bad_input ${catkin_LIBRARIES})
+  add_rostest_gtest(test_navgraph_persistence test/navgraph_persistence.test
+                    test/test_navgraph_persistence.cpp)
+  target_link_libraries(test_navgraph_persistence ${catkin_LIBRARIES})
   add_rostest_gtest(test_sim_mission test/sim_mission.test test/test_sim_mission.cpp)
   target_link_libraries(test_sim_mission ${catkin_LIBRARIES})
   add_rostest(test/sim_mission_fence.test DEPENDENCIES test_sim_mission)
@@ -50,7 +53,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests wildos_zero_copy_probe)
   add_rostest_gtest(test_stack_object_search test/stack_object_search.test test/test_stack_object_search.cpp)
   target_link_libraries(test_stack_object_search ${catkin_LIBRARIES})
-  foreach(t test_navgraph_pipeline test_navgraph_bad_input test_sim_mission test_planner_bad_input
+  foreach(t test_navgraph_pipeline test_navgraph_bad_input test_navgraph_persistence test_sim_mission
+            test_planner_bad_input
             test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe)
     add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   endforeach()

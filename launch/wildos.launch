@@ -13,8 +13,9 @@
   <arg name="nav_graph_topic" default="nav_graph"/>
   <arg name="fixed_frame" default="map"     doc="REP 105: map, or odom on a robot without global localisation"/>
   <arg name="robot_frame" default="base_link"/>
-  <arg name="graph_file" default=""         doc="where ~save_graph writes, and what load_graph reads"/>
+  <arg name="graph_file" default=""         doc="the graph's file: what load_graph reads, where autosave and ~save_graph write"/>
   <arg name="load_graph" default="false"/>
+  <arg name="graph_dir" default=""          doc="the only folder ~save_graph may write into (empty: graph_file's folder)"/>
   <arg name="navgraph_config" default="$(find wildos_navgraph)/config/navgraph.yaml"/>
   <arg name="planner" default="scored_graph" doc="planner config in wildos_planner/config: scored_graph | vanilla_graphnav | lrn | none; or octomap_frontier (wildos_octomap)"/>
   <arg name="planner_config" default="$(eval find('wildos_octomap') + '/config/octomap_frontier.yaml' if arg('planner') == 'octomap_frontier' else find('wildos_planner') + '/config/' + arg('planner') + '.yaml')"/>
@@ -52,6 +53,7 @@
     <param name="robot_frame" value="$(arg robot_frame)"/>
     <param name="graph_file" value="$(arg graph_file)"/>
     <param name="load_graph" value="$(arg load_graph)"/>
+    <param name="graph_dir" value="$(arg graph_dir)"/>
     <remap from="local_map" to="$(arg local_map_topic)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
   </node>

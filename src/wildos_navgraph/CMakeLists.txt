@@ -21,8 +21,9 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
-# Message <-> core conversions and markers, shared by the nodelet and its tests.
-add_library(wildos_navgraph_ros src/conversions.cpp src/graph_markers.cpp)
+# Message <-> core conversions, markers and where graphs may be saved: shared by the
+# nodelet and its tests.
+add_library(wildos_navgraph_ros src/conversions.cpp src/graph_markers.cpp src/graph_file_policy.cpp)
 target_link_libraries(wildos_navgraph_ros ${catkin_LIBRARIES})
 add_dependencies(wildos_navgraph_ros ${catkin_EXPORTED_TARGETS})
 
@@ -43,4 +44,6 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_conversions test/test_conversions.cpp)
   target_link_libraries(test_conversions wildos_navgraph_ros gtest_main)
+  catkin_add_gtest(test_graph_file_policy test/test_graph_file_policy.cpp)
+  target_link_libraries(test_graph_file_policy wildos_navgraph_ros gtest_main)
 endif()

@@ -19,5 +19,8 @@ tf_timeout: 0.2           # [s] wait for the map's transform at its stamp
 expected_resolution: 0.0  # [m] 0 = take the first map's; maps of another resolution are refused
 marker_rate: 2.0          # [Hz] rviz markers
 explored_circle_range: 25.0  # [m] draw r^e circles of nodes this close to the robot
-graph_file: ""            # ~save_graph writes here when called with an empty path
-load_graph: false         # load graph_file at start (continue a mission with its memory)
+graph_file: ""            # the graph's file: ~save_graph with an empty path and autosave write it
+load_graph: false         # load graph_file at start (continue a mission with its memory); a file that
+                          # fails to load, or exists while this is false, is never overwritten
+graph_dir: ""             # ~save_graph writes only inside this folder ("" = graph_file's folder)
+autosave_period: 30.0     # [s, wall time] save to graph_file this often (when changed) and at shutdown; 0 = off

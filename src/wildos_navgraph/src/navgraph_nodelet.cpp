@@ -1,7 +1,7 @@
 #include "wildos_navgraph/navgraph_nodelet.h"
 
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <stdexcept>
 
 #include <pluginlib/class_list_macros.hpp>
@@ -11,6 +11,7 @@
 #include <wildos_msgs/NavGraph.h>
 
 #include "wildos_core/graph/nav_graph_io.h"
+#include "wildos_core/util/atomic_file.h"
 #include "wildos_navgraph/conversions.h"
 
 namespace wildos_navgraph {
@@ -50,8 +51,13 @@ void NavGraphNodelet::onInit() {
   pnh.param("explored_circle_range", marker_options_.explored_circle_range,
             marker_options_.explored_circle_range);
   pnh.param<std::string>("graph_file", graph_file_, "");
+  std::string graph_dir;
+  pnh.param<std::string>("graph_dir", graph_dir, "");
+  policy_ = std::make_unique<GraphFilePolicy>(graph_file_, graph_dir);
   bool load_graph = false;
   pnh.param("load_graph", load_graph, load_graph);
+  double autosave_period = 30.0;
+  pnh.param("autosave_period", autosave_period, autosave_period);
 
   graph_ = std::make_unique<wildos::NavGraph>(params_);
   NODELET_INFO(
@@ -59,16 +65,7 @@ void NavGraphNodelet::onInit() {
       "edge clearance %.2f m, obstacle below traversability %.2f, seed %u, fixed frame '%s'",
       params_.r_f_max, params_.n_samples, params_.r_trav, params_.r_edge, params_.edge_clearance,
       params_.obstacle_threshold, params_.seed, fixed_frame_.c_str());
-  if (load_graph && !graph_file_.empty()) {
-    try {
-      wildos::loadNavGraph(*graph_, graph_file_);
-      NODELET_INFO("loaded navigation graph from %s: %zu nodes, %zu edges", graph_file_.c_str(),
-                   graph_->numNodes(), graph_->numEdges());
-    } catch (const std::exception& e) {
-      NODELET_ERROR("could not load the navigation graph (%s); starting with an empty graph",
-                    e.what());
-    }
-  }
+  loadGraphFile(load_graph);
 
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(30.0));
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
@@ -80,6 +77,19 @@ void NavGraphNodelet::onInit() {
   reset_srv_ = pnh.advertiseService("reset", &NavGraphNodelet::onReset, this);
   // Only the newest map matters: queue of one.
   marker_timer_ = nh.createWallTimer(marker_period_, &NavGraphNodelet::onMarkerTimer, this);
+  // Wall time: a simulator's lockstep clock may stand still, a crash does not wait for it.
+  if (autosave_period > 0.0 && !graph_file_.empty()) {
+    const GraphFilePolicy::Target target = policy_->resolve("");
+    if (target.ok) {
+      autosave_ = true;
+      autosave_timer_ = nh.createWallTimer(ros::WallDuration(autosave_period),
+                                           &NavGraphNodelet::onAutosaveTimer, this);
+      NODELET_INFO("autosave of the navigation graph to %s every %.1f s and at shutdown",
+                   target.path.c_str(), autosave_period);
+    } else if (!policy_->kept(graph_file_)) {  // a kept file was explained when loading
+      NODELET_ERROR("no autosave of the navigation graph: %s", target.reason.c_str());
+    }
+  }
   map_sub_ = nh.subscribe("local_map", 1, &NavGraphNodelet::onLocalMap, this);
 }
 
@@ -148,6 +158,7 @@ void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 
   std::lock_guard<std::mutex> lock(mutex_);
   const wildos::NavGraphUpdateStats stats = graph_->update(map);
+  ++changes_;
   last_stamp_ = msg->header.stamp;
   NODELET_DEBUG("graph update %.2f ms: +%d -%d nodes, %zu nodes, %zu edges", stats.total_ms,
                 stats.nodes_added, stats.nodes_removed, graph_->numNodes(), graph_->numEdges());
@@ -221,29 +232,101 @@ void NavGraphNodelet::onMarkerTimer(const ros::WallTimerEvent&) {
 
 bool NavGraphNodelet::onSave(wildos_msgs::SaveNavGraph::Request& req,
                              wildos_msgs::SaveNavGraph::Response& res) {
-  const std::string path = req.path.empty() ? graph_file_ : req.path;
-  if (path.empty()) {
-    res.success = false;
-    res.message = "no path given and ~graph_file is not set";
-    return true;
-  }
-  std::lock_guard<std::mutex> lock(mutex_);
-  try {
-    wildos::saveNavGraph(*graph_, path);
-    res.success = true;
-    res.message = "saved " + std::to_string(graph_->numNodes()) + " nodes to " + path;
+  const GraphFilePolicy::Target target = policy_->resolve(req.path);
+  res.success = target.ok && saveTo(target.path, res.message);
+  if (!target.ok) res.message = target.reason;
+  if (res.success)
     NODELET_INFO("%s", res.message.c_str());
-  } catch (const std::exception& e) {
-    res.success = false;
-    res.message = e.what();
-    NODELET_ERROR("could not save the navigation graph: %s", e.what());
-  }
+  else
+    NODELET_ERROR("could not save the navigation graph: %s", res.message.c_str());
   return true;
+}
+
+// A graph file that failed to load (or that was not to be loaded) holds a graph
+// this run does not have: it is kept as it is, saves must name another file.
+void NavGraphNodelet::loadGraphFile(bool load_graph) {
+  if (graph_file_.empty()) return;
+  std::error_code error;
+  const bool missing = !std::filesystem::exists(graph_file_, error) && !error;
+  if (!load_graph) {
+    if (missing) return;
+    policy_->keep(graph_file_);
+    NODELET_WARN("%s exists and ~load_graph is false: it is kept as it is, save_graph and "
+                 "autosave will not overwrite it (load it, move it away, or save to another path)",
+                 graph_file_.c_str());
+    return;
+  }
+  if (missing) {
+    NODELET_INFO("no navigation graph at %s yet: starting with an empty graph, saved there",
+                 graph_file_.c_str());
+    return;
+  }
+  try {
+    wildos::loadNavGraph(*graph_, graph_file_);
+    NODELET_INFO("loaded navigation graph from %s: %zu nodes, %zu edges", graph_file_.c_str(),
+                 graph_->numNodes(), graph_->numEdges());
+  } catch (const std::exception& e) {
+    policy_->keep(graph_file_);
+    const std::string bak = wildos::backupPath(graph_file_);
+    const std::string hint =
+        std::filesystem::exists(bak, error) ? " (its previous version is " + bak + ")" : "";
+    NODELET_ERROR("could not load the navigation graph (%s); starting with an empty graph. %s is "
+                  "kept as it is: save_graph and autosave will not overwrite it, give save_graph "
+                  "another path%s",
+                  e.what(), graph_file_.c_str(), hint.c_str());
+  }
+}
+
+// The graph is copied to text under the graph's lock and written outside it; one
+// save at a time, so that an older copy never overwrites a newer one.
+bool NavGraphNodelet::saveTo(const std::string& path, std::string& message) {
+  std::lock_guard<std::mutex> save_lock(save_mutex_);
+  std::string text;
+  size_t nodes = 0;
+  uint64_t changes = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    text = wildos::navGraphText(*graph_);
+    nodes = graph_->numNodes();
+    changes = changes_;
+  }
+  try {
+    wildos::saveNavGraphText(text, path);
+  } catch (const std::exception& e) {
+    message = e.what();
+    return false;
+  }
+  const GraphFilePolicy::Target graph_file = policy_->resolve("");
+  if (graph_file.ok && graph_file.path == path) saved_changes_ = changes;
+  message = "saved " + std::to_string(nodes) + " nodes to " + path;
+  return true;
+}
+
+void NavGraphNodelet::onAutosaveTimer(const ros::WallTimerEvent&) { autosave("periodic"); }
+
+void NavGraphNodelet::autosave(const char* when) {
+  if (!autosave_ || changes_ == saved_changes_) return;  // nothing new since the last save
+  const GraphFilePolicy::Target target = policy_->resolve("");
+  std::string message = target.reason;
+  if (target.ok && saveTo(target.path, message)) {
+    NODELET_DEBUG("autosave (%s): %s", when, message.c_str());
+    return;
+  }
+  NODELET_ERROR_THROTTLE(60.0, "autosave (%s) of the navigation graph failed: %s", when,
+                         message.c_str());
+}
+
+// The last autosave: a clean shutdown loses nothing.
+NavGraphNodelet::~NavGraphNodelet() {
+  autosave_timer_.stop();
+  map_sub_.shutdown();
+  if (graph_) autosave("at shutdown");
 }
 
 bool NavGraphNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   std::lock_guard<std::mutex> lock(mutex_);
   graph_ = std::make_unique<wildos::NavGraph>(params_);
+  ++changes_;
   last_stamp_ = ros::Time();
   NODELET_INFO("navigation graph reset");
   return true;

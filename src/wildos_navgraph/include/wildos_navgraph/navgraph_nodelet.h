@@ -1,9 +1,12 @@
 // NavGraphNodelet: stage 1 of WildOS. Turns each local traversability map into
 // an update of the navigation graph (wildos::NavGraph) and publishes the graph
 // and its rviz markers. Bad input is logged once (throttled) and skipped; the
-// graph built so far is kept.
+// graph built so far is kept. The graph is saved to ~graph_file every
+// ~autosave_period seconds and at shutdown, so that a crash loses at most that.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -17,12 +20,14 @@
 #include <wildos_msgs/SaveNavGraph.h>
 
 #include "wildos_core/graph/nav_graph.h"
+#include "wildos_navgraph/graph_file_policy.h"
 #include "wildos_navgraph/graph_markers.h"
 
 namespace wildos_navgraph {
 
 class NavGraphNodelet : public nodelet::Nodelet {
  public:
+  ~NavGraphNodelet() override;
   void onInit() override;
 
  private:
@@ -36,12 +41,23 @@ class NavGraphNodelet : public nodelet::Nodelet {
   void onMarkerTimer(const ros::WallTimerEvent&);
   bool onSave(wildos_msgs::SaveNavGraph::Request& req, wildos_msgs::SaveNavGraph::Response& res);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  void loadGraphFile(bool load_graph);
+  // Writes the graph to `path` (already allowed by policy_); false with the reason.
+  bool saveTo(const std::string& path, std::string& message);
+  void onAutosaveTimer(const ros::WallTimerEvent&);
+  void autosave(const char* when);
 
   wildos::NavGraphParams params_;
   std::unique_ptr<wildos::NavGraph> graph_;
   std::mutex mutex_;  // the graph: map callbacks and services run on different threads
+  std::mutex save_mutex_;  // one writer of a graph file at a time (written outside mutex_)
+  std::atomic<uint64_t> changes_{0};  // graph updates and resets so far
+  std::atomic<uint64_t> saved_changes_{0};  // changes_ at the last save to ~graph_file
 
   std::string fixed_frame_, robot_frame_, graph_file_;
+  std::unique_ptr<GraphFilePolicy> policy_;
+  bool autosave_ = false;  // to ~graph_file: periodically and at shutdown
+  ros::WallTimer autosave_timer_;
   double tf_timeout_ = 0.2;
   double expected_resolution_ = 0.0;  // 0: taken from the first map
   ros::Time last_stamp_;
