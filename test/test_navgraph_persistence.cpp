@@ -1,6 +1,8 @@
 // The navigation-graph nodelet and its graph file, in a manager: the test writes
 // the file the nodelet meets at start, loads the nodelet through the manager's
 // load_nodelet service, feeds it local maps and checks what is on disk.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -34,8 +36,14 @@ std::string readAll(const std::string& path) {
   return s.str();
 }
 
+// This run's folders (removed at the end); the pid keeps a run of this test from
+// another worktree at the same time apart.
+fs::path runFolder() {
+  return fs::temp_directory_path() / ("wildos_navgraph_persistence_" + std::to_string(::getpid()));
+}
+
 std::string freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("wildos_navgraph_persistence_" + name);
+  const fs::path dir = runFolder() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return fs::canonical(dir).string();
@@ -246,5 +254,7 @@ TEST_F(NavGraphPersistence, AutosaveWritesTheGraphPeriodicallyAndAtShutdown) {
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_navgraph_persistence");
-  return RUN_ALL_TESTS();
+  const int failed = RUN_ALL_TESTS();
+  fs::remove_all(runFolder());
+  return failed;
 }

@@ -3,6 +3,7 @@
 // exception from the writer or a temporary name taken by a folder each leave the
 // old file as it was and no temporary file behind; the .bak is the replaced file.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -18,9 +19,20 @@
 using namespace wildos;
 namespace fs = std::filesystem;
 
+// This run's folders, removed when the tests end; the pid keeps a run of the same
+// test from another worktree at the same time apart.
+fs::path runFolder() {
+  return fs::path(::testing::TempDir()) / ("atomic_file_" + std::to_string(::getpid()));
+}
+struct RemoveRunFolder : ::testing::Environment {
+  void TearDown() override { fs::remove_all(runFolder()); }
+};
+const ::testing::Environment* const kRemoveRunFolder =
+    ::testing::AddGlobalTestEnvironment(new RemoveRunFolder);
+
 namespace {
 std::string freshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("atomic_file_" + name);
+  const fs::path dir = runFolder() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

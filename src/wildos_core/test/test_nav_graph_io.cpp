@@ -3,6 +3,8 @@
 // truncated or corrupt files (with the line number) instead of loading a smaller
 // graph or allocating what a corrupt count asks for.
 #include <algorithm>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -28,9 +30,20 @@ NavGraph builtGraph(double length = 5.0) {
   return graph;
 }
 
+// This run's folders, removed when the tests end; the pid keeps a run of the same
+// test from another worktree at the same time apart.
+fs::path runFolder() {
+  return fs::path(::testing::TempDir()) / ("nav_graph_io_" + std::to_string(::getpid()));
+}
+struct RemoveRunFolder : ::testing::Environment {
+  void TearDown() override { fs::remove_all(runFolder()); }
+};
+const ::testing::Environment* const kRemoveRunFolder =
+    ::testing::AddGlobalTestEnvironment(new RemoveRunFolder);
+
 // A fresh, empty folder per test: no file of another test (or run) interferes.
 std::string freshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("nav_graph_io_" + name);
+  const fs::path dir = runFolder() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();

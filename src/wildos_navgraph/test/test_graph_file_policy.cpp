@@ -1,6 +1,8 @@
 // GraphFilePolicy: ~save_graph writes only inside the graph folder (no "..", no
 // absolute path elsewhere, no symlink out of it), never over the saves' own
 // .tmp/.bak files, and never over a graph file that was kept (it failed to load).
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -12,10 +14,21 @@
 using wildos_navgraph::GraphFilePolicy;
 namespace fs = std::filesystem;
 
+// This run's folders, removed when the tests end; the pid keeps a run of the same
+// test from another worktree at the same time apart.
+fs::path runFolder() {
+  return fs::path(::testing::TempDir()) / ("graph_file_policy_" + std::to_string(::getpid()));
+}
+struct RemoveRunFolder : ::testing::Environment {
+  void TearDown() override { fs::remove_all(runFolder()); }
+};
+const ::testing::Environment* const kRemoveRunFolder =
+    ::testing::AddGlobalTestEnvironment(new RemoveRunFolder);
+
 namespace {
 // A fresh folder, symlinks resolved (TempDir may itself be a symlink).
 std::string freshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("graph_file_policy_" + name);
+  const fs::path dir = runFolder() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return fs::canonical(dir).string();

@@ -2,6 +2,8 @@
 // voxels before it, unknown behind it; bad points are skipped; max range
 // truncates beams; the .bt round trip keeps every voxel's state, and a save
 // that fails (full disk) leaves the previous file as it was.
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -115,7 +117,8 @@ std::string readAll(const std::string& path) {
 // previous file intact and no temporary file behind.
 TEST(OccupancyOctree, BinarySaveOnAFullDiskKeepsTheOldFileAndLeavesNoTemp) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(testing::TempDir()) / "octree_full_disk";
+  const fs::path dir =  // the pid: a run of this test from another worktree has its own
+      fs::path(testing::TempDir()) / ("octree_full_disk_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = (dir / "map.bt").string();
