@@ -41,8 +41,7 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_triangulation_conversion test/test_view_conversion.cpp
-                   test/test_estimate_messages.cpp test/test_lidar_fix_consensus.cpp
-                   test/test_log_throttle.cpp)
+                   test/test_estimate_messages.cpp test/test_lidar_fix_consensus.cpp)
   target_link_libraries(test_triangulation_conversion wildos_triangulation_ros gtest_main)
   # The nodelet alone, fed bad and then good synthetic views (no simulator).
   add_rostest_gtest(test_triangulation_bad_input test/triangulation_bad_input.test

@@ -25,7 +25,7 @@
 #include "wildos_core/triangulation/estimate_gate.h"
 #include "wildos_core/triangulation/goal_triangulator.h"
 #include "wildos_triangulation/lidar_fix_consensus.h"
-#include "wildos_triangulation/log_throttle.h"
+#include "wildos_core/log_throttle.h"
 #include "wildos_triangulation/view_conversion.h"
 
 namespace wildos_triangulation {
@@ -75,7 +75,7 @@ class TriangulationNodelet : public nodelet::Nodelet {
   std::string source_;                         // what the published goal came from
   std::optional<Eigen::Vector3d> published_goal_;  // the last one, until a reset
   std::optional<wildos::EstimateEvidence> published_evidence_;
-  LogThrottle throttle_{5.0};                  // per camera and reason
+  wildos::LogThrottle throttle_{5.0};          // per camera and reason
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

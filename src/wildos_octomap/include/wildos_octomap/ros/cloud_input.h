@@ -17,8 +17,10 @@ struct CloudPoints {
   size_t non_finite = 0;
 };
 
-// Throws std::runtime_error when the cloud has no x, y, z fields. `untraversable`
-// labels are read from a float field "label" when the cloud has one.
+// Throws std::runtime_error (with the reason) when the cloud has no FLOAT32 x, y, z
+// fields or its data does not hold the points it declares (wildos_core's
+// cloudLayoutProblem). `untraversable` labels are read from a FLOAT32 field "label"
+// when the cloud has one.
 CloudPoints cloudToFixedFrame(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& sensor_in_fixed,
                               const std::vector<int>& untraversable = {});
 

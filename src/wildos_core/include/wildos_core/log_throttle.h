@@ -6,7 +6,7 @@
 #include <string>
 #include <unordered_map>
 
-namespace wildos_triangulation {
+namespace wildos {
 
 class LogThrottle {
  public:
@@ -28,4 +28,4 @@ class LogThrottle {
   std::unordered_map<std::string, std::chrono::steady_clock::time_point> last_;
 };
 
-}  // namespace wildos_triangulation
+}  // namespace wildos

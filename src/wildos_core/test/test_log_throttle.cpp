@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "wildos_triangulation/log_throttle.h"
+#include "wildos_core/log_throttle.h"
 
-using wildos_triangulation::LogThrottle;
+using wildos::LogThrottle;
 
 TEST(LogThrottle, LetsEachLineThroughOncePerPeriod) {
   LogThrottle throttle(0.05);
