@@ -155,6 +155,24 @@ TEST(PlanningGraph, ScoresAreAbsentUntilSetAndCanBeReplacedAndCleared) {
   EXPECT_THROW(g.setScores(42, {0.1f, 0.1f, 0.1f, 0.1f}, 1.0f), std::invalid_argument);
 }
 
+TEST(PlanningGraph, RefusesScoresThatAreNotFiniteAndKeepsTheEarlierOnes) {
+  PlanningGraph g(4);
+  const NodeIndex a = g.addNode(1, {0, 0}, 1.0f, true);
+  const NodeIndex b = g.addNode(2, {5, 0}, 1.0f, true);
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  EXPECT_THROW(g.setScores(2, {0.1f, nan, 0.3f, 0.4f}, 1.0f), std::invalid_argument);
+  EXPECT_THROW(g.setScores(2, {0.1f, 0.2f, inf, 0.4f}, 1.0f), std::invalid_argument);
+  EXPECT_THROW(g.setScores(2, {-inf, 0.2f, 0.3f, 0.4f}, 1.0f), std::invalid_argument);
+  EXPECT_THROW(g.setScores(2, {0.1f, 0.2f, 0.3f, 0.4f}, nan), std::invalid_argument);
+  EXPECT_THROW(g.setScores(2, {0.1f, 0.2f, 0.3f, 0.4f}, -1.0f), std::invalid_argument);
+  EXPECT_FALSE(g.hasScores(b));  // nothing half-written
+  g.setScores(1, {0.1f, 0.2f, 0.3f, 0.4f}, 6.0f);
+  EXPECT_THROW(g.setScores(1, {nan, nan, nan, nan}, 1.0f), std::invalid_argument);
+  ASSERT_TRUE(g.hasScores(a));
+  EXPECT_FLOAT_EQ(g.scores(a)[0], 0.1f);
+  EXPECT_FLOAT_EQ(g.scoreDistance(a), 6.0f);
+}
+
 TEST(PlanningGraph, NearestNodeMatchesABruteForceSearch) {
   const PlanningGraph g = randomGraph(11, 400, 100.0);
   std::mt19937 rng(12);

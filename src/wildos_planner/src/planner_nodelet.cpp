@@ -346,15 +346,15 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   }
   size_t bad_scores = 0;
   for (const wildos_msgs::FrontierNodeScores& s : scores) {
-    if (!problem.graph.indexOf(s.node_id) || static_cast<int>(s.scores.size()) != n_bins) {
+    try {
+      problem.graph.setScores(s.node_id, s.scores, s.distance);
+    } catch (const std::invalid_argument&) {  // unknown node, wrong bin count, NaN or inf
       ++bad_scores;
-      continue;
     }
-    problem.graph.setScores(s.node_id, s.scores, s.distance);
   }
   if (bad_scores > 0)
-    NODELET_WARN_THROTTLE(kThrottle, "%zu frontier scores name no node of the graph or have not %d "
-                          "bins; those nodes plan with s_def", bad_scores, n_bins);
+    NODELET_WARN_THROTTLE(kThrottle, "%zu frontier scores name no node of the graph, have not %d "
+                          "bins or are not finite; those nodes plan with s_def", bad_scores, n_bins);
   problem.blacklist.assign(blacklist_.begin(), blacklist_.end());
   problem.blacklisted_regions = blacklisted_regions_;
   if (std::isfinite(graph.robot_position.z)) {

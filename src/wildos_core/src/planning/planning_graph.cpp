@@ -112,6 +112,12 @@ void PlanningGraph::setScores(NodeId id, const std::vector<float>& scores, float
     throw std::invalid_argument("PlanningGraph: node " + std::to_string(id) + " got " +
                                 std::to_string(scores.size()) + " scores for " +
                                 std::to_string(n_bins_) + " bins");
+  // A NaN compares false with everything: it would win or lose every max in Algorithm 7
+  // at random. Refused here so that no caller can plan with one.
+  if (!std::all_of(scores.begin(), scores.end(), [](float s) { return std::isfinite(s); }))
+    throw std::invalid_argument("PlanningGraph: node " + std::to_string(id) + " got a score that is not finite");
+  if (std::isnan(distance) || distance < 0.0f)
+    throw std::invalid_argument("PlanningGraph: node " + std::to_string(id) + " got a NaN or negative D");
   int32_t slot = score_slot_[index];
   if (slot < 0) {
     if (!free_slots_.empty()) {

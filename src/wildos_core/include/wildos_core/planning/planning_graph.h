@@ -57,7 +57,9 @@ class PlanningGraph {
 
   // S_t(v) = [s^(0) .. s^(N_bins-1)] and D_t(v) of node `id` (D may be +inf, as
   // Algorithm 8 sets it for never-projected frontiers). Replaces earlier scores.
-  // Throws std::invalid_argument on an unknown id or scores.size() != numBins().
+  // Throws std::invalid_argument on an unknown id, scores.size() != numBins(), a score
+  // that is not finite (NaN, inf) or a D that is NaN or negative; the node's earlier
+  // scores, if any, are then kept (a caller that drops the node plans it with s_def).
   void setScores(NodeId id, const std::vector<float>& scores, float distance);
   void clearScores(NodeId id);
 
