@@ -21,8 +21,8 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
-# Message -> core conversions and the visualisation, shared by the nodelet and its tests.
-add_library(wildos_scoring_ros src/vision_maps_conversion.cpp src/score_visualisation.cpp)
+# Message -> core conversions, the visualisation and the stamp gate, shared by the nodelet and its tests.
+add_library(wildos_scoring_ros src/vision_maps_conversion.cpp src/score_visualisation.cpp src/vision_stamp_gate.cpp)
 target_link_libraries(wildos_scoring_ros ${catkin_LIBRARIES} ${OpenCV_LIBS})
 add_dependencies(wildos_scoring_ros ${catkin_EXPORTED_TARGETS})
 
@@ -38,4 +38,11 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_vision_maps_conversion test/test_vision_maps_conversion.cpp)
   target_link_libraries(test_vision_maps_conversion wildos_scoring_ros gtest_main)
+  catkin_add_gtest(test_vision_stamp_gate test/test_vision_stamp_gate.cpp)
+  target_link_libraries(test_vision_stamp_gate wildos_scoring_ros gtest_main)
+  # The nodelet in a manager: new maps, a clock that jumps back, unusable openings.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_scoring_nodelet test/scoring_nodelet.test test/test_scoring_nodelet.cpp)
+  target_link_libraries(test_scoring_nodelet ${catkin_LIBRARIES})
+  add_dependencies(test_scoring_nodelet wildos_scoring_nodelet ${catkin_EXPORTED_TARGETS})
 endif()

@@ -19,3 +19,4 @@ gap_tolerance: 0.01
 # Inputs
 node_height: 0.0           # [m] nodes' height above the robot's base (graph nodes are 2D, on the ground)
 max_vision_age: 2.0        # [s] vision maps older than this (to the graph's stamp) are not used
+clock_jump_tolerance: 1.0  # [s] vision maps stamped this much before the last used: the clock jumped back (bag loop)

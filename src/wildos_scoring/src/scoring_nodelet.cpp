@@ -50,8 +50,14 @@ void ScoringNodelet::onInit() {
   pnh.param("fuse_views", m.fuse_views, m.fuse_views);
   pnh.param("node_height", node_height_, node_height_);
   pnh.param("max_vision_age", max_vision_age_, max_vision_age_);
+  double clock_jump_tolerance = 1.0;
+  pnh.param("clock_jump_tolerance", clock_jump_tolerance, clock_jump_tolerance);
   try {
     wildos::validateScoringParams(p);
+    // The kernel in pixels is known only with the image width (scoreFrontiers).
+    if (!(frontier_opening_fraction_ >= 0.0 && frontier_opening_fraction_ < 1.0))
+      throw std::invalid_argument("frontier_opening must be a fraction of the image width in [0, 1)");
+    stamp_gate_ = std::make_unique<VisionStampGate>(clock_jump_tolerance);
     memory_ = std::make_unique<wildos::FrontierScoreMemory>(m);
   } catch (const std::invalid_argument& e) {
     NODELET_FATAL("scoring parameters refused (%s); this nodelet will not score", e.what());
@@ -90,7 +96,20 @@ std::vector<wildos::NodeScore> ScoringNodelet::scoreFrontiers(
     const wildos_msgs::NavGraph& graph, const std::vector<wildos::FrontierNode>& frontiers,
     const Eigen::Vector3d& robot) {
   std::vector<wildos::NodeScore> fresh(frontiers.size());
-  if (!vision_ || vision_->header.stamp <= vision_used_) return fresh;  // nothing new seen
+  if (!vision_) return fresh;
+  const double last = stamp_gate_->lastUsed();
+  switch (stamp_gate_->check(vision_->header.stamp.toSec())) {
+    case VisionStampGate::Verdict::kSeen:
+      return fresh;  // nothing new seen
+    case VisionStampGate::Verdict::kClockJumped:
+      if (throttle_.due("clock jump"))
+        NODELET_WARN("vision maps stamped %.1f s, %.1f s before the last used: the clock jumped back (a bag "
+                     "loop or a restart); scoring carries on from them", vision_->header.stamp.toSec(),
+                     last - vision_->header.stamp.toSec());
+      break;
+    case VisionStampGate::Verdict::kNew:
+      break;
+  }
   const double age = (graph.header.stamp - vision_->header.stamp).toSec();
   if (age > max_vision_age_) {
     NODELET_WARN_THROTTLE(kThrottle, "vision maps are %.1f s older than the graph (max_vision_age "
@@ -102,17 +121,27 @@ std::vector<wildos::NodeScore> ScoringNodelet::scoreFrontiers(
                            vision_->header.frame_id.c_str(), graph.header.frame_id.c_str());
     return fresh;
   }
-  vision_used_ = vision_->header.stamp;
+  stamp_gate_->markUsed(vision_->header.stamp.toSec());
   std::vector<std::string> errors;
   const std::vector<CameraMaps> maps = toCameraMaps(*vision_, errors);
-  for (const std::string& e : errors) NODELET_ERROR_THROTTLE(kThrottle, "vision maps: %s; skipping that camera", e.c_str());
+  for (const std::string& e : errors)  // per reason: one camera's fault must not hide another's
+    if (throttle_.due(e)) NODELET_ERROR("vision maps: %s; skipping that camera", e.c_str());
   if (maps.empty()) return fresh;
   // The opening kernel is a fraction of the image width: build the scorer for it.
   if (!scorer_ || scorer_width_ != maps.front().camera.width()) {
     wildos::ScoringParams p = scoring_params_;
-    p.frontier_opening = static_cast<int>(std::lround(frontier_opening_fraction_ * maps.front().camera.width()));
-    scorer_ = std::make_unique<wildos::FrontierScorer>(p);
-    scorer_width_ = maps.front().camera.width();
+    const int width = maps.front().camera.width();
+    p.frontier_opening = static_cast<int>(std::lround(frontier_opening_fraction_ * width));
+    try {
+      scorer_ = std::make_unique<wildos::FrontierScorer>(p);
+      scorer_width_ = width;
+    } catch (const std::invalid_argument& e) {  // e.g. the opening too wide for these images
+      scorer_.reset();
+      if (throttle_.due("scorer"))
+        NODELET_ERROR("cannot score %d px wide images (frontier_opening %.3f: %d px): %s; keeping the scores",
+                      width, frontier_opening_fraction_, p.frontier_opening, e.what());
+      return fresh;
+    }
   }
   // Only the nodes Algorithm 8 would update (new, or the robot is closer than when
   // they were last scored) go to the scorer.
@@ -153,7 +182,7 @@ void ScoringNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
   }
   frontier_positions_.clear();
   for (const wildos::FrontierNode& f : frontiers) frontier_positions_[f.id] = f.position.head<2>();
-  if (vision_ && vision_used_ == vision_->header.stamp) publishVisualisation(*graph, frontiers);
+  if (vision_ && stamp_gate_->used(vision_->header.stamp.toSec())) publishVisualisation(*graph, frontiers);
 
   wildos_msgs::ScoredNavGraphPtr out(new wildos_msgs::ScoredNavGraph);
   out->graph = *graph;

@@ -17,8 +17,10 @@
 #include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/VisionMaps.h>
 
+#include "wildos_core/log_throttle.h"
 #include "wildos_core/scoring/frontier_score_memory.h"
 #include "wildos_core/scoring/frontier_scorer.h"
+#include "wildos_scoring/vision_stamp_gate.h"
 
 namespace wildos_scoring {
 
@@ -46,7 +48,8 @@ class ScoringNodelet : public nodelet::Nodelet {
 
   std::mutex mutex_;
   wildos_msgs::VisionMaps::ConstPtr vision_;  // the latest vision maps
-  ros::Time vision_used_;                     // stamp of the vision maps last scored
+  std::unique_ptr<VisionStampGate> stamp_gate_;  // which vision maps are new
+  wildos::LogThrottle throttle_{5.0};         // one line per kind of fault and period
   std::set<uint32_t> removed_;                // blacklisted frontier nodes already removed
   std::map<uint32_t, Eigen::Vector2d> frontier_positions_;  // of the last graph, for removals
 
