@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib message_filters geometry_msgs sensor_msgs std_msgs tf2_ros wildos_msgs)
+  roscpp nodelet pluginlib message_filters geometry_msgs sensor_msgs std_msgs tf2_ros wildos_msgs wildos_core)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Torch REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -17,7 +17,7 @@ find_package(nlohmann_json REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_explorfm_core
-  CATKIN_DEPENDS roscpp nodelet message_filters geometry_msgs sensor_msgs std_msgs tf2_ros wildos_msgs
+  CATKIN_DEPENDS roscpp nodelet message_filters geometry_msgs sensor_msgs std_msgs tf2_ros wildos_msgs wildos_core
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
@@ -76,8 +76,18 @@ if(CATKIN_ENABLE_TESTING)
       --table-out ${TEST_MODELS}/tiny_radio_table.json
     DEPENDS scripts/tiny_radio.py scripts/export_radio.py scripts/explorfm_lite.py scripts/write_embedding_table.py
     COMMENT "tiny RADIO-shaped ExploRFM through export_radio.py" VERBATIM)
+  # Models whose faults libtorch reports with its own exceptions, made with libtorch itself.
+  add_executable(make_faulty_models EXCLUDE_FROM_ALL test/make_faulty_models.cpp)
+  target_include_directories(make_faulty_models SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+  target_link_libraries(make_faulty_models ${TORCH_LIBRARIES})
+  add_custom_command(OUTPUT ${TEST_MODELS}/raises_on_wide_input.pt ${TEST_MODELS}/dict_of_lists.pt
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${TEST_MODELS}
+    COMMAND $<TARGET_FILE:make_faulty_models> ${TEST_MODELS}
+    DEPENDS make_faulty_models
+    COMMENT "faulty ExploRFM test models" VERBATIM)
   add_custom_target(explorfm_test_models
-    DEPENDS ${TEST_MODELS}/tiny_explorfm.pt ${TEST_MODELS}/tiny_minilm.pt ${TEST_MODELS}/tiny_radio.pt)
+    DEPENDS ${TEST_MODELS}/tiny_explorfm.pt ${TEST_MODELS}/tiny_minilm.pt ${TEST_MODELS}/tiny_radio.pt
+            ${TEST_MODELS}/raises_on_wide_input.pt ${TEST_MODELS}/dict_of_lists.pt)
 
   # Python unit tests of the scripts, with Debian's python3-torch; rosunit writes the JUnit
   # file that ctest's wrapper reads.

@@ -33,7 +33,10 @@ void unpack(const c10::IValue& out, at::Tensor& t, at::Tensor& f, at::Tensor& fe
     const auto dict = out.toGenericDict();
     auto get = [&](const char* key) {
       if (!dict.contains(key)) throw ExploRFMError(std::string("the model's output has no '") + key + "'");
-      return dict.at(key).toTensor();
+      const c10::IValue& v = dict.at(key);
+      if (!v.isTensor())
+        throw ExploRFMError(std::string("the model's output '") + key + "' is a " + v.tagKind() + ", not a tensor");
+      return v.toTensor();
     };
     t = get("traversability");
     f = get("frontiers");
@@ -54,6 +57,21 @@ void checkMap(const at::Tensor& m, const char* name, int64_t b, int64_t h, int64
                         std::to_string(mx) + "], the contract wants [0, 1]");
 }
 
+// Runs f, turning whatever libtorch throws (c10::Error, a TorchScript `raise`, which is
+// a std::runtime_error) into an ExploRFMError: callers catch one type.
+template <class F>
+void libtorch(const std::string& doing, F&& f) {
+  try {
+    f();
+  } catch (const ExploRFMError&) {
+    throw;
+  } catch (const c10::Error& e) {
+    throw ExploRFMError(doing + ": " + e.what_without_backtrace());
+  } catch (const std::exception& e) {
+    throw ExploRFMError(doing + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 struct ExploRFM::Impl {
@@ -65,15 +83,18 @@ struct ExploRFM::Impl {
   void run(const at::Tensor& input, const ModelInfo& info, bool ranges, at::Tensor& t, at::Tensor& f,
            at::Tensor& feats) {
     c10::InferenceMode guard;
-    at::Tensor x = input.to(device);
-    if (half) x = x.to(at::kHalf);
     c10::IValue out;
-    try {
+    libtorch("the model failed on input " + shapeOf(input), [&] {
+      at::Tensor x = input.to(device);
+      if (half) x = x.to(at::kHalf);
       out = module.forward({x});
-    } catch (const c10::Error& e) {
-      throw ExploRFMError(std::string("the model failed on input ") + shapeOf(input) + ": " +
-                          e.what_without_backtrace());
-    }
+    });
+    libtorch("the model's output", [&] { check(out, input, info, ranges, t, f, feats); });
+  }
+
+  // The model's output against the contract.
+  void check(const c10::IValue& out, const at::Tensor& input, const ModelInfo& info, bool ranges, at::Tensor& t,
+             at::Tensor& f, at::Tensor& feats) {
     unpack(out, t, f, feats);
     t = t.to(c10::kCPU, at::kFloat).contiguous();
     f = f.to(c10::kCPU, at::kFloat).contiguous();
@@ -119,7 +140,7 @@ ExploRFM::ExploRFM(const ExploRFMParams& params) : impl_(std::make_unique<Impl>(
   if (cuda) {
     impl_->device = c10::Device(c10::kCUDA);
     impl_->half = true;
-    impl_->module.to(impl_->device, at::kHalf);
+    libtorch(path + ": moving the model to cuda", [&] { impl_->module.to(impl_->device, at::kHalf); });
   }
   // A dry run on a small input of many colours so a wrong-shaped model fails here, once,
   // not on every frame.
@@ -154,6 +175,12 @@ void ExploRFM::checkTextSpace(const std::string& space, int dim) const {
 }
 
 std::vector<CameraOutput> ExploRFM::infer(const std::vector<cv::Mat>& rgb) {
+  std::vector<CameraOutput> outs;
+  libtorch("inference", [&] { outs = inferBatch(rgb); });
+  return outs;
+}
+
+std::vector<CameraOutput> ExploRFM::inferBatch(const std::vector<cv::Mat>& rgb) {
   if (rgb.empty()) return {};
   const cv::Size in = params_.input_size.area() > 0 ? params_.input_size : rgb.front().size();
   const int64_t b = static_cast<int64_t>(rgb.size());

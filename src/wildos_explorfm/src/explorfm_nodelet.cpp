@@ -55,7 +55,7 @@ void ExploRFMNodelet::onInit() {
   }
   try {
     model_ = std::make_unique<ExploRFM>(p);
-  } catch (const ExploRFMError& e) {
+  } catch (const std::exception& e) {  // ExploRFMError, or bad_alloc from a huge model
     NODELET_FATAL("ExploRFM model refused: %s. This nodelet publishes nothing.", e.what());
     return;
   }
@@ -125,6 +125,11 @@ TrainedVocabulary ExploRFMNodelet::trainedVocabulary(const std::vector<std::stri
     NODELET_ERROR("queries are used as given: the trained names are unusable (%s)", e.what());
     return {};
   }
+}
+
+bool ExploRFMNodelet::logDue(const std::string& fault) {
+  std::lock_guard<std::mutex> lock(mutex_);  // the synchroniser may call from several threads
+  return throttle_.due(fault);
 }
 
 void ExploRFMNodelet::onInfo(size_t camera, const sensor_msgs::CameraInfo::ConstPtr& info) {
@@ -234,10 +239,14 @@ void ExploRFMNodelet::process(const std::vector<Image::ConstPtr>& images) {
   }
   std::vector<CameraOutput> out;
   const auto start = std::chrono::steady_clock::now();
+  // The boundary: nothing a frame does may escape the callback and end the manager.
   try {
     out = model_->infer(rgb);
   } catch (const ExploRFMError& e) {
-    NODELET_ERROR_THROTTLE(kThrottle, "ExploRFM inference refused: %s; publishing nothing", e.what());
+    if (logDue("refused")) NODELET_ERROR("ExploRFM inference refused: %s; skipping this set", e.what());
+    return;
+  } catch (const std::exception& e) {  // bad_alloc, an OpenCV error on resizing
+    if (logDue("failed")) NODELET_ERROR("ExploRFM inference failed: %s; skipping this set", e.what());
     return;
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -153,6 +153,23 @@ TEST(ExploRFM, GivesOneClearErrorForABadModelFile) {
   EXPECT_THROW(ExploRFM{none}, ExploRFMError);
 }
 
+// Faults libtorch reports with its own exceptions (c10::Error, a TorchScript raise) come
+// out as ExploRFMError too, so that the nodelet catches one type (make_faulty_models.cpp).
+TEST(ExploRFM, TurnsLibtorchErrorsIntoExploRFMErrors) {
+  const std::string dict = loadError("dict_of_lists.pt");
+  EXPECT_NE(dict.find("the model's output 'traversability' is a"), std::string::npos) << dict;
+  EXPECT_NE(dict.find("not a tensor"), std::string::npos) << dict;
+  ExploRFM model(params("raises_on_wide_input.pt"));  // its dry run is 64 px wide
+  EXPECT_EQ(model.infer({solid(64, 32, {0, 255, 0})}).size(), 1u);
+  try {
+    model.infer({solid(96, 32, {0, 255, 0})});
+    ADD_FAILURE() << "a frame the model raises on went through";
+  } catch (const ExploRFMError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 64 px wide"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(model.infer({solid(64, 32, {0, 255, 0})}).size(), 1u);  // and it runs on
+}
+
 TEST(ExploRFM, ParsesAndChecksTheMetadata) {
   using wildos_explorfm::parseModelInfo;
   const auto info = parseModelInfo(R"({"backbone":"b","stride":16,"D":384,"text_space":"s","tau_sim":0.3})", "x");

@@ -1,12 +1,13 @@
 // rostest: ExploRFMNodelet with the tiny model turns three synthetic camera images into
-// one VisionMaps message of the images' size; bad encodings and a corrupt model give no
-// message and no crash.
+// one VisionMaps message of the images' size; bad encodings, a corrupt model and models
+// libtorch fails on (in the same manager) give no message, one error line and no crash.
 #include <string>
 #include <vector>
 
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -26,6 +27,15 @@ struct Rig {
       "vision_maps", 10, [this](const wildos_msgs::VisionMaps::ConstPtr& m) { maps.push_back(m); });
   ros::Subscriber bad_sub = nh.subscribe<wildos_msgs::VisionMaps>(
       "bad/vision_maps", 10, [this](const wildos_msgs::VisionMaps::ConstPtr& m) { bad_maps.push_back(m); });
+  std::vector<rosgraph_msgs::Log> errors;  // error and fatal lines of the nodelets
+  ros::Subscriber log_sub = nh.subscribe<rosgraph_msgs::Log>("/rosout_agg", 100, [this](const rosgraph_msgs::Log::ConstPtr& l) {
+    if (l->level >= rosgraph_msgs::Log::ERROR) errors.push_back(*l);
+  });
+  size_t errorsContaining(const std::string& text) const {
+    size_t n = 0;
+    for (const auto& l : errors) n += l.msg.find(text) != std::string::npos;
+    return n;
+  }
 
   Rig() {
     std::vector<geometry_msgs::TransformStamped> tfs;
@@ -138,6 +148,28 @@ TEST(ExploRFMNodelet, GivesNoMapsForABadEncodingOrSizeAndKeepsRunning) {
   }
   EXPECT_TRUE(maps) << "no vision maps after the bad images: did the nodelet die?";
   EXPECT_TRUE(rig.bad_maps.empty()) << "the nodelet with a corrupt model published";
+}
+
+TEST(ExploRFMNodelet, OutlivesModelsLibtorchFailsOnAndSaysSoOnce) {
+  Rig rig;
+  ASSERT_TRUE(rig.connected());
+  // Sets for 6 s: each makes the raising model fail (96 px > its 64); the good nodelet in the
+  // same manager must keep publishing (a crash of the manager, at load or on a frame, ends both).
+  int sets = 0, answered = 0;
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(6.0);
+  while (ros::WallTime::now() < end) {
+    const ros::Time stamp = ros::Time::now();
+    rig.publish(stamp);
+    ++sets;
+    answered += rig.waitFor(stamp, 1.0) != nullptr;
+    ros::WallDuration(0.3).sleep();
+  }
+  EXPECT_GE(answered, sets - 2) << "the manager stopped answering: did a libtorch error escape?";
+  EXPECT_TRUE(rig.bad_maps.empty()) << "a nodelet with a faulty model published";
+  // Throttled to one line per kind of fault in 5 s, though every set failed: 6 s hold one or two.
+  const size_t lines = rig.errorsContaining("at most 64 px wide");
+  EXPECT_GE(lines, 1u);
+  EXPECT_LE(lines, 2u);
 }
 
 int main(int argc, char** argv) {

@@ -69,9 +69,12 @@ class ExploRFM {
   static void setNumThreads(int threads);
 
   // One batch: CV_8UC3 RGB images (any sizes; resized to the input size and back).
+  // Throws ExploRFMError only, whatever failed (the input, libtorch, the model's output).
   std::vector<CameraOutput> infer(const std::vector<cv::Mat>& rgb);
 
  private:
+  std::vector<CameraOutput> inferBatch(const std::vector<cv::Mat>& rgb);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   ModelInfo info_;

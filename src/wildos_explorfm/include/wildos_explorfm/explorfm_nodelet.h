@@ -21,6 +21,7 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "wildos_core/log_throttle.h"
 #include "wildos_explorfm/explorfm.h"
 #include "wildos_explorfm/text_encoder.h"
 #include "wildos_explorfm/trained_vocabulary.h"
@@ -45,6 +46,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   void process(const std::vector<Image::ConstPtr>& images);
   void setQuery(const std::string& query);
   TrainedVocabulary trainedVocabulary(const std::vector<std::string>& names) const;
+  bool logDue(const std::string& fault);  // one line per kind of fault and period
 
   std::unique_ptr<ExploRFM> model_;
   std::unique_ptr<TextEncoder> text_encoder_;
@@ -59,6 +61,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   std::vector<sensor_msgs::CameraInfo::ConstPtr> infos_;
   std::string query_;
   std::vector<float> q_goal_;  // empty: no S_vis
+  wildos::LogThrottle throttle_{5.0};
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
