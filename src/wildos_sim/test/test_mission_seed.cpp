@@ -188,21 +188,29 @@ TEST(MissionSeed, SeededClutterComesFromTheMissionSeedAndKeepsTheStartFree) {
 }
 
 TEST(MissionSeed, FailsClearlyWhenNoDrawFits) {
+  // Both worlds are changed after loading: the loader itself refuses a goal no way leads to.
   // The start stands on a speck of grass in a pond: the body fits nowhere in the box.
-  const World wet = parseWorld(
-      field("  start_jitter: [1, 1, 0]\n",
-            "  - {class: water, shape: rectangle, center: [0, 0], size: [6, 6]}\n"
-            "  - {class: grass, shape: rectangle, center: [0, 0], size: [0.4, 0.4]}\n"),
-      "field.yaml");
+  World wet = parseWorld(field("  start_jitter: [1, 1, 0]\n"), "field.yaml");
+  for (const auto& [ground, size] : {std::make_pair(GroundClass::kWater, 6.0), std::make_pair(GroundClass::kGrass, 0.4)}) {
+    GroundRegion r;
+    r.ground = ground;
+    r.shape = GroundRegion::Shape::kRectangle;
+    r.radii = Vec2::Constant(0.5 * size);
+    wet.ground.push_back(r);
+  }
   const std::string error = errorOf(wet, 4);
   EXPECT_NE(error.find("world 'field', mission seed 4"), std::string::npos) << error;
   EXPECT_NE(error.find("start_jitter"), std::string::npos) << error;
 
   // The flag inside a closed fence ring: reachable from no start.
-  const World fenced = parseWorld(
-      field("  start_jitter: [1, 1, 0]\n",
-            "obstacles:\n  - {kind: fence, shape: circle, center: [0, 50], radius: 4}\n"),
-      "field.yaml");
+  World fenced = parseWorld(field("  start_jitter: [1, 1, 0]\n"), "field.yaml");
+  Obstacle fence;
+  fence.kind = ObstacleKind::kFence;
+  fence.shape = Obstacle::Shape::kPolyline;
+  fence.thickness = 0.15;
+  std::vector<Vec2> ring = sampleEllipseArc(Vec2(0, 50), Vec2(4, 4), 0.0, 0.0, 2.0 * M_PI, 0.5);
+  ring.back() = ring.front();
+  addPolylineObstacle(fenced, fence, ring);
   const std::string unreachable = errorOf(fenced, 1);
   EXPECT_NE(unreachable.find("reaches the goal"), std::string::npos) << unreachable;
 }

@@ -6,6 +6,7 @@
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "wildos_sim/world/procedural.h"
@@ -246,6 +247,17 @@ TEST(Procedural, RejectsSpecsThatCannotBeMet) {
   ProceduralSpec s = spec(Kind::kOffRoad, 1);
   s.prior_goal_error = -1.0;
   EXPECT_THROW(generateWorld(s), std::invalid_argument);
+}
+
+TEST(Procedural, RefusesASizeBeyondTheRasterLimitNamingIt) {
+  ProceduralSpec s = spec(Kind::kOffRoad, 1);
+  s.size = Vec2(1e6, 1e6);  // ~procedural_size: 1e14 cells, a bad_alloc once rasterised
+  try {
+    generateWorld(s);
+    ADD_FAILURE() << "a 1000 km world was generated";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("kMaxRasterCells"), std::string::npos) << e.what();
+  }
 }
 
 // ---------------------------------------------------------------- the prior goal g0

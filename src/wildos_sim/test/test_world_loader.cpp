@@ -522,6 +522,48 @@ mission:
   rocks: {count: 3}
 )",
        4, "seed (or from_mission) must be a whole number"},
+      // The goal is checked as the start is: on traversable ground, outside obstacles, and
+      // some way must lead to it.
+      {R"(ground:
+  - {class: water, shape: circle, center: [10, 10], radius: 3}
+objects:
+  - {name: flag, shape: cylinder, position: [10, 10], radius: 0.3, height: 1}
+mission:
+  start: [-15, -15]
+  goal_object: flag
+)",
+       9, "goal_object 'flag' stands on untraversable ground (water)"},
+      {R"(obstacles:
+  - {kind: building, center: [10, 10], size: [6, 6], height: 5}
+objects:
+  - {name: flag, shape: cylinder, position: [10, 10], radius: 0.3, height: 1}
+mission:
+  start: [-15, -15]
+  goal_object: flag
+)",
+       9, "goal_object 'flag' stands inside an obstacle (building)"},
+      {R"(obstacles:
+  - {kind: fence, shape: circle, center: [10, 10], radius: 4}
+objects:
+  - {name: flag, shape: cylinder, position: [10, 10], radius: 0.3, height: 1}
+mission:
+  start: [-15, -15]
+  goal_object: flag
+)",
+       9, "no way leads from mission.start to the goal"},
+      {R"(obstacles:
+  - {kind: fence, shape: circle, center: [10, 10], radius: 4}
+mission:
+  start: [-15, -15]
+  goal_point: [10, 10]
+)",
+       7, "no way leads from mission.start to the goal"},
+      {R"(mission:
+  start: [0, 0]
+  goal_point: [1, 1]
+  prior_goal: [30, 0]
+)",
+       6, "prior_goal lies outside the extent"},
   };
   for (const Case& c : cases) {
     const bool has_mission = c.body.find("mission:") != std::string::npos;
@@ -539,6 +581,22 @@ mission:
   EXPECT_NE(errorOf("name: t\n" + kMission).find("bad.yaml:1: the world needs 'extent'"),
             std::string::npos);
   EXPECT_NE(errorOf("").find("bad.yaml:0: the world file is empty"), std::string::npos);
+}
+
+// Worlds that would ask for more memory than any machine has are refused by name, before
+// anything their size is allocated.
+TEST(WorldLoader, RefusesWorldsTooLargeForMemoryNamingTheLimit) {
+  const std::string huge = errorOf("name: t\nextent: {min: [-1000000, -1000000], max: [1000000, 1000000]}\n" + kMission);
+  EXPECT_EQ(huge.rfind("bad.yaml:2: ", 0), 0u) << huge;
+  EXPECT_NE(huge.find("kMaxRasterCells"), std::string::npos) << huge;
+  // A 4 km long strip is within the limit (4e7 cells).
+  EXPECT_EQ(errorOf("name: t\nextent: {min: [-2000, -50], max: [2000, 50]}\n"
+                    "mission: {start: [0, 0], goal_point: [5, 5]}\n"),
+            "");
+  const std::string clutter = errorOf(kHeader + "procedural:\n  seed: 1\n"
+                                      "  tree_clusters: {count: 1000, trees_per_cluster: [2, 200]}\n" + kMission);
+  EXPECT_EQ(clutter.rfind("bad.yaml:4: ", 0), 0u) << clutter;
+  EXPECT_NE(clutter.find("kMaxClutterItems"), std::string::npos) << clutter;
 }
 
 TEST(WorldLoader, ReadsTheSeedVariationKeys) {

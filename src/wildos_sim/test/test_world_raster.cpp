@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <stdexcept>
 
 #include "wildos_sim/world/world_raster.h"
 
@@ -150,6 +151,19 @@ TEST_P(RasterResolution, AgreesWithTheWorldAtTheCellCentresOfRandomPoints) {
 }
 
 INSTANTIATE_TEST_SUITE_P(WorldRaster, RasterResolution, ::testing::Values(0.1, 0.37));
+
+TEST(WorldRaster, RefusesMoreCellsThanTheLimitBeforeAllocating) {
+  World w;
+  w.min = Vec2(-1e6, -1e6);
+  w.max = Vec2(1e6, 1e6);
+  EXPECT_THROW(WorldRaster(w, 0.1), std::invalid_argument);
+  w.min = Vec2(-10, -10);
+  w.max = Vec2(10, 10);
+  EXPECT_THROW(WorldRaster(w, 1e-4), std::invalid_argument);  // 4e10 cells: a resolution too fine
+  EXPECT_THROW(WorldRaster(w, 0.0), std::invalid_argument);
+  EXPECT_NO_THROW(checkRasterSize(Vec2(-1000, -1000), Vec2(1000, 1000), 0.1));  // a 2 km square fits
+  EXPECT_THROW(checkRasterSize(Vec2(-1000, -1000), Vec2(1001, 1000), 0.1), std::invalid_argument);
+}
 
 TEST(WorldRaster, CoversTheExtentFromItsMinimumCorner) {
   const World w = mixedWorld();

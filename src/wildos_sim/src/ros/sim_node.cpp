@@ -113,7 +113,14 @@ class SimNode {
              world.goalPosition().x(), world.goalPosition().y(), world.mission.prior_goal.x(),
              world.mission.prior_goal.y(), lockstep_ ? "lockstep" : "real time");
     track_ = std::make_unique<GoalEstimateTrack>(world.goalPosition());
-    sim_ = std::make_unique<Simulation>(std::move(world), config);
+    // The simulation rasterises the world: a bad config (a resolution too fine for the extent)
+    // or a machine short of memory gives one line and a clean exit, not a core dump.
+    try {
+      sim_ = std::make_unique<Simulation>(std::move(world), config);
+    } catch (const std::exception& e) {
+      ROS_FATAL("wildos_sim: cannot start the simulation: %s", e.what());
+      return 1;
+    }
 
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("local_map", 1);

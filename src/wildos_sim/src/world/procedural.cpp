@@ -1167,6 +1167,11 @@ World generateWorld(const ProceduralSpec& spec) {
       !(spec.density >= 0) || !(spec.clearance >= 0) || !(spec.check_resolution > 0) ||
       !(spec.d_reach > 0) || !(spec.time_limit > 0))
     throw std::invalid_argument("generateWorld: sizes, distances and limits must be positive");
+  try {
+    checkRasterSize(-0.5 * spec.size, 0.5 * spec.size, kDefaultRasterResolution);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("generateWorld: ") + e.what());
+  }
   Rng rng(spec.seed);
   std::vector<Vec2> route;
   double route_half_width = 0.0;

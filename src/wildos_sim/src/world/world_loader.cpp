@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <set>
@@ -12,7 +13,9 @@
 #include <utility>
 #include <vector>
 
+#include "wildos_sim/robot/unicycle.h"
 #include "wildos_sim/world/procedural.h"
+#include "wildos_sim/world/world_raster.h"
 
 namespace wildos_sim {
 namespace {
@@ -22,6 +25,7 @@ constexpr double kDeg = kPi / 180.0;
 constexpr double kRingSpacing = 0.5;  // largest gap between the points of a fence ring [m]
 constexpr double kFarthest = 1e6;     // [m]
 constexpr const char* kSeedFromMission = "from_mission";  // procedural.seed: per mission seed
+constexpr double kReachResolution = 0.25;  // [m] grid of the loader's reachability check
 
 struct NamedColour {
   const char* name;
@@ -126,6 +130,11 @@ class WorldParser {
     w.max = vec2(require(extent, "max", "extent"), "extent.max");
     if (!(w.max.x() > w.min.x() && w.max.y() > w.min.y()))
       fail(extent, "extent.max must be greater than extent.min in x and y");
+    try {  // before anything the size of the extent is allocated
+      checkRasterSize(w.min, w.max, kDefaultRasterResolution);
+    } catch (const std::invalid_argument& e) {
+      fail(extent, e.what());
+    }
     if (root["default_ground"]) w.default_ground = groundClass(root["default_ground"]);
 
     for (const YAML::Node& g : list(root, "ground")) parseGround(g, w);
@@ -553,6 +562,25 @@ class WorldParser {
       fail(n["goal_point"], "goal_point lies outside the extent");
     if (!insideExtent(w, m.prior_goal))
       fail(n["prior_goal"] ? n["prior_goal"] : n, "prior_goal lies outside the extent");
+    const YAML::Node goal_line = n["goal_object"] ? n["goal_object"] : n["goal_point"];
+    if (const TargetObject* goal = w.object(m.goal_object)) {
+      const std::string what = "goal_object '" + goal->name + "'";
+      if (!isTraversable(w.groundAt(goal->position)))
+        fail(goal_line, what + " stands on untraversable ground (" + groundClassName(w.groundAt(goal->position)) +
+                            ")");
+      for (size_t i = 0; i < w.obstacles.size(); ++i)
+        if (static_cast<int>(i) != goal->obstacle && w.obstacles[i].footprintContains(goal->position))
+          fail(goal_line, what + " stands inside an obstacle (" + obstacleKindName(w.obstacles[i].kind) + ")");
+    }
+    // Only a goal no robot could ever reach: half the body's width from obstacles (the
+    // scenarios keep 0.6 m, docs/WORLD_FORMAT.md). Seeded clutter is checked per seed.
+    const double clearance = Footprint().inscribedRadius();
+    if (!goalReachable(w, clearance, kReachResolution)) {
+      char what[160];
+      std::snprintf(what, sizeof what, "no way leads from mission.start to the goal keeping %.2f m (half the "
+                    "robot's width) from obstacles and untraversable ground", clearance);
+      fail(goal_line, what);
+    }
   }
 
   static bool insideExtent(const World& w, const Vec2& p) {
@@ -600,6 +628,11 @@ class WorldParser {
       if (r["radius"]) c.rock_radius = positiveRange(r["radius"], "radius");
       if (r["height"]) c.rock_height = positiveRange(r["height"], "height");
     }
+    const double items = double(c.tree_clusters) * c.trees_per_cluster.max + c.bushes + c.rocks;
+    if (items > kMaxClutterItems)
+      fail(n, "procedural asks for up to " + std::to_string(static_cast<long long>(items)) +
+                  " items (tree_clusters x trees_per_cluster + bushes + rocks), more than the limit of " +
+                  std::to_string(static_cast<long long>(kMaxClutterItems)) + " (kMaxClutterItems)");
     if (const YAML::Node k = n["keep_clear"]) {
       checkKeys(k, {"start", "goal", "trails", "obstacles", "corridors"}, "keep_clear");
       if (k["start"]) c.clear_start = nonNegative(k["start"], "keep_clear.start");

@@ -2,8 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 namespace wildos_sim {
+
+void checkRasterSize(const Vec2& min, const Vec2& max, double resolution) {
+  if (!(resolution > 0.0) || !std::isfinite(resolution))
+    throw std::invalid_argument("the raster resolution must be a number > 0");
+  // In doubles: the cell counts of a far extent overflow any integer.
+  const Vec2 size = max - min;
+  const double cells = std::ceil(size.x() / resolution) * std::ceil(size.y() / resolution);
+  if (!(cells <= kMaxRasterCells)) {
+    char what[256];
+    std::snprintf(what, sizeof what,
+                  "the world's extent, %.0f x %.0f m, needs %.3g cells of %.2f m, more than the limit of %.0e "
+                  "(kMaxRasterCells: 9 B a cell, e.g. a 2 km square at 0.1 m)",
+                  size.x(), size.y(), cells, resolution, kMaxRasterCells);
+    throw std::invalid_argument(what);
+  }
+}
 
 float groundTraversability(GroundClass c) {
   switch (c) {
@@ -20,6 +38,7 @@ float groundTraversability(GroundClass c) {
 
 WorldRaster::WorldRaster(const World& world, double resolution)
     : resolution_(resolution), origin_(world.min) {
+  checkRasterSize(world.min, world.max, resolution);
   width_ = std::max(1, static_cast<int>(std::ceil((world.max.x() - world.min.x()) / resolution)));
   height_ = std::max(1, static_cast<int>(std::ceil((world.max.y() - world.min.y()) / resolution)));
   const size_t n = static_cast<size_t>(width_) * height_;

@@ -87,6 +87,10 @@ struct ClutterSpec {
   std::vector<Corridor> corridors;
 };
 
+// The most items a `procedural:` block may ask for (tree clusters x their most trees, plus
+// bushes and rocks): each is an obstacle every sensor and planner looks at.
+constexpr double kMaxClutterItems = 1e5;
+
 // Appends the clutter to `world` (obstacles after the existing ones, bush regions after the
 // existing ground). Candidates that violate a keep-clear distance are dropped, so fewer items
 // than asked may appear; the same spec and world always give the same result.
@@ -137,7 +141,7 @@ Vec2 placePrior(const World& world, const Vec2& goal, double error, uint32_t see
 void setGoalObject(World& world, const std::string& goal_object, uint32_t seed);
 
 // Throws std::invalid_argument when the spec cannot be met (e.g. goal_distance does not fit
-// the extent). Start and goal lie on free traversable ground, goal_distance apart, with a
+// the extent, or the size is more than kMaxRasterCells at 0.1 m). Start and goal lie on free traversable ground, goal_distance apart, with a
 // connection that keeps `clearance`; the goal object stands at the goal and g0 lies
 // prior_goal_error from it.
 World generateWorld(const ProceduralSpec& spec);

@@ -11,13 +11,23 @@
 
 namespace wildos_sim {
 
+constexpr double kDefaultRasterResolution = 0.1;  // [m] the simulator's and the loader's
+// The most cells a raster may have: 9 B a cell, so 3.6 GB; a 2 km square at 0.1 m. A world
+// asking for more is refused with this limit named, before anything is allocated.
+constexpr double kMaxRasterCells = 4e8;
+
+// Throws std::invalid_argument, naming the limit, unless `resolution` > 0 and a raster of
+// the extent [min, max] at it has at most kMaxRasterCells cells.
+void checkRasterSize(const Vec2& min, const Vec2& max, double resolution);
+
 // Ground-truth traversability of a class in [0, 1] (0 for water and bush).
 float groundTraversability(GroundClass c);
 
 class WorldRaster {
  public:
   WorldRaster() = default;
-  explicit WorldRaster(const World& world, double resolution = 0.1);
+  // Throws std::invalid_argument when the raster would be too large (checkRasterSize).
+  explicit WorldRaster(const World& world, double resolution = kDefaultRasterResolution);
 
   double resolution() const { return resolution_; }
   const Vec2& origin() const { return origin_; }  // world position of cell (0, 0)'s corner
