@@ -76,18 +76,19 @@ if(CATKIN_ENABLE_TESTING)
       --table-out ${TEST_MODELS}/tiny_radio_table.json
     DEPENDS scripts/tiny_radio.py scripts/export_radio.py scripts/explorfm_lite.py scripts/write_embedding_table.py
     COMMENT "tiny RADIO-shaped ExploRFM through export_radio.py" VERBATIM)
-  # Models whose faults libtorch reports with its own exceptions, made with libtorch itself.
-  add_executable(make_faulty_models EXCLUDE_FROM_ALL test/make_faulty_models.cpp)
+  # Models whose faults libtorch reports with its own exceptions, made with libtorch itself
+  # (a test-only executable: built for the tests, never run as one).
+  catkin_add_executable_with_gtest(make_faulty_models test/make_faulty_models.cpp EXCLUDE_FROM_ALL)
   target_include_directories(make_faulty_models SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
   target_link_libraries(make_faulty_models ${TORCH_LIBRARIES})
-  add_custom_command(OUTPUT ${TEST_MODELS}/raises_on_wide_input.pt ${TEST_MODELS}/dict_of_lists.pt
+  add_custom_command(OUTPUT ${TEST_MODELS}/only_64_wide.pt ${TEST_MODELS}/dict_of_lists.pt
     COMMAND ${CMAKE_COMMAND} -E make_directory ${TEST_MODELS}
     COMMAND $<TARGET_FILE:make_faulty_models> ${TEST_MODELS}
     DEPENDS make_faulty_models
     COMMENT "faulty ExploRFM test models" VERBATIM)
   add_custom_target(explorfm_test_models
     DEPENDS ${TEST_MODELS}/tiny_explorfm.pt ${TEST_MODELS}/tiny_minilm.pt ${TEST_MODELS}/tiny_radio.pt
-            ${TEST_MODELS}/raises_on_wide_input.pt ${TEST_MODELS}/dict_of_lists.pt)
+            ${TEST_MODELS}/only_64_wide.pt ${TEST_MODELS}/dict_of_lists.pt)
 
   # Python unit tests of the scripts, with Debian's python3-torch; rosunit writes the JUnit
   # file that ctest's wrapper reads.

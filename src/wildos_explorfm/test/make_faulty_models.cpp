@@ -1,7 +1,7 @@
 // Test models that break the contract in ways libtorch reports with its own exceptions
 // (make_test_models.py makes the well-behaved and the shape-breaking ones):
-//   raises_on_wide_input.pt  passes the dry run (64 px) but raises on wider frames;
-//   dict_of_lists.pt         returns a dict whose values are lists, not tensors.
+//   only_64_wide.pt   passes the dry run (64 px) but fails (a c10::Error) on other widths;
+//   dict_of_lists.pt  returns a dict whose values are lists, not tensors.
 // Usage: make_faulty_models OUT_DIR
 #include <iostream>
 #include <string>
@@ -29,12 +29,11 @@ int main(int argc, char** argv) {
   }
   const std::string out = argv[1];
   try {
-    save(out + "/raises_on_wide_input.pt", R"(
+    save(out + "/only_64_wide.pt", R"(
 def forward(self, x):
-    if x.size(3) > 64:
-        raise RuntimeError("this model takes at most 64 px wide inputs")
     b, h, w = x.size(0), x.size(2), x.size(3)
-    maps = torch.full([b, 1, h, w], 0.5)
+    row = torch.full([64], 0.5).expand([w])
+    maps = row.view([1, 1, 1, w]).repeat([b, 1, h, 1])
     return maps, maps, torch.ones([b, 3, h // 16, w // 16])
 )");
     save(out + "/dict_of_lists.pt", R"(

@@ -153,19 +153,19 @@ TEST(ExploRFM, GivesOneClearErrorForABadModelFile) {
   EXPECT_THROW(ExploRFM{none}, ExploRFMError);
 }
 
-// Faults libtorch reports with its own exceptions (c10::Error, a TorchScript raise) come
+// Faults libtorch reports with its own exceptions (c10::Error) come
 // out as ExploRFMError too, so that the nodelet catches one type (make_faulty_models.cpp).
 TEST(ExploRFM, TurnsLibtorchErrorsIntoExploRFMErrors) {
   const std::string dict = loadError("dict_of_lists.pt");
   EXPECT_NE(dict.find("the model's output 'traversability' is a"), std::string::npos) << dict;
   EXPECT_NE(dict.find("not a tensor"), std::string::npos) << dict;
-  ExploRFM model(params("raises_on_wide_input.pt"));  // its dry run is 64 px wide
+  ExploRFM model(params("only_64_wide.pt"));  // its dry run is 64 px wide
   EXPECT_EQ(model.infer({solid(64, 32, {0, 255, 0})}).size(), 1u);
   try {
     model.infer({solid(96, 32, {0, 255, 0})});
-    ADD_FAILURE() << "a frame the model raises on went through";
+    ADD_FAILURE() << "a frame the model fails on went through";
   } catch (const ExploRFMError& e) {
-    EXPECT_NE(std::string(e.what()).find("at most 64 px wide"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must match the existing size (64)"), std::string::npos) << e.what();
   }
   EXPECT_EQ(model.infer({solid(64, 32, {0, 255, 0})}).size(), 1u);  // and it runs on
 }

@@ -153,7 +153,7 @@ TEST(ExploRFMNodelet, GivesNoMapsForABadEncodingOrSizeAndKeepsRunning) {
 TEST(ExploRFMNodelet, OutlivesModelsLibtorchFailsOnAndSaysSoOnce) {
   Rig rig;
   ASSERT_TRUE(rig.connected());
-  // Sets for 6 s: each makes the raising model fail (96 px > its 64); the good nodelet in the
+  // Sets for 6 s: each makes the 64 px model fail (the frames are 96 wide); the good nodelet in the
   // same manager must keep publishing (a crash of the manager, at load or on a frame, ends both).
   int sets = 0, answered = 0;
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(6.0);
@@ -167,7 +167,7 @@ TEST(ExploRFMNodelet, OutlivesModelsLibtorchFailsOnAndSaysSoOnce) {
   EXPECT_GE(answered, sets - 2) << "the manager stopped answering: did a libtorch error escape?";
   EXPECT_TRUE(rig.bad_maps.empty()) << "a nodelet with a faulty model published";
   // Throttled to one line per kind of fault in 5 s, though every set failed: 6 s hold one or two.
-  const size_t lines = rig.errorsContaining("at most 64 px wide");
+  const size_t lines = rig.errorsContaining("must match the existing size (64)");
   EXPECT_GE(lines, 1u);
   EXPECT_LE(lines, 2u);
 }
