@@ -28,7 +28,7 @@ struct Rig {
   ros::Subscriber bad_sub = nh.subscribe<wildos_msgs::VisionMaps>(
       "bad/vision_maps", 10, [this](const wildos_msgs::VisionMaps::ConstPtr& m) { bad_maps.push_back(m); });
   std::vector<rosgraph_msgs::Log> errors;  // error and fatal lines of the nodelets
-  ros::Subscriber log_sub = nh.subscribe<rosgraph_msgs::Log>("/rosout_agg", 100, [this](const rosgraph_msgs::Log::ConstPtr& l) {
+  ros::Subscriber log_sub = nh.subscribe<rosgraph_msgs::Log>("/rosout", 100, [this](const rosgraph_msgs::Log::ConstPtr& l) {
     if (l->level >= rosgraph_msgs::Log::ERROR) errors.push_back(*l);
   });
   size_t errorsContaining(const std::string& text) const {

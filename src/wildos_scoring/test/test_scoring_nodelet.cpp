@@ -89,17 +89,18 @@ struct Rig {
       "scored_nav_graph", 10, [this](const wildos_msgs::ScoredNavGraph::ConstPtr& s) { scored.push_back(s); });
   ros::Subscriber overlay_sub = nh.subscribe<sensor_msgs::Image>(
       "scoring/overlay_0", 10, [this](const sensor_msgs::Image::ConstPtr& i) { overlays.push_back(i->header.stamp); });
-  ros::Subscriber log_sub = nh.subscribe<rosgraph_msgs::Log>("/rosout_agg", 100, [this](const rosgraph_msgs::Log::ConstPtr& l) {
+  ros::Subscriber log_sub = nh.subscribe<rosgraph_msgs::Log>("/rosout", 100, [this](const rosgraph_msgs::Log::ConstPtr& l) {
     if (l->level >= rosgraph_msgs::Log::WARN) lines.push_back(l->msg);
   });
 
   Rig() {
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20.0);
     while (ros::WallTime::now() < end && !connected()) spin(0.05);
-    spin(0.5);  // /rosout_agg
+    spin(0.5);  // the /rosout connections
   }
   bool connected() const {
-    return vision_pub.getNumSubscribers() >= 2 && graph_pub.getNumSubscribers() >= 2 &&
+    // Nodelets of one manager share one connection per topic.
+    return vision_pub.getNumSubscribers() > 0 && graph_pub.getNumSubscribers() > 0 &&
            scored_sub.getNumPublishers() > 0 && overlay_sub.getNumPublishers() > 0;
   }
   void spin(double seconds) {
@@ -119,7 +120,7 @@ struct Rig {
     while (ros::WallTime::now() < end) {
       spin(0.02);
       for (const auto& s : scored)
-        if (s->header.stamp == g) {
+        if (s->graph.header.stamp == g) {
           spin(0.2);  // the overlay went out just before it
           return true;
         }
@@ -152,7 +153,7 @@ TEST(ScoringNodelet, CarriesOnAfterTheClockJumpsBackAndOutlivesBadOpenings) {
   EXPECT_TRUE(rig.overlayAt(10.1)) << "vision maps after the clock jumped back were not used";
   ASSERT_TRUE(rig.step(11.0));
   EXPECT_TRUE(rig.overlayAt(11.1));
-  EXPECT_EQ(rig.linesContaining("the clock jumped back"), 1u);
+  EXPECT_EQ(rig.linesContaining("the clock jumped back"), 2u);  // one from each scoring instance
   // The instance whose opening is wider than 255 px for these images says so, throttled to
   // a line in 5 s though every graph met it (the steps take a few seconds).
   const size_t wide = rig.linesContaining("cannot score 600 px wide images");

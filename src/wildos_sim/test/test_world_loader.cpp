@@ -677,12 +677,15 @@ TEST(WorldLoader, LeavesTheGapsOfAFenceRingOpen) {
   EXPECT_TRUE(blockedByAnyObstacle(merged, onRing(345)));
   EXPECT_EQ(fenceRings(merged).size(), 1u);
 
-  const World closed =
-      parseWorld(kHeader +
-                     "obstacles:\n  - {kind: fence, shape: circle, center: [0, 0], radius: 10}\n"
-                     "mission:\n  start: [0, 0]\n  goal_point: [18, 18]\n",
-                 "closed.yaml");
-  EXPECT_FALSE(goalReachable(closed, 0.05, 0.05));
+  // A ring without gaps is closed: from inside it no way leads out, and the loader refuses
+  // that mission.
+  const std::string ring = kHeader + "obstacles:\n  - {kind: fence, shape: circle, center: [0, 0], radius: 10}\n";
+  EXPECT_NE(errorOf(ring + "mission:\n  start: [0, 0]\n  goal_point: [18, 18]\n").find("no way leads"),
+            std::string::npos);
+  const World closed = parseWorld(ring + "mission:\n  start: [-18, -18]\n  goal_point: [18, 18]\n", "closed.yaml");
+  World inside = closed;
+  inside.mission.start = Vec2(0, 0);
+  EXPECT_FALSE(goalReachable(inside, 0.05, 0.05));
   EXPECT_EQ(closed.obstacles.front().points.front(), closed.obstacles.back().points.back());
 }
 
