@@ -388,7 +388,7 @@ TEST(ScoredGraphPlanner, TheCarrotDoesNotFallBackOntoTheRobot) {
 TEST(ScoredGraphPlanner, UnscoredAndNaNScoresUseTheDefaultScore) {
   TwoFrontiers t;
   std::vector<float> s(16, std::numeric_limits<float>::quiet_NaN());
-  t.graph.setScores(2, s, 1.0f);
+  EXPECT_THROW(t.graph.setScores(2, s, 1.0f), std::invalid_argument);  // refused: node 2 stays unscored
   ScoredGraphPlanner planner;
   const PlanResult r = planner.plan(t.graph, t.robot, t.goal);
   EXPECT_DOUBLE_EQ(edgeOf(r, 1)->score, 0.3);
