@@ -14,6 +14,7 @@ find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(ompl REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
 find_package(benchmark QUIET)
 
 catkin_package(
@@ -56,9 +57,13 @@ target_link_libraries(wildos_sim_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} yaml
 target_compile_definitions(wildos_sim_core PUBLIC
   WILDOS_SIM_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
 
+# results.json on its own, ROS-free, for sim_node and its test.
+add_library(wildos_sim_results STATIC src/ros/results_json.cpp)
+target_link_libraries(wildos_sim_results wildos_sim_core nlohmann_json::nlohmann_json)
+
 add_executable(sim_node src/ros/sim_node.cpp src/ros/oracle_vision_publisher.cpp src/ros/lockstep.cpp
   src/ros/mission_output.cpp src/ros/world_from_params.cpp)
-target_link_libraries(sim_node wildos_sim_core ${catkin_LIBRARIES})
+target_link_libraries(sim_node wildos_sim_core wildos_sim_results ${catkin_LIBRARIES})
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 
 add_executable(straight_to_goal_node src/ros/straight_to_goal_node.cpp)
@@ -85,4 +90,7 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(sim_${name} test/${test_file})
     target_link_libraries(sim_${name} wildos_sim_core gtest_main)
   endforeach()
+  catkin_add_gtest(sim_test_results_json test/ros/test_results_json.cpp)
+  target_include_directories(sim_test_results_json PRIVATE src/ros)
+  target_link_libraries(sim_test_results_json wildos_sim_results gtest_main)
 endif()

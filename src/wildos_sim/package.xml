@@ -20,5 +20,6 @@
   <depend>opencv</depend>
   <depend>ompl</depend>
   <depend>yaml-cpp</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -27,6 +27,7 @@ void Lockstep::wait(const ros::Time& map_stamp, std::mutex& mutex, const std::fu
                    "time goes on without waiting for it until it publishes again",
                    ack->what, due, timeout_);
           ack->silent = true;
+          ++ack->timeouts;
         }
         return;
       }

@@ -10,12 +10,15 @@
 namespace wildos_sim {
 
 // One answer the lockstep waits for: the latest stamp heard, and whether the stage stayed
-// silent past the timeout (then it is not waited for until it speaks again).
+// silent past the timeout (then it is not waited for until it speaks again). The counts go
+// into results.json, so that a run whose stage went silent does not pass for a whole one.
 struct Ack {
   const char* what;
+  const char* key;  // its name in results.json
   bool wanted = true, silent = false;
   double stamp = -1.0;  // sim seconds
-  void heard(const ros::Time& t) { stamp = std::max(stamp, t.toSec()); silent = false; }
+  int answers = 0, timeouts = 0;
+  void heard(const ros::Time& t) { stamp = std::max(stamp, t.toSec()); silent = false; ++answers; }
   bool answered(double t) const { return !wanted || silent || stamp >= t - 1e-6; }
 };
 
@@ -23,10 +26,12 @@ class Lockstep {
  public:
   // Each local map must be answered by a graph and a local goal stamped with the map's
   // stamp (or later); with a vision model, the latest camera set by its vision maps too.
-  Ack graph{"navigation graph"}, local_goal{"local goal"}, vision_maps{"vision maps"};
+  Ack graph{"navigation graph", "navgraph"}, local_goal{"local goal", "local_goal"},
+      vision_maps{"vision maps", "vision_maps"};
   double camera_stamp = -1.0;  // the latest camera set, which the vision maps must answer
 
   explicit Lockstep(double timeout) : timeout_(timeout) {}
+  double timeout() const { return timeout_; }
 
   // Blocks until every wanted answer to the local map of `map_stamp` has come, or warns
   // once about each stage silent for the timeout. `mutex` guards the Acks (the callbacks

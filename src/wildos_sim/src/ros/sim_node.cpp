@@ -160,13 +160,23 @@ class SimNode {
         return 1;
       }
     }
+    // Which vision runs, for results.json: with the oracle off, a model publishes the vision
+    // maps ("explorfm"), unless no stage reads them and none was started ("none").
+    vision_.oracle_level = oracle_level;
+    pnh_.param<std::string>("vision", vision_.source, oracle_level == "off" ? "explorfm" : "oracle");
+    if (!config.cameras) vision_.source = "none";  // no cameras, no vision maps
+    else if (oracle_) vision_.source = "oracle";   // the oracle's maps, whatever was said
+    pnh_.param<std::string>("explorfm_model", vision_.explorfm_model, "");
+    const bool model_vision = config.cameras && oracle_level == "off" && vision_.source != "none";
     // Lockstep: the vision maps are waited for only from a vision model (oracle off).
     pnh_.param("wait_for_graph", lockstep_wait_->graph.wanted, true);
     pnh_.param("wait_for_local_goal", lockstep_wait_->local_goal.wanted, true);
-    pnh_.param("wait_for_vision_maps", lockstep_wait_->vision_maps.wanted, config.cameras && oracle_level == "off");
+    pnh_.param("wait_for_vision_maps", lockstep_wait_->vision_maps.wanted, model_vision);
     goal_sub_ = nh_.subscribe("local_goal", 1, &SimNode::onLocalGoal, this);
     graph_sub_ = nh_.subscribe("nav_graph", 1, &SimNode::onGraph, this);
-    if (lockstep_wait_->vision_maps.wanted) vision_sub_ = nh_.subscribe("vision_maps", 1, &SimNode::onVisionMaps, this);
+    // Heard also when not waited for (real time), to count the model's answers.
+    if (lockstep_wait_->vision_maps.wanted || model_vision)
+      vision_sub_ = nh_.subscribe("vision_maps", 1, &SimNode::onVisionMaps, this);
     // The operator's text query: the name of the mission's goal object (latched), unless
     // someone else (a test, an operator) publishes it. The oracle vision and the rendered
     // object mask follow the latest query heard, as a vision model would.
@@ -267,6 +277,7 @@ class SimNode {
   std::unique_ptr<Simulation> sim_;
   bool lockstep_ = true, ground_truth_ = true;
   std::unique_ptr<OracleVisionPublisher> oracle_;
+  VisionRecord vision_;
   double realtime_factor_ = 1.0, progress_period_ = 10.0;
   std::string fixed_frame_;
   ros::Publisher clock_pub_, map_pub_, odom_pub_, g0_pub_, path_pub_, cloud_pub_, outcome_pub_;
@@ -530,12 +541,17 @@ void SimNode::finish(const std::string& out_dir, const std::string& planner, int
   MissionLabels labels;
   labels.planner = planner;
   labels.seed = seed;
+  labels.vision = vision_;
+  labels.lockstep = lockstep_;
+  labels.lockstep_timeout_s = lockstep_wait_->timeout();
   wildos_msgs::NavGraph::ConstPtr graph;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     labels.query = query_;
     labels.navgraph_update_ms = graph_update_ms_;
     graph = graph_;
+    for (const Ack* ack : {&lockstep_wait_->graph, &lockstep_wait_->local_goal, &lockstep_wait_->vision_maps})
+      if (ack->wanted || ack->answers > 0) labels.stages[ack->key] = {ack->answers, ack->timeouts};
   }
   writeMissionOutput(out_dir, *sim_, *track_, labels, graph);
 }
