@@ -50,6 +50,14 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests wildos_zero_copy_probe)
   add_rostest_gtest(test_stack_object_search test/stack_object_search.test test/test_stack_object_search.cpp)
   target_link_libraries(test_stack_object_search ${catkin_LIBRARIES})
+  # Python unit tests with Debian's /usr/bin/python3: the launch files, the ./wildos script and its
+  # package list. rosunit writes the JUnit file that ctest's wrapper reads.
+  function(wildos_python_test name)
+    set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-${name}.xml)
+    catkin_run_tests_target("python" "${name}" "rosunit-${name}.xml" COMMAND
+      "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${name}.py --gtest_output=xml:${xml}")
+  endfunction()
+  wildos_python_test(test_mission_launch)     # ExploRFM only for planners that read vision; world paths
   foreach(t test_navgraph_pipeline test_navgraph_bad_input test_sim_mission test_planner_bad_input
             test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe)
     add_dependencies(${t} ${catkin_EXPORTED_TARGETS})

@@ -29,6 +29,11 @@
   <arg name="rviz" default="false"/>
   <arg name="exit_when_done" default="true" doc="false: the simulator stays up after the mission (tests)"/>
 
+  <!-- ExploRFM runs only when a stage reads the vision maps: the scoring and triangulation
+       (scored_graph), LRN, or the planner's visual layer (planner_params); the other baselines
+       would only pay for its inference. -->
+  <arg name="explorfm_runs" value="$(eval vision == 'explorfm' and (planner in ('scored_graph', 'lrn') or 'visual_layer' in planner_params))"/>
+
   <param name="/use_sim_time" value="true"/>
 
   <include file="$(find wildos)/launch/wildos.launch">
@@ -37,7 +42,7 @@
     <arg name="planner_params" value="$(arg planner_params)"/>
     <arg name="decision_log" value="$(eval arg('out_dir') + '/decisions.jsonl' if arg('out_dir') else '')"/>
     <arg name="visual_snapshot" value="$(eval arg('out_dir') + '/visual_layer.pgm' if arg('out_dir') else '')"/>
-    <arg name="explorfm" value="$(eval vision == 'explorfm')"/>
+    <arg name="explorfm" value="$(arg explorfm_runs)"/>
     <arg name="explorfm_model" value="$(arg explorfm_model)"/>
     <!-- One inference per rendered camera set (the simulator renders at the paper's 1.4 Hz),
          so that lockstep missions do not depend on the machine's speed. -->
@@ -51,7 +56,8 @@
 
   <node pkg="wildos_sim" type="sim_node" name="wildos_sim" output="screen" required="$(arg exit_when_done)">
     <param name="linger" value="$(eval not arg('exit_when_done'))"/>
-    <param name="world" value="$(eval arg('world') if arg('world').endswith('.yaml') or arg('world').startswith('procedural_') else find('wildos_sim') + '/worlds/' + arg('world') + '.yaml')"/>
+    <!-- A path (a / or a .yaml/.yml ending) is a world file; else a name in wildos_sim/worlds. -->
+    <param name="world" value="$(eval arg('world') if '/' in arg('world') or arg('world').endswith(('.yaml', '.yml')) or arg('world').startswith('procedural_') else find('wildos_sim') + '/worlds/' + arg('world') + '.yaml')"/>
     <param name="procedural_size" value="$(arg procedural_size)"/>
     <param name="procedural_goal_distance" value="$(arg procedural_goal_distance)"/>
     <param name="procedural_time_limit" value="$(arg procedural_time_limit)"/>
@@ -64,6 +70,9 @@
     <param name="realtime_factor" value="$(arg realtime_factor)"/>
     <param name="cameras" value="$(arg cameras)"/>
     <param name="oracle_vision" value="$(eval 'off' if vision == 'explorfm' else arg('oracle_vision'))"/>
+    <!-- For results.json: which vision ran (none: the planner reads no vision, so ExploRFM did not start). -->
+    <param name="vision" value="$(eval ('explorfm' if str(explorfm_runs) == 'True' else 'none') if vision == 'explorfm' else 'oracle')"/>
+    <param name="explorfm_model" value="$(eval arg('explorfm_model') if str(explorfm_runs) == 'True' else '')"/>
     <param name="camera_width" value="$(arg camera_width)"/>
     <param name="camera_height" value="$(arg camera_height)"/>
     <param name="lidar" value="$(arg lidar)"/>

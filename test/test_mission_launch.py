@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""mission.launch as roslaunch reads it (no master, no nodes): ExploRFM starts only for the
+planners that read its vision maps, the simulator is told which vision ran, and a world given
+as a file path is taken as a path. Plain unittest; under ctest it writes JUnit XML through
+rosunit (--gtest_output=xml:FILE)."""
+import os
+import sys
+import unittest
+
+import roslaunch.config
+
+LAUNCH = os.path.join(os.path.dirname(os.path.dirname(os.path.realpath(__file__))), "launch", "mission.launch")
+
+
+def load(*argv):
+    """The nodes' names and the simulator's parameters of mission.launch with these args."""
+    cfg = roslaunch.config.load_config_default([(LAUNCH, list(argv))], None, verbose=False)
+    sim = {k.rsplit("/", 1)[1]: p.value for k, p in cfg.params.items() if k.startswith("/wildos_sim/")}
+    return {n.name for n in cfg.nodes}, sim
+
+
+class MissionLaunchTest(unittest.TestCase):
+    def test_the_baselines_start_no_explorfm(self):
+        for planner in ("vanilla_graphnav", "straight_to_goal", "octomap_frontier"):
+            nodes, sim = load(f"planner:={planner}", "vision:=explorfm")
+            self.assertNotIn("explorfm", nodes, planner)
+            self.assertEqual(sim["vision"], "none", planner)
+            self.assertEqual(sim["explorfm_model"], "", planner)
+            self.assertEqual(sim["oracle_vision"], "off", planner)  # and the simulator waits for no vision maps
+
+    def test_the_planners_that_read_vision_start_it(self):
+        for planner in ("scored_graph", "lrn"):
+            nodes, sim = load(f"planner:={planner}", "vision:=explorfm", "explorfm_model:=/m/x.pt")
+            self.assertIn("explorfm", nodes, planner)
+            self.assertEqual(sim["vision"], "explorfm", planner)
+            self.assertEqual(sim["explorfm_model"], "/m/x.pt", planner)
+        nodes, _ = load("planner:=vanilla_graphnav", "vision:=explorfm", "planner_params:={visual_layer: true}")
+        self.assertIn("explorfm", nodes)  # the visual layer reads T_vis
+
+    def test_the_oracle_is_recorded_with_its_level(self):
+        nodes, sim = load("planner:=scored_graph", "vision:=oracle", "oracle_vision:=mild")
+        self.assertNotIn("explorfm", nodes)
+        self.assertEqual((sim["vision"], sim["oracle_vision"]), ("oracle", "mild"))
+
+    def test_a_world_file_is_a_path_with_either_yaml_ending(self):
+        for world in ("/tmp/w/my_world.yml", "/tmp/w/my_world.yaml", "/tmp/w/no_ending"):
+            _, sim = load(f"world:={world}")
+            self.assertEqual(sim["world"], world)
+        _, sim = load("world:=fence_corridor")
+        self.assertTrue(sim["world"].endswith("/worlds/fence_corridor.yaml"))
+
+
+if __name__ == "__main__":
+    if any(a.startswith("--gtest_output=xml:") for a in sys.argv):
+        import rosunit
+        rosunit.unitrun("wildos", "test_mission_launch", MissionLaunchTest)
+    else:
+        unittest.main()
