@@ -93,4 +93,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(sim_test_results_json test/ros/test_results_json.cpp)
   target_include_directories(sim_test_results_json PRIVATE src/ros)
   target_link_libraries(sim_test_results_json wildos_sim_results gtest_main)
+  # Python unit tests of the scripts; rosunit writes the JUnit file that ctest's wrapper reads.
+  set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_mission_batch.xml)
+  catkin_run_tests_target("python" "test_mission_batch" "rosunit-test_mission_batch.xml" COMMAND
+    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_mission_batch.py --gtest_output=xml:${xml}")
 endif()

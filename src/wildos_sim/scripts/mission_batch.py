@@ -66,6 +66,67 @@ def run_mission(args, world, planner, seed, query, out):
                    env=dict(os.environ, WILDOS_SKIP_BUILD='1'))
 
 
+def load_run(out):
+    """results.json of a mission folder, or None when the mission left none (it crashed or was stopped)."""
+    path = os.path.join(out, 'results.json')
+    if not os.path.exists(path):
+        print(f"   no results.json in {out}: counted as a failed run", file=sys.stderr)
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
+def counted(run):
+    """A run whose record stands: it wrote results.json and says it is valid (the vision it claims ran)."""
+    return run is not None and run.get('valid', True)
+
+
+def runs_cell(runs):
+    """How many runs, and how many of them count as failed for want of a record that stands."""
+    missing = sum(r is None for r in runs)
+    invalid = sum(r is not None and not counted(r) for r in runs)
+    notes = [f"{missing} without results.json"] * bool(missing) + [f"{invalid} invalid"] * bool(invalid)
+    return f"{len(runs)} ({', '.join(notes)}: failed)" if notes else f"{len(runs)}"
+
+
+def spl(run):
+    """A run's SPL: 0 for a failed run (no record, or an invalid one), None when undefined."""
+    return run['spl'] if counted(run) else 0.0
+
+
+def table(rows, with_queries):
+    """The Markdown table of (world, planner, query, runs) rows; a run is a results.json dict or None.
+    Every run attempted is in the denominator: a mission without results.json, or with an invalid
+    one, is a failed run (success 0, SPL 0)."""
+    runs_all = [r for _, _, _, runs in rows for r in runs]
+    # The goal estimates' columns, when any mission triangulated a goal.
+    triangulated = any((tri(r, 'estimates') or 0) > 0 for r in runs_all if r)
+    head = "| world | planner | " + ("query | " if with_queries else "") + \
+        "runs | success | path length [m] | time [s] | SPL | stops | reversals |"
+    rule = "|---|---|" + ("---|" if with_queries else "") + "---:|---:|---:|---:|---:|---:|---:|"
+    if triangulated:
+        head += " first estimate: error [m] | at range [m] | error at 50 m [m] | final error [m] | goal switch [s] |"
+        rule += "---:|---:|---:|---:|---:|"
+    lines = [head, rule]
+    for world, planner, query, runs in rows:
+        ok = [r for r in runs if counted(r) and r.get('success')]
+        line = f"| {world} | {planner} | " + (f"{query} | " if with_queries else "") + \
+            f"{runs_cell(runs)} | {len(ok)}/{len(runs)} | " \
+            f"{fmt([r['path_length_m'] for r in ok])} | {fmt([r['time_s'] for r in ok])} | " \
+            f"{fmt_some([spl(r) for r in runs], 2)} | {fmt_some([r and r['stops'] for r in runs])} | " \
+            f"{fmt_some([r and r.get('reversals', 0) for r in runs])} |"
+        if triangulated:
+            line += " " + " | ".join(fmt_some([r and tri(r, k) for r in runs]) for k in (
+                'first_error_m', 'first_range_m', 'error_at_50m_m', 'final_error_m',
+                'goal_switch_time_s')) + " |"
+        lines.append(line)
+    if any(not counted(r) for r in runs_all):
+        lines.append("")
+        lines.append("Runs without results.json (crashed or stopped) and invalid runs (results.json's "
+                     "invalid_reasons, e.g. a vision model that never answered) count as failed: success 0, SPL 0.")
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--wildos', required=True)
@@ -87,46 +148,19 @@ def main():
     for world in worlds:
         for planner in planners:
             for query in queries:
-                results = []
+                runs = []
                 for seed in seeds:
                     tag = f"{world}_{planner}_{slug(query)}_{seed}" if query else f"{world}_{planner}_{seed}"
                     out = os.path.join(args.out, tag)
                     if not args.table_only:
                         run_mission(args, world, planner, seed, query, out)
-                    path = os.path.join(out, 'results.json')
-                    if os.path.exists(path):
-                        with open(path) as f:
-                            results.append(json.load(f))
-                    else:
-                        print(f"   no results.json in {out}", file=sys.stderr)
+                    runs.append(load_run(out))
                 name = args.label or planner
                 if args.vision != 'none':
                     name += f" (vision {args.vision})"
-                rows.append((world, name, query, results))
-    with_queries = queries != ['']
-    # The goal estimates' columns, when any mission triangulated a goal.
-    triangulated = any((tri(r, 'estimates') or 0) > 0 for _, _, _, results in rows for r in results)
-    head = "| world | planner | " + ("query | " if with_queries else "") + \
-        "runs | success | path length [m] | time [s] | SPL | stops | reversals |"
-    rule = "|---|---|" + ("---|" if with_queries else "") + "---:|---:|---:|---:|---:|---:|---:|"
-    if triangulated:
-        head += " first estimate: error [m] | at range [m] | error at 50 m [m] | final error [m] | goal switch [s] |"
-        rule += "---:|---:|---:|---:|---:|"
+                rows.append((world, name, query, runs))
     print()
-    print(head)
-    print(rule)
-    for world, planner, query, results in rows:
-        ok = [r for r in results if r.get('success')]
-        line = f"| {world} | {planner} | " + (f"{query} | " if with_queries else "") + \
-            f"{len(results)} | {len(ok)}/{len(results)} | " \
-            f"{fmt([r['path_length_m'] for r in ok])} | {fmt([r['time_s'] for r in ok])} | " \
-            f"{fmt([r['spl'] for r in results], 2)} | {fmt([r['stops'] for r in results])} | " \
-            f"{fmt([r.get('reversals', 0) for r in results])} |"
-        if triangulated:
-            line += " " + " | ".join(fmt_some([tri(r, k) for r in results]) for k in (
-                'first_error_m', 'first_range_m', 'error_at_50m_m', 'final_error_m',
-                'goal_switch_time_s')) + " |"
-        print(line)
+    print("\n".join(table(rows, queries != [''])))
 
 
 if __name__ == '__main__':
