@@ -87,4 +87,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(octomap_test_plugin wildos_octomap_planner_plugin)
   # A short closed-loop mission through the simulator (the wildos package's test node).
   add_rostest(test/octomap_mission_open_field.test DEPENDENCIES test_sim_mission wildos_octomap_planner_plugin)
+  # dense_vs_sparse.py's runner (Python unittest); rosunit writes the JUnit file ctest's wrapper reads.
+  set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_dense_vs_sparse.xml)
+  catkin_run_tests_target("python" "test_dense_vs_sparse" "rosunit-test_dense_vs_sparse.xml" COMMAND
+    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_dense_vs_sparse.py --gtest_output=xml:${xml}")
 endif()

@@ -16,28 +16,59 @@ import csv
 import json
 import math
 import os
-import random
 import signal
+import socket
 import subprocess
 import sys
 
 
-def in_workspace(root, cmd):
-    ws = os.path.join(root, "catkin_ws")
-    return ["bash", "-c", f"cd {ws} && source devel/setup.bash && exec {cmd}"]
+def in_workspace(root, argv):
+    """argv run with the workspace's environment: a list passed to bash as arguments, never spliced
+    into its script, so that no world or folder name is read as shell."""
+    setup = os.path.join(root, "catkin_ws", "devel", "setup.bash")
+    return ["bash", "-c", 'source "$1" && shift && exec "$@"', "bash", setup] + [str(a) for a in argv]
+
+
+def free_port():
+    """A TCP port no process listens on, from the kernel (as ./wildos's free_port): random ports once
+    collided, and the second mission's nodes joined the first one's master."""
+    with socket.socket() as s:
+        s.bind(("", 0))
+        return s.getsockname()[1]
+
+
+# What a mission writes; an old copy would pass for the result of a mission that wrote none.
+OUTPUTS = ("results.json", "memory.csv", "mission.png", "decisions.jsonl", "visual_layer.pgm")
+
+
+def clear_outputs(out):
+    for name in OUTPUTS:
+        path = os.path.join(out, name)
+        if os.path.exists(path):
+            os.remove(path)
+
+
+def load_results(out):
+    path = os.path.join(out, "results.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
 
 
 def run_mission(root, world, planner, seed, out, size, goal_distance, time_limit, wall_limit):
     os.makedirs(out, exist_ok=True)
-    port = 11900 + random.randrange(400)
+    out = os.path.abspath(out)  # the nodes run in ROS_HOME: a relative folder would land there
+    clear_outputs(out)
+    port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", ROS_HOME=os.path.join(out, "ros"),
                ROSCONSOLE_STDOUT_LINE_BUFFERED="1", PATH="/usr/bin:/bin:" + os.environ.get("PATH", ""))
-    cmd = (f"roslaunch -p {port} wildos_octomap comparison_mission.launch world:={world} planner:={planner} "
-           f"seed:={seed} out_dir:={out} procedural_size:={size} procedural_goal_distance:={goal_distance} "
-           f"procedural_time_limit:={time_limit}")
+    argv = ["roslaunch", "-p", port, "wildos_octomap", "comparison_mission.launch", f"world:={world}",
+            f"planner:={planner}", f"seed:={seed}", f"out_dir:={out}", f"procedural_size:={size}",
+            f"procedural_goal_distance:={goal_distance}", f"procedural_time_limit:={time_limit}"]
     print(f"== {world} / {planner} -> {out}", flush=True)
     with open(os.path.join(out, "mission.log"), "w") as log:
-        proc = subprocess.Popen(in_workspace(root, cmd), env=env, stdout=log, stderr=subprocess.STDOUT,
+        proc = subprocess.Popen(in_workspace(root, argv), env=env, stdout=log, stderr=subprocess.STDOUT,
                                 start_new_session=True)
         try:
             proc.wait(timeout=wall_limit)
@@ -48,8 +79,7 @@ def run_mission(root, world, planner, seed, out, size, goal_distance, time_limit
                 proc.wait(timeout=60)
             except subprocess.TimeoutExpired:
                 os.killpg(proc.pid, signal.SIGKILL)
-    path = os.path.join(out, "results.json")
-    return json.load(open(path)) if os.path.exists(path) else None
+    return load_results(out)
 
 
 def read_memory(path):
@@ -84,8 +114,7 @@ def main():
         for planner in args.planners.split(","):
             out = os.path.join(args.out, f"{world}_{planner}")
             if args.table_only:
-                path = os.path.join(out, "results.json")
-                result = json.load(open(path)) if os.path.exists(path) else None
+                result = load_results(out)
             else:
                 result = run_mission(root, world, planner, args.seed, out, args.procedural_size,
                                      args.procedural_goal_distance, args.procedural_time_limit, args.wall_limit)
@@ -103,7 +132,9 @@ def main():
             step = mean([m["navgraph_update_ms"] for m in mem]) + mean([m["planner_ms"] for m in mem])
         graph_kb = mem[-1]["graph_bytes"] / 1e3 if mem else float("nan")
         octree_mb = f'{mem[-1]["octree_bytes"] / 1e6:.2f}' if mem and mem[-1]["octree_bytes"] > 0 else "—"
-        outcome = r["outcome"] if r else "stopped (wall-clock limit)"
+        outcome = r["outcome"] if r else "no results.json (crashed or stopped)"
+        if r and not r.get("valid", True):
+            outcome += " (invalid: " + "; ".join(r.get("invalid_reasons", [])) + ")"
         length = f"{r['path_length_m']:.1f}" if r else "—"
         time_s = f"{r['time_s']:.1f}" if r else "—"
         lines.append(f"| {world} | {planner} | {outcome} | {length} | {time_s} | {driven:.0f} | {step:.1f} | "
@@ -117,12 +148,12 @@ def main():
         csv_path = os.path.join(args.out, f"{world}_{planner}", "memory.csv")
         if os.path.exists(csv_path):
             series.append(f"{world}/{planner}={csv_path}")
-    for flag, name in (("", "memory_vs_distance.png"), ("--step-time ", "step_time_vs_distance.png")):
+    for flag, name in (("", "memory_vs_distance.png"), ("--step-time", "step_time_vs_distance.png")):
         if not series:
             break
         png = os.path.join(args.out, name)
-        subprocess.run(in_workspace(root, f"rosrun wildos_octomap memory_plot {flag}{png} " + " ".join(series)),
-                       check=False)
+        argv = ["rosrun", "wildos_octomap", "memory_plot"] + ([flag, png] if flag else [png]) + series
+        subprocess.run(in_workspace(root, argv), check=False)
         print(f"plot: {png}")
 
 
