@@ -1,0 +1,149 @@
+#!/usr/bin/python3
+"""The ./wildos script: WILDOS_JOBS is checked before it reaches a command line; the offline tools
+read relative paths from the caller's folder; --world takes a path relative to the caller's folder,
+either YAML ending, never makes nested or escaping output folders, and a mistyped name lists the
+worlds; catkin_make is skipped when nothing changed; --tiny never writes the shipped model and
+--work never deletes a folder the tool did not make. Its functions are called by sourcing it.
+Plain unittest; under ctest it writes JUnit XML through rosunit (--gtest_output=xml:FILE)."""
+import os
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
+WILDOS = os.path.join(ROOT, "wildos")
+BUILT = os.path.exists(os.path.join(ROOT, "catkin_ws", "devel", "setup.bash"))
+
+
+def wildos(*args, cwd=None, env=None):
+    """./wildos ARGS without building (the tests run inside a build); its exit code and output."""
+    full = dict(os.environ, WILDOS_SKIP_BUILD="1", **(env or {}))
+    p = subprocess.run([WILDOS] + list(args), cwd=cwd, env=full, capture_output=True, text=True, timeout=120)
+    return p.returncode, p.stdout + p.stderr
+
+
+def sourced(script, cwd=None, env=None):
+    """A bash snippet run after sourcing ./wildos (its functions, not its main)."""
+    full = dict(os.environ, **(env or {}))
+    p = subprocess.run(["bash", "-c", f'source "{WILDOS}"; set +e; {script}'], cwd=cwd, env=full,
+                       capture_output=True, text=True, timeout=60)
+    return p.returncode, p.stdout.strip(), p.stderr
+
+
+class WildosScriptTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.addCleanup(self.tmp.cleanup)
+        self.dir = os.path.realpath(self.tmp.name)
+
+    def path(self, *names):
+        return os.path.join(self.dir, *names)
+
+    def touch(self, *names):
+        p = self.path(*names)
+        os.makedirs(os.path.dirname(p), exist_ok=True)
+        with open(p, "w") as f:
+            f.write("x\n")
+        return p
+
+    def test_wildos_jobs_must_be_a_positive_integer(self):
+        marker = self.path("pwned")
+        for jobs in (f"2; touch {marker}", "0", "-1", "abc", "1e3"):
+            code, out = wildos("help", env={"WILDOS_JOBS": jobs})
+            self.assertEqual(code, 2, jobs)
+            self.assertIn("WILDOS_JOBS must be a positive integer", out)
+        self.assertFalse(os.path.exists(marker))
+        self.assertEqual(wildos("help", env={"WILDOS_JOBS": "3"})[0], 0)
+
+    @unittest.skipUnless(BUILT, "needs the built workspace")
+    def test_the_offline_tools_read_paths_from_the_callers_folder(self):
+        with open(self.path("views.json"), "w") as f:
+            f.write('{"views": [{"mask": 3}]}')
+        code, out = wildos("triangulate", "views.json", cwd=self.dir)
+        self.assertNotEqual(code, 0)
+        self.assertIn("mask: expected a path", out)  # it read the file
+        self.assertNotIn("cannot open", out)
+        self.touch("T.png")  # not a PNG: the tool opened it and says what it is not
+        code, out = wildos("score-frame", "T.png", "F.png", "frame.json", cwd=self.dir)
+        self.assertNotEqual(code, 0)
+        self.assertIn("T.png", out)
+        self.assertNotIn("cannot open", out)
+
+    def test_a_world_file_is_resolved_against_the_callers_folder(self):
+        self.touch("worlds", "my_world.yml")
+        code, out, _ = sourced("resolve_world worlds/my_world.yml; resolve_world ./worlds/my_world.yml",
+                               cwd=self.dir)
+        self.assertEqual(code, 0)
+        self.assertEqual(out.splitlines(), [self.path("worlds", "my_world.yml")] * 2)
+        code, _, err = sourced("resolve_world worlds/missing.yaml || echo refused $?", cwd=self.dir)
+        self.assertIn("no world file", err)
+
+    def test_a_world_path_gives_a_flat_output_folder_name(self):
+        for world in ("/abs/dir/my_world.yaml", "../up/my_world.yml", "my_world.yaml", "open_field"):
+            _, out, _ = sourced(f"world_label '{world}'")
+            self.assertEqual(out, "open_field" if world == "open_field" else "my_world", world)
+
+    def test_a_mistyped_world_lists_the_worlds(self):
+        code, out = wildos("mission", "--world", "opn_field", cwd=self.dir)
+        self.assertEqual(code, 2)
+        for name in ("open_field", "fence_corridor", "procedural_off_road", "procedural_urban"):
+            self.assertIn(name, out)
+        code, out = wildos("mission", "--batch", "--worlds", "open_field,fence_corrdor", cwd=self.dir)
+        self.assertEqual(code, 2)
+        self.assertIn("unknown world 'fence_corrdor'", out)
+
+    def test_catkin_make_is_skipped_when_no_source_changed(self):
+        root = self.path("repo")
+        for d in ("src/pkg", "launch", "test", "rviz", "catkin_ws/devel"):
+            os.makedirs(os.path.join(root, d))
+        self.touch("repo", "src", "pkg", "a.cpp")
+        stamp = os.path.join(root, "catkin_ws", "devel", ".wildos_build_stamp")
+        check = f'ROOT="{root}" WS="{root}/catkin_ws" BUILD_STAMP="{stamp}"; changed_since_build'
+        self.assertEqual(sourced(check)[1], "no build recorded")
+        time.sleep(0.05)
+        open(stamp, "w").close()
+        self.touch("repo", "src", "pkg", "__pycache__", "a.pyc")  # running the scripts changes nothing
+        self.assertEqual(sourced(check)[1], "")
+        time.sleep(0.05)
+        changed = self.touch("repo", "src", "pkg", "b.cpp")
+        self.assertEqual(sourced(check)[1], changed)
+
+    def test_a_tiny_model_never_goes_over_the_shipped_one(self):
+        shipped = os.path.join(ROOT, "src", "wildos_explorfm", "models", "explorfm_lite.pt")
+        _, out, _ = sourced('tiny=true model="" work="" own=""; '
+                            'shipped="$(realpath -m "$ROOT/src/wildos_explorfm/models/explorfm_lite.pt")"; '
+                            'train_model_paths; echo "$model"; echo "$work"')
+        model, work = out.splitlines()
+        self.assertNotEqual(os.path.realpath(model), os.path.realpath(shipped))
+        self.assertTrue(model.startswith(work + "/"), (model, work))
+        code, out = wildos("train-model", "--tiny", "--out", shipped)
+        self.assertEqual(code, 2)
+        self.assertIn("refusing to write a --tiny model over the shipped", out)
+
+    def test_work_folders_that_the_tool_did_not_make_are_never_deleted(self):
+        home = self.path("home")
+        kept = self.touch("home", "precious.txt")
+        mine = self.touch("data", "precious.txt")
+        for cmd in ("train-model", "eval-model"):
+            for work in ("", "/", home, ROOT, os.path.dirname(ROOT), os.path.dirname(mine)):
+                code, out = wildos(cmd, "--work", work, env={"HOME": home})
+                self.assertEqual(code, 2, (cmd, work, out))
+                self.assertIn("refusing", out)
+        self.assertTrue(os.path.exists(kept))
+        self.assertTrue(os.path.exists(mine))
+        # A folder the tool made (its marker) is emptied for the next run.
+        self.touch("work", ".wildos-work-folder")
+        self.touch("work", "old_frame.png")
+        code, _, err = sourced(f'fresh_work_dir "{self.path("work")}"')
+        self.assertEqual(code, 0, err)
+        self.assertEqual(os.listdir(self.path("work")), [".wildos-work-folder"])
+
+
+if __name__ == "__main__":
+    if any(a.startswith("--gtest_output=xml:") for a in sys.argv):
+        import rosunit
+        rosunit.unitrun("wildos", "test_wildos_script", WildosScriptTest)
+    else:
+        unittest.main()
