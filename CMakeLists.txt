@@ -58,6 +58,8 @@ if(CATKIN_ENABLE_TESTING)
       "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${name}.py --gtest_output=xml:${xml}")
   endfunction()
   wildos_python_test(test_mission_launch)     # ExploRFM only for planners that read vision; world paths
+  wildos_python_test(test_wildos_script)      # ./wildos: jobs, paths, worlds, skipped builds, model files
+  wildos_python_test(test_setup_packages)     # ./wildos setup's list is exactly what is used
   foreach(t test_navgraph_pipeline test_navgraph_bad_input test_sim_mission test_planner_bad_input
             test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe)
     add_dependencies(${t} ${catkin_EXPORTED_TARGETS})

@@ -150,7 +150,9 @@ def main():
             for query in queries:
                 runs = []
                 for seed in seeds:
-                    tag = f"{world}_{planner}_{slug(query)}_{seed}" if query else f"{world}_{planner}_{seed}"
+                    # A world file's base name, so that a path makes no nested or escaping folders.
+                    label = re.sub(r'\.ya?ml$', '', os.path.basename(world))
+                    tag = f"{label}_{planner}_{slug(query)}_{seed}" if query else f"{label}_{planner}_{seed}"
                     out = os.path.join(args.out, tag)
                     if not args.table_only:
                         run_mission(args, world, planner, seed, query, out)
