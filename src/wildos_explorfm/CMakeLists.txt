@@ -91,6 +91,7 @@ if(CATKIN_ENABLE_TESTING)
   explorfm_python_test(test_calibrate_head_bias)   # the heads' output biases on made-up heads
   explorfm_python_test(test_explorfm_lite)         # the backbone frozen from construction
   explorfm_python_test(test_inference_form)        # no ConvTranspose2d, the same outputs
+  explorfm_python_test(test_reexport_explorfm)     # --out checked before it is written, never --model
 
   catkin_add_gtest(test_explorfm test/test_explorfm.cpp)
   target_link_libraries(test_explorfm wildos_explorfm_core gtest_main)
