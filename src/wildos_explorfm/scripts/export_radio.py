@@ -19,6 +19,7 @@ encode_text); none of its code is in this project (NVIDIA's non-commercial licen
 import argparse
 import json
 import os
+import pickle
 import re
 import subprocess
 import sys
@@ -124,7 +125,10 @@ def refuse_unsupported_ops(graph_text):
 
 def load_head(path, c_in):
     """f_trav / f_front from a state dict of explorfm_lite.Head; widths read from its ConvTranspose weights."""
-    sd = torch.load(path, map_location="cpu")
+    try:  # weights only: a pickle from a user could run any code when unpickled in full
+        sd = torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as e:
+        raise ExportError(f"{path}: not a plain state dict (tensors, dicts, lists, numbers); refused: {e}")
     for key in ("state_dict", "model"):  # common checkpoint wrappers
         if isinstance(sd, dict) and isinstance(sd.get(key), dict):
             sd = sd[key]

@@ -18,6 +18,16 @@ from explorfm_lite import Head  # noqa: E402
 H, W, D = 64, 96, 1152
 
 
+class RunsCode:
+    """Unpickled in full, it creates a file: what a hostile checkpoint could do with any code."""
+
+    def __init__(self, path):
+        self.path = path
+
+    def __reduce__(self):
+        return (open, (self.path, "w"))
+
+
 class ExportRadioTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -109,6 +119,13 @@ class ExportRadioTest(unittest.TestCase):
         with self.assertRaises(export_radio.ExportError):
             self.load_and_export(self.file("never.pt"), self.file("never.json"), trav=self.file("renamed_head.pth"))
         self.assertFalse(os.path.exists(self.file("never.pt")) or os.path.exists(self.file("never.json")))
+
+    def test_refuses_a_head_file_that_would_run_code(self):
+        marker = self.file("ran")
+        torch.save({"blocks.0.weight": torch.zeros(1), "payload": RunsCode(marker)}, self.file("evil_head.pth"))
+        with self.assertRaisesRegex(export_radio.ExportError, "not a plain state dict"):
+            export_radio.load_head(self.file("evil_head.pth"), 32)
+        self.assertFalse(os.path.exists(marker), "unpickling the head file ran its code")
 
     def test_refuses_an_adaptor_of_another_dimension(self):
         with self.assertRaisesRegex(export_radio.ExportError, "D = 1152 .* expected 768"):
