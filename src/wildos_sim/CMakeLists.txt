@@ -58,12 +58,12 @@ target_compile_definitions(wildos_sim_core PUBLIC
   WILDOS_SIM_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
 
 # results.json on its own, ROS-free, for sim_node and its test.
-add_library(wildos_sim_results STATIC src/ros/results_json.cpp)
-target_link_libraries(wildos_sim_results wildos_sim_core nlohmann_json::nlohmann_json)
+add_library(${PROJECT_NAME}_results STATIC src/ros/results_json.cpp)
+target_link_libraries(${PROJECT_NAME}_results wildos_sim_core nlohmann_json::nlohmann_json)
 
 add_executable(sim_node src/ros/sim_node.cpp src/ros/oracle_vision_publisher.cpp src/ros/lockstep.cpp
   src/ros/mission_output.cpp src/ros/world_from_params.cpp)
-target_link_libraries(sim_node wildos_sim_core wildos_sim_results ${catkin_LIBRARIES})
+target_link_libraries(sim_node wildos_sim_core ${PROJECT_NAME}_results ${catkin_LIBRARIES})
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 
 add_executable(straight_to_goal_node src/ros/straight_to_goal_node.cpp)
@@ -92,7 +92,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   catkin_add_gtest(sim_test_results_json test/ros/test_results_json.cpp)
   target_include_directories(sim_test_results_json PRIVATE src/ros)
-  target_link_libraries(sim_test_results_json wildos_sim_results gtest_main)
+  target_link_libraries(sim_test_results_json ${PROJECT_NAME}_results gtest_main)
   # Python unit tests of the scripts; rosunit writes the JUnit file that ctest's wrapper reads.
   set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_mission_batch.xml)
   catkin_run_tests_target("python" "test_mission_batch" "rosunit-test_mission_batch.xml" COMMAND
