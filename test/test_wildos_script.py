@@ -60,10 +60,10 @@ class WildosScriptTest(unittest.TestCase):
     @unittest.skipUnless(BUILT, "needs the built workspace")
     def test_the_offline_tools_read_paths_from_the_callers_folder(self):
         with open(self.path("views.json"), "w") as f:
-            f.write('{"views": [{"mask": 3}]}')
+            f.write('{"views": [{}]}')
         code, out = wildos("triangulate", "views.json", cwd=self.dir)
         self.assertNotEqual(code, 0)
-        self.assertIn("mask: expected a path", out)  # it read the file
+        self.assertIn("views[0]: missing", out)  # it read the file
         self.assertNotIn("cannot open", out)
         self.touch("T.png")  # not a PNG: the tool opened it and says what it is not
         code, out = wildos("score-frame", "T.png", "F.png", "frame.json", cwd=self.dir)
