@@ -18,9 +18,12 @@ ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 # ROS package names and rosdep keys (package.xml, catkin COMPONENTS) -> Debian packages for C++.
 ROS_KEYS = {
     "catkin": ["catkin"], "roscpp": ["libroscpp-dev"], "rospy": ["python3-rospy"],
-    "std_msgs": ["libstd-msgs-dev"], "rosgraph_msgs": ["libros-rosgraph-msgs-dev"],
-    "geometry_msgs": ["libgeometry-msgs-dev"], "nav_msgs": ["libnav-msgs-dev"],
-    "sensor_msgs": ["libsensor-msgs-dev"], "visualization_msgs": ["libvisualization-msgs-dev"],
+    # wildos_msgs' generate_messages reads the .msg files of std, geometry and sensor msgs, which
+    # only ros-*-msgs ship (the -dev packages' CMake points at them but does not depend on them).
+    "std_msgs": ["libstd-msgs-dev", "ros-std-msgs"], "rosgraph_msgs": ["libros-rosgraph-msgs-dev"],
+    "geometry_msgs": ["libgeometry-msgs-dev", "ros-geometry-msgs"], "nav_msgs": ["libnav-msgs-dev"],
+    "sensor_msgs": ["libsensor-msgs-dev", "ros-sensor-msgs"],
+    "visualization_msgs": ["libvisualization-msgs-dev"],
     "std_srvs": ["libstd-srvs-dev"], "message_filters": ["libmessage-filters-dev"],
     "message_generation": ["ros-message-generation"], "message_runtime": ["ros-message-runtime"],
     "nodelet": ["libnodelet-dev", "libnodeletlib-dev"], "pluginlib": ["pluginlib-dev"],
