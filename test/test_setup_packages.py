@@ -58,6 +58,8 @@ SCRIPT = {
     "python3-venv": "the training venv (ensure_venv)",
     "libopenblas0-pthread": "libtorch's BLAS at run time (the reference BLAS is ~30x slower)",
 }
+# The command-line tools the README tells a user to run against a running stack.
+README_TOOLS = {"python3-rostopic": "rostopic pub /query", "python3-rosservice": "rosservice call save_graph"}
 
 
 def read(path):
@@ -166,6 +168,10 @@ class SetupPackagesTest(unittest.TestCase):
         self.scan_launch()
         for p, why in SCRIPT.items():
             self.need([p], f"./wildos: {why}")
+        readme = read(os.path.join(ROOT, "README.md"))
+        for p, why in README_TOOLS.items():
+            if why.split()[0] in readme:
+                self.need([p], f"README: {why}")
         self.assertEqual(self.unmapped, [], "imports or dependencies in no table of this test")
         have = listed()
         self.assertEqual(len(have), len(set(have)), "a package is listed twice")
