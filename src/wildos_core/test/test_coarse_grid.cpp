@@ -156,6 +156,13 @@ double safeDistanceOf(const PlanningGraph& g, const Eigen::Vector2d& p,
   return grid.safeDistance({p.cast<float>()});
 }
 
+// Explored cells x in [0, 1), y in [-20, 7): one cell per node, at its centre.
+PlanningGraph exploredWall() {
+  PlanningGraph g;
+  for (int k = -20; k <= 6; ++k) g.addNode(NodeId(k + 20), {0.5, k + 0.5}, 0.4f, false);
+  return g;
+}
+
 // A layer that has seen, frame after frame, an untraversable line of cells x = 0
 // for y in [-y_extent, y_extent), but for the gap cells y in [gap_lo, gap_hi).
 VisualCostLayer visualWall(int y_extent, int gap_lo, int gap_hi) {
@@ -317,11 +324,8 @@ TEST(CoarseGrid, SafeDistanceIsTheStraightLineInOpenSpace) {
 }
 
 TEST(CoarseGrid, AWallOfExploredCellsForcesTheHandComputedDetour) {
-  // Explored cells x in [0, 1), y in [-20, 7): one cell per node, at its centre.
-  PlanningGraph g;
-  for (int k = -20; k <= 6; ++k) g.addNode(NodeId(k + 20), {0.5, k + 0.5}, 0.4f, false);
   CoarseGrid grid;
-  grid.build(g);
+  grid.build(exploredWall());
   const Eigen::Vector2d goal(6.5, 0.5), p(-5.5, 0.5);
   grid.computeDistances(goal);
   // Around the top of the wall, without squeezing past its corner cell (0, 6):
@@ -373,12 +377,10 @@ TEST(CoarseGrid, AGoalOutsideTheGridIsReachedThroughTheBorderFacingIt) {
 }
 
 TEST(CoarseGrid, TheRoutePointLeadsRoundAWallNotAtIt) {
-  // The wall of the detour test: from west of it, the way to the goal east of it
-  // first runs north to the wall's top end (y = 7).
-  PlanningGraph g;
-  for (int k = -20; k <= 6; ++k) g.addNode(NodeId(k + 20), {0.5, k + 0.5}, 0.4f, false);
+  // From west of the wall, the way to the goal east of it first runs north to the
+  // wall's top end (y = 7).
   CoarseGrid grid;
-  grid.build(g);
+  grid.build(exploredWall());
   const Eigen::Vector2d goal(6.5, 0.5), p(-5.5, 0.5);
   grid.computeDistances(goal);
   const auto along = grid.routePoint({p.cast<float>()}, 4.0);
