@@ -439,7 +439,7 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
     exit = held;
     result.held_by_commitment = true;
   } else if (held_let_go_ && grace_left_ > 0 && last_.path.size() >= 2) {
-    // Keep on along the last plan's path until the next frontier near it appears.
+    // Keep on along the last plan's path: a switch must win grace_plans plans in a row.
     --grace_left_;
     result.status = PlanStatus::kApproximateSolution;
     result.node_path = last_.node_path;
