@@ -20,7 +20,12 @@ target_link_libraries(synthetic_drive ${catkin_LIBRARIES})
 add_dependencies(synthetic_drive ${catkin_EXPORTED_TARGETS})
 install(TARGETS synthetic_drive RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# catkin_ws/src/wildos links to this folder's files: install what the links point at (catkin_package()
+# installs package.xml as the link itself, which dangles in the install space; this copy replaces it).
+get_filename_component(WILDOS_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/package.xml REALPATH)
+get_filename_component(WILDOS_ROOT ${WILDOS_ROOT} DIRECTORY)
+install(FILES ${WILDOS_ROOT}/package.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY ${WILDOS_ROOT}/launch ${WILDOS_ROOT}/rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -55,14 +60,17 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_stack_object_search ${catkin_LIBRARIES})
   # Python unit tests with Debian's /usr/bin/python3: the launch files, the ./wildos script and its
   # package list. rosunit writes the JUnit file that ctest's wrapper reads.
+  # Extra arguments are VAR=value settings of the test's environment.
   function(wildos_python_test name)
     set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-${name}.xml)
+    string(REPLACE ";" " " env "${ARGN}")
     catkin_run_tests_target("python" "${name}" "rosunit-${name}.xml" COMMAND
-      "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${name}.py --gtest_output=xml:${xml}")
+      "env ${env} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${name}.py --gtest_output=xml:${xml}")
   endfunction()
   wildos_python_test(test_mission_launch)     # ExploRFM only for planners that read vision; world paths
   wildos_python_test(test_wildos_script)      # ./wildos: jobs, paths, worlds, skipped builds, model files
   wildos_python_test(test_setup_packages)     # ./wildos setup's list is exactly what is used
+  wildos_python_test(test_install_space WILDOS_BUILD_DIR=${CMAKE_BINARY_DIR})  # runs from an install prefix
   foreach(t test_navgraph_pipeline test_navgraph_bad_input test_navgraph_persistence test_sim_mission
             test_planner_bad_input
             test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe)

@@ -50,7 +50,13 @@ install(TARGETS wildos_explorfm_core wildos_explorfm_nodelet render_dataset expl
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+# The user's tools (export a real model, re-export, calibrate tau_sim) beside the modules they import.
+catkin_install_python(PROGRAMS scripts/export_radio.py scripts/reexport_explorfm.py scripts/calibrate_tau_sim.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/explorfm_lite.py scripts/write_embedding_table.py scripts/eval_explorfm.py
+  scripts/explorfm_data.py scripts/minilm.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)

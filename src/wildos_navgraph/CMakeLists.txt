@@ -16,7 +16,8 @@ find_package(Eigen3 REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_navgraph_ros
-  CATKIN_DEPENDS roscpp nodelet tf2_ros nav_msgs std_srvs visualization_msgs wildos_msgs wildos_core
+  CATKIN_DEPENDS roscpp nodelet tf2_ros geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs wildos_msgs
+    wildos_core
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -40,6 +41,7 @@ install(TARGETS wildos_navgraph_ros wildos_navgraph_nodelet navgraph_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_conversions test/test_conversions.cpp)

@@ -20,7 +20,7 @@ find_package(benchmark QUIET)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_octomap_core
-  CATKIN_DEPENDS wildos_planner wildos_core
+  CATKIN_DEPENDS roscpp geometry_msgs sensor_msgs std_msgs std_srvs visualization_msgs wildos_planner wildos_core
   DEPENDS EIGEN3 OCTOMAP
 )
 
@@ -61,6 +61,7 @@ target_link_libraries(memory_plot ${OpenCV_LIBS})
 if(benchmark_FOUND)
   add_executable(octomap_benchmark bench/octomap_benchmark.cpp)
   target_link_libraries(octomap_benchmark wildos_octomap_core ${catkin_LIBRARIES} benchmark::benchmark)
+  install(TARGETS octomap_benchmark RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 install(TARGETS wildos_octomap_core wildos_octomap_planner_plugin memory_plot
@@ -72,6 +73,7 @@ catkin_install_python(PROGRAMS scripts/mission_recorder.py scripts/dense_vs_spar
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES octomap_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest per class of the core.

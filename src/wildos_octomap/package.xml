@@ -19,8 +19,8 @@
   <depend>wildos_planner</depend>
   <depend>octomap</depend>
   <depend>libpcl-all-dev</depend>
-  <depend>wildos_msgs</depend>
-  <depend>nav_msgs</depend>
+  <exec_depend>wildos_msgs</exec_depend>  <!-- scripts/mission_recorder.py -->
+  <exec_depend>nav_msgs</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>wildos</exec_depend>
   <test_depend>rostest</test_depend>

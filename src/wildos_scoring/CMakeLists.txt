@@ -16,7 +16,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_scoring_ros
-  CATKIN_DEPENDS roscpp nodelet sensor_msgs visualization_msgs wildos_msgs wildos_core
+  CATKIN_DEPENDS roscpp nodelet sensor_msgs std_msgs visualization_msgs wildos_msgs wildos_core
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
@@ -34,6 +34,7 @@ install(TARGETS wildos_scoring_ros wildos_scoring_nodelet
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_vision_maps_conversion test/test_vision_maps_conversion.cpp)

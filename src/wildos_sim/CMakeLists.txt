@@ -20,7 +20,7 @@ find_package(benchmark QUIET)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_sim_core
-  CATKIN_DEPENDS wildos_core
+  CATKIN_DEPENDS roscpp rosgraph_msgs geometry_msgs nav_msgs sensor_msgs std_msgs wildos_msgs wildos_core
   DEPENDS EIGEN3
 )
 
@@ -75,6 +75,7 @@ target_link_libraries(guard_stress wildos_sim_core)
 if(benchmark_FOUND)
   add_executable(sim_benchmark bench/sim_benchmark.cpp)
   target_link_libraries(sim_benchmark wildos_sim_core benchmark::benchmark)
+  install(TARGETS sim_benchmark RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 install(TARGETS wildos_sim_core sim_node straight_to_goal_node guard_stress
@@ -82,6 +83,9 @@ install(TARGETS wildos_sim_core sim_node straight_to_goal_node guard_stress
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/mission_batch.py scripts/forgotten_goals.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   file(GLOB sim_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/test test/test_*.cpp)
