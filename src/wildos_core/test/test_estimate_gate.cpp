@@ -54,6 +54,23 @@ TEST(EstimateGate, RefusesEstimatesUnderTheGroundInTheAirOrWithoutDepth) {
   EXPECT_TRUE(gate.implausible(triangulated({NAN, 0, 0}, 4, 8.0), ground));
 }
 
+// A look-alike seen from 4 views 4 degrees apart, meeting 150 m off: every other test of
+// the gate passes it, but no particle of Algorithm 6 lies beyond d_max (100 m).
+TEST(EstimateGate, RefusesEstimatesBeyondTheParticlesDepth) {
+  EstimateGate gate;
+  EstimateEvidence far = triangulated({150, 0, 0.7}, 4, 4.0, 20.0);
+  far.range = 150.0;
+  const auto why = gate.implausible(far, 0.0);
+  ASSERT_TRUE(why);
+  EXPECT_NE(why->find("beyond d_max"), std::string::npos) << *why;
+  far.range = 95.0;
+  EXPECT_FALSE(gate.implausible(far, 0.0));
+  // A LiDAR fix is near by construction; the range test is for triangulated depth.
+  far.range = 150.0;
+  far.lidar = true;
+  EXPECT_FALSE(gate.implausible(far, 0.0));
+}
+
 TEST(EstimateGate, SwitchesGoalOnlyOnEvidenceBeyondTheMargin) {
   EstimateGate gate;
   std::string why;
@@ -105,5 +122,8 @@ TEST(EstimateGate, RefusesParametersOutsideTheirDomain) {
   EXPECT_THROW(EstimateGate{p}, std::invalid_argument);
   p = {};
   p.min_height = 6.0;
+  EXPECT_THROW(EstimateGate{p}, std::invalid_argument);
+  p = {};
+  p.max_range = 0.0;
   EXPECT_THROW(EstimateGate{p}, std::invalid_argument);
 }

@@ -67,6 +67,7 @@ marker_diameter: 1.0     # [m] the cyan sphere
 camera_height: 0.7        # [m] the cameras above the ground (the ground's height is the cameras' less this)
 min_goal_height: -0.5     # [m] above the ground: a lower estimate is underground
 max_goal_height: 5.0      # [m] a higher one is in the air (the objects stand on the ground)
+max_goal_range: 100.0     # [m] farther from the latest view is beyond d_max: near-parallel rays of a look-alike
 min_parallax_deg: 3.0     # its inlier views must see it this far apart: driving straight at it gives no depth
 parallax_full_deg: 10.0   # parallax at which the evidence stops growing
 lidar_evidence_weight: 3.0  # a LiDAR fix counts as this many inlier views

@@ -69,6 +69,8 @@ void TriangulationNodelet::onInit() {
   pnh.param("max_spread_fraction", gate.max_spread_fraction, gate.max_spread_fraction);
   pnh.param("min_goal_height", gate.min_height, gate.min_height);
   pnh.param("max_goal_height", gate.max_height, gate.max_height);
+  gate.max_range = p.d_max;  // no particle of Algorithm 6 lies farther
+  pnh.param("max_goal_range", gate.max_range, gate.max_range);
   pnh.param("min_parallax_deg", gate.min_parallax_deg, gate.min_parallax_deg);
   pnh.param("parallax_full_deg", gate.parallax_full_deg, gate.parallax_full_deg);
   pnh.param("lidar_evidence_weight", gate.lidar_weight, gate.lidar_weight);

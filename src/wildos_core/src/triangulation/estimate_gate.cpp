@@ -20,14 +20,14 @@ std::string format(const char* fmt, double a, double b) {
 
 EstimateGate::EstimateGate(const EstimateGateParams& p) : params_(p) {
   const bool ok = std::isfinite(p.min_height) && std::isfinite(p.max_height) && p.min_height < p.max_height &&
-                  p.max_spread_fraction > 0.0 && p.min_parallax_deg >= 0.0 &&
+                  p.max_spread_fraction > 0.0 && p.max_range > 0.0 && p.min_parallax_deg >= 0.0 &&
                   p.parallax_full_deg > 0.0 && p.lidar_weight > 0.0 && p.same_goal_radius >= 0.0 &&
                   p.switch_margin >= 1.0 && p.prior_radius >= 0.0 && p.prior_evidence >= 0.0 &&
-                  std::isfinite(p.max_spread_fraction + p.parallax_full_deg + p.lidar_weight +
+                  std::isfinite(p.max_spread_fraction + p.max_range + p.parallax_full_deg + p.lidar_weight +
                                 p.same_goal_radius + p.switch_margin + p.prior_radius + p.prior_evidence);
   if (!ok)
     throw std::invalid_argument("EstimateGate: need min_height < max_height, max_spread_fraction, "
-                                "parallax_full_deg, lidar_weight > 0, switch_margin >= 1, all finite");
+                                "max_range, parallax_full_deg, lidar_weight > 0, switch_margin >= 1, all finite");
 }
 
 std::optional<std::string> EstimateGate::implausible(const EstimateEvidence& e, double ground_height) const {
@@ -37,6 +37,9 @@ std::optional<std::string> EstimateGate::implausible(const EstimateEvidence& e, 
   if (h < params_.min_height) return format("%.1f m under the ground (least %.1f m)", -h, -params_.min_height);
   if (h > params_.max_height) return format("%.1f m above the ground (at most %.1f m)", h, params_.max_height);
   if (e.lidar) return std::nullopt;
+  if (e.range > params_.max_range)
+    return format("%.0f m from the cameras, beyond d_max = %.0f m: rays that meet that far are near-parallel",
+                  e.range, params_.max_range);
   if (e.sigma > params_.max_spread_fraction * std::max(e.range, 1e-6))
     return format("spread %.1f m at %.1f m range: depth not fixed yet", e.sigma, e.range);
   if (e.parallax < params_.min_parallax_deg * kDeg)

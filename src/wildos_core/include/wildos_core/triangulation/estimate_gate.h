@@ -3,8 +3,9 @@
 // 24.6 m in the air from 3 inlier views, and the planner switched to each at once; a
 // mask on something else beside the start pulled a robot 150 m back across the map.
 //  - Plausible: its height lies in a band around the ground; its spread is bounded
-//    relative to its range; its inlier views see it under enough parallax (driving
-//    straight at an object gives no depth). A LiDAR fix has measured depth: height only.
+//    relative to its range; it lies within the particles' depth d_max of the cameras
+//    (near-parallel rays meet far beyond what a mask can show); its inlier views see it
+//    under enough parallax (driving straight at an object gives no depth). A LiDAR fix has measured depth: height only.
 //  - Switch on evidence: a plausible estimate replaces the current goal when it is the
 //    same goal moved (within same_goal_radius), when there is no current goal (none yet,
 //    or it was forgotten), or when its evidence beats the current goal's by
@@ -35,6 +36,7 @@ struct EstimateGateParams {
   double min_height = -0.5;  // [m] above the ground: lower is underground
   double max_height = 5.0;   // [m] higher is in the air (the objects stand on the ground)
   double max_spread_fraction = 0.5;  // sigma / range above this: depth not fixed yet
+  double max_range = 100.0;          // [m] farther from the latest view: beyond d_max
   double min_parallax_deg = 3.0;     // inlier views must see it this far apart
   double parallax_full_deg = 10.0;   // parallax at which evidence stops growing
   double lidar_weight = 3.0;         // evidence of one LiDAR fix, in inlier views
