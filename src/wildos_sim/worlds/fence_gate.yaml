@@ -13,9 +13,9 @@ ground:
   - {class: gravel, shape: rectangle, center: [8, 92], size: [14, 8]}   # the container's yard
 
 obstacles:
-  # The site's edge: a 2 m hedge all round, which LiDAR and cameras see (an unseen edge left
+  # The site's edge: a 2 m grey wall all round, which LiDAR and cameras see (an unseen edge left
   # frontiers along it that never closed, and the barriers' ends looked open beyond it).
-  - {kind: wall, points: [[-79.25, -14.25], [79.25, -14.25], [79.25, 104.25], [-79.25, 104.25]], closed: true, thickness: 1.5, height: 2.0, colour: dark_green}
+  - {kind: wall, points: [[-79.25, -14.25], [79.25, -14.25], [79.25, 104.25], [-79.25, 104.25]], closed: true, thickness: 1.5, height: 2.0, colour: grey}
   # The fence, edge to edge, with the gate between x = -52 and x = -48.
   - {kind: fence, points: [[-80, 45], [-52, 45]], thickness: 0.15, height: 1.6}
   - {kind: fence, points: [[-48, 45], [80, 45]], thickness: 0.15, height: 1.6}

@@ -20,9 +20,9 @@ ground:
   - {class: sand, shape: ellipse, center: [-30, 38], radii: [12, 3]}      # a beach on the near bank
 
 obstacles:
-  # The site's edge: a 2 m hedge all round, which LiDAR and cameras see (an unseen edge left
+  # The site's edge: a 2 m grey wall all round, which LiDAR and cameras see (an unseen edge left
   # frontiers along it that never closed, and the barriers' ends looked open beyond it).
-  - {kind: wall, points: [[-79.25, -14.25], [79.25, -14.25], [79.25, 114.25], [-79.25, 114.25]], closed: true, thickness: 1.5, height: 2.0, colour: dark_green}
+  - {kind: wall, points: [[-79.25, -14.25], [79.25, -14.25], [79.25, 114.25], [-79.25, 114.25]], closed: true, thickness: 1.5, height: 2.0, colour: grey}
   # Railings along the deck, from bank to bank.
   - {kind: fence, points: [[57.4, 42.5], [57.4, 57.5]], thickness: 0.15, height: 1.1, colour: brown}
   - {kind: fence, points: [[62.6, 42.5], [62.6, 57.5]], thickness: 0.15, height: 1.1, colour: brown}

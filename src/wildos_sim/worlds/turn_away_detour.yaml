@@ -18,9 +18,9 @@ ground:
   - {class: concrete, shape: rectangle, center: [0, 62], size: [70, 26]}       # the plaza
 
 obstacles:
-  # The site's edge: a 2 m hedge all round, which LiDAR and cameras see (an unseen edge left
+  # The site's edge: a 2 m grey wall all round, which LiDAR and cameras see (an unseen edge left
   # frontiers along it that never closed, and the barriers' ends looked open beyond it).
-  - {kind: wall, points: [[-64.25, -49.25], [59.25, -49.25], [59.25, 94.25], [-64.25, 94.25]], closed: true, thickness: 1.5, height: 2.0, colour: dark_green}
+  - {kind: wall, points: [[-64.25, -49.25], [59.25, -49.25], [59.25, 94.25], [-64.25, 94.25]], closed: true, thickness: 1.5, height: 2.0, colour: grey}
   # The hedges' foliage, 1.8 m high over their bush ground: from a camera 0.7 m up, bush
   # ground alone is flat and under a pixel thick beyond 20 m.
   - {kind: wall, points: [[-31.5, 25], [-31.5, -30]], thickness: 2.5, height: 1.8, colour: dark_green}

@@ -27,9 +27,9 @@ ground:
              [12, 99]]
 
 obstacles:
-  # The site's edge: a 2 m hedge all round, which LiDAR and cameras see (an unseen edge left
+  # The site's edge: a 2 m grey wall all round, which LiDAR and cameras see (an unseen edge left
   # frontiers along it that never closed, and the barriers' ends looked open beyond it).
-  - {kind: wall, points: [[-79.25, -14.25], [69.25, -14.25], [69.25, 109.25], [-79.25, 109.25]], closed: true, thickness: 1.5, height: 2.0, colour: dark_green}
+  - {kind: wall, points: [[-79.25, -14.25], [69.25, -14.25], [69.25, 109.25], [-79.25, 109.25]], closed: true, thickness: 1.5, height: 2.0, colour: grey}
   # The hedge's foliage, along the middle of the bush ground.
   - {kind: wall, points: [[70, 59.5], [40, 60.5], [18, 60], [5, 59.5], [-20, 61], [-38, 61]],
      thickness: 3.0, height: 1.8, colour: dark_green}
