@@ -249,6 +249,20 @@ TEST_F(NavGraphPersistence, AutosaveWritesTheGraphPeriodicallyAndAtShutdown) {
   EXPECT_FALSE(fs::exists(file + ".tmp"));
 }
 
+// A robot's first start: the graph's folder does not exist yet. The nodelet makes it,
+// and the first autosave lands there (before, every save failed with ENOENT).
+TEST_F(NavGraphPersistence, AFirstStartMakesTheGraphFolder) {
+  const std::string dir = freshDir("first_start") + "/data/wildos";
+  const std::string file = dir + "/graph.txt";
+  load(file, true, 0.3);
+  EXPECT_TRUE(fs::is_directory(dir));
+  feed(0.0);
+  ASSERT_TRUE(spinUntil([&] { return fs::exists(file); }, 5.0)) << "no autosave into " << dir;
+  wildos::NavGraph saved;
+  EXPECT_NO_THROW(wildos::loadNavGraph(saved, file));
+  EXPECT_EQ(problemsContaining("graph"), 0u) << "a first start is no problem";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {

@@ -22,9 +22,10 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
-# Message <-> core conversions, markers and where graphs may be saved: shared by the
-# nodelet and its tests.
-add_library(wildos_navgraph_ros src/conversions.cpp src/graph_markers.cpp src/graph_file_policy.cpp)
+# Message <-> core conversions, markers, where graphs may be saved and which save
+# failures are logged: shared by the nodelet and its tests.
+add_library(wildos_navgraph_ros src/conversions.cpp src/graph_markers.cpp src/graph_file_policy.cpp
+  src/save_failure_log.cpp)
 target_link_libraries(wildos_navgraph_ros ${catkin_LIBRARIES})
 add_dependencies(wildos_navgraph_ros ${catkin_EXPORTED_TARGETS})
 
@@ -48,4 +49,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_conversions wildos_navgraph_ros gtest_main)
   catkin_add_gtest(test_graph_file_policy test/test_graph_file_policy.cpp)
   target_link_libraries(test_graph_file_policy wildos_navgraph_ros gtest_main)
+  catkin_add_gtest(test_save_failure_log test/test_save_failure_log.cpp)
+  target_link_libraries(test_save_failure_log wildos_navgraph_ros gtest_main)
 endif()

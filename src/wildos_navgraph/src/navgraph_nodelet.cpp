@@ -66,6 +66,7 @@ void NavGraphNodelet::onInit() {
       params_.r_f_max, params_.n_samples, params_.r_trav, params_.r_edge, params_.edge_clearance,
       params_.obstacle_threshold, params_.seed, fixed_frame_.c_str());
   loadGraphFile(load_graph);
+  createGraphFolder();
 
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(30.0));
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
@@ -233,12 +234,14 @@ void NavGraphNodelet::onMarkerTimer(const ros::WallTimerEvent&) {
 bool NavGraphNodelet::onSave(wildos_msgs::SaveNavGraph::Request& req,
                              wildos_msgs::SaveNavGraph::Response& res) {
   const GraphFilePolicy::Target target = policy_->resolve(req.path);
-  res.success = target.ok && saveTo(target.path, res.message);
-  if (!target.ok) res.message = target.reason;
-  if (res.success)
-    NODELET_INFO("%s", res.message.c_str());
-  else
+  if (!target.ok) {
+    res.success = false;
+    res.message = target.reason;
     NODELET_ERROR("could not save the navigation graph: %s", res.message.c_str());
+    return true;
+  }
+  res.success = saveTo(target.path, "save_graph", res.message);  // a failure is logged there
+  if (res.success) NODELET_INFO("%s", res.message.c_str());
   return true;
 }
 
@@ -277,9 +280,25 @@ void NavGraphNodelet::loadGraphFile(bool load_graph) {
   }
 }
 
+// A robot's first start with graph_file:=/data/wildos/graph.txt: the folder may not exist
+// yet, and every save would fail. It is made once here (only the graph folder, which is
+// the only one saves may write into).
+void NavGraphNodelet::createGraphFolder() {
+  if (graph_file_.empty() || policy_->folder().empty()) return;
+  std::error_code error;
+  if (std::filesystem::exists(policy_->folder(), error) || error) return;
+  if (std::filesystem::create_directories(policy_->folder(), error))
+    NODELET_INFO("created the navigation graph's folder %s", policy_->folder().c_str());
+  else
+    NODELET_ERROR("cannot create the navigation graph's folder %s (%s): saves there will fail",
+                  policy_->folder().c_str(), error.message().c_str());
+}
+
 // The graph is copied to text under the graph's lock and written outside it; one
-// save at a time, so that an older copy never overwrites a newer one.
-bool NavGraphNodelet::saveTo(const std::string& path, std::string& message) {
+// save at a time, so that an older copy never overwrites a newer one. A failure is
+// logged through save_log_: a full disk or a read-only folder makes every save fail
+// alike, and one line per kind of failure says it (plus one when saves work again).
+bool NavGraphNodelet::saveTo(const std::string& path, const char* what, std::string& message) {
   std::lock_guard<std::mutex> save_lock(save_mutex_);
   std::string text;
   size_t nodes = 0;
@@ -294,11 +313,21 @@ bool NavGraphNodelet::saveTo(const std::string& path, std::string& message) {
     wildos::saveNavGraphText(text, path);
   } catch (const std::exception& e) {
     message = e.what();
+    if (save_log_.failed(message, ros::WallTime::now().toSec()))
+      NODELET_ERROR("%s of the navigation graph failed: %s. The file there is kept as it was; "
+                    "saves go on and this is logged again for another reason or after %.0f s "
+                    "(%zu failed so far)",
+                    what, message.c_str(), kSaveFailureRepeat, save_log_.failures());
     return false;
   }
-  const GraphFilePolicy::Target graph_file = policy_->resolve("");
-  if (graph_file.ok && graph_file.path == path) saved_changes_ = changes;
   message = "saved " + std::to_string(nodes) + " nodes to " + path;
+  const GraphFilePolicy::Target graph_file = policy_->resolve("");
+  if (graph_file.ok && graph_file.path == path) {
+    saved_changes_ = changes;
+    if (const size_t failed = save_log_.succeeded())
+      NODELET_INFO("saving the navigation graph to %s works again (%s, after %zu failed saves)",
+                   path.c_str(), what, failed);
+  }
   return true;
 }
 
@@ -307,13 +336,14 @@ void NavGraphNodelet::onAutosaveTimer(const ros::WallTimerEvent&) { autosave("pe
 void NavGraphNodelet::autosave(const char* when) {
   if (!autosave_ || changes_ == saved_changes_) return;  // nothing new since the last save
   const GraphFilePolicy::Target target = policy_->resolve("");
-  std::string message = target.reason;
-  if (target.ok && saveTo(target.path, message)) {
-    NODELET_DEBUG("autosave (%s): %s", when, message.c_str());
+  if (!target.ok) {
+    NODELET_ERROR_THROTTLE(kSaveFailureRepeat, "autosave (%s) of the navigation graph refused: %s",
+                           when, target.reason.c_str());
     return;
   }
-  NODELET_ERROR_THROTTLE(60.0, "autosave (%s) of the navigation graph failed: %s", when,
-                         message.c_str());
+  std::string message;
+  const std::string what = std::string("autosave (") + when + ")";
+  if (saveTo(target.path, what.c_str(), message)) NODELET_DEBUG("%s: %s", what.c_str(), message.c_str());
 }
 
 // The last autosave: a clean shutdown loses nothing.

@@ -22,6 +22,7 @@
 #include "wildos_core/graph/nav_graph.h"
 #include "wildos_navgraph/graph_file_policy.h"
 #include "wildos_navgraph/graph_markers.h"
+#include "wildos_navgraph/save_failure_log.h"
 
 namespace wildos_navgraph {
 
@@ -43,7 +44,10 @@ class NavGraphNodelet : public nodelet::Nodelet {
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void loadGraphFile(bool load_graph);
   // Writes the graph to `path` (already allowed by policy_); false with the reason.
-  bool saveTo(const std::string& path, std::string& message);
+  // `what` names the save in the log (autosave, save_graph).
+  bool saveTo(const std::string& path, const char* what, std::string& message);
+  // The graph file's folder, made at the first start (a robot's fresh data folder).
+  void createGraphFolder();
   void onAutosaveTimer(const ros::WallTimerEvent&);
   void autosave(const char* when);
 
@@ -53,6 +57,8 @@ class NavGraphNodelet : public nodelet::Nodelet {
   std::mutex save_mutex_;  // one writer of a graph file at a time (written outside mutex_)
   std::atomic<uint64_t> changes_{0};  // graph updates and resets so far
   std::atomic<uint64_t> saved_changes_{0};  // changes_ at the last save to ~graph_file
+  static constexpr double kSaveFailureRepeat = 60.0;  // [s] a lasting save failure is logged again
+  SaveFailureLog save_log_{kSaveFailureRepeat};  // guarded by save_mutex_
 
   std::string fixed_frame_, robot_frame_, graph_file_;
   std::unique_ptr<GraphFilePolicy> policy_;
