@@ -28,6 +28,10 @@
   <arg name="collision_guard" default="true" doc="brake commands after which the robot could not stop short of a mapped obstacle"/>
   <arg name="rviz" default="false"/>
   <arg name="exit_when_done" default="true" doc="false: the simulator stays up after the mission (tests)"/>
+  <arg name="respawn" default="false" doc="true: the manager respawns when it dies and the stages are loaded into it again (bonded loaders; false: --no-bond, a dead manager ends the mission)"/>
+  <arg name="manager_prefix" default="" doc="launch-prefix of the nodelet manager"/>
+  <arg name="graph_file" default="" doc="the navigation graph's file: autosaved, and read at start with load_graph"/>
+  <arg name="load_graph" default="false"/>
 
   <!-- ExploRFM runs only when a stage reads the vision maps: the scoring and triangulation
        (scored_graph), LRN, or the planner's visual layer (planner_params); the other baselines
@@ -37,7 +41,11 @@
   <param name="/use_sim_time" value="true"/>
 
   <include file="$(find wildos)/launch/wildos.launch">
-    <arg name="loader_args" value="--no-bond"/>
+    <arg name="loader_args" value="$(eval '' if arg('respawn') else '--no-bond')"/>
+    <arg name="respawn" value="$(arg respawn)"/>
+    <arg name="manager_prefix" value="$(arg manager_prefix)"/>
+    <arg name="graph_file" value="$(arg graph_file)"/>
+    <arg name="load_graph" value="$(arg load_graph)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="planner_params" value="$(arg planner_params)"/>
     <arg name="decision_log" value="$(eval arg('out_dir') + '/decisions.jsonl' if arg('out_dir') else '')"/>

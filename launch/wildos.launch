@@ -9,6 +9,8 @@
   <arg name="manager" default="wildos_manager"/>
   <arg name="start_manager" default="true"  doc="false: load into an existing manager named $(arg manager)"/>
   <arg name="loader_args" default=""       doc="extra nodelet loader arguments, e.g. --no-bond"/>
+  <arg name="respawn" default="false"      doc="true: a manager that dies is started again and every stage is loaded into it again (bonded loaders that respawn: keep --no-bond out of loader_args); with graph_file and load_graph the graph goes on from its last autosave"/>
+  <arg name="manager_prefix" default=""    doc="launch-prefix of the manager (a debugger, a test's wrapper)"/>
   <arg name="local_map_topic" default="local_map"/>
   <arg name="nav_graph_topic" default="nav_graph"/>
   <arg name="fixed_frame" default="map"     doc="REP 105: map, or odom on a robot without global localisation"/>
@@ -42,11 +44,12 @@
   <arg name="rviz" default="false"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
-        output="screen" required="true">
+        output="screen" required="$(eval not arg('respawn'))" respawn="$(arg respawn)"
+        launch-prefix="$(arg manager_prefix)">
     <param name="num_worker_threads" value="4"/>
   </node>
 
-  <node pkg="nodelet" type="nodelet" name="navgraph" output="screen"
+  <node pkg="nodelet" type="nodelet" name="navgraph" output="screen" respawn="$(arg respawn)"
         args="load wildos_navgraph/NavGraphNodelet $(arg manager) $(arg loader_args)">
     <rosparam command="load" file="$(arg navgraph_config)"/>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
@@ -60,6 +63,7 @@
 
   <!-- Stage 2: ExploRFM, T_vis / F_vis / S_vis for each camera. -->
   <node if="$(arg explorfm)" pkg="nodelet" type="nodelet" name="explorfm" output="screen"
+        respawn="$(arg respawn)"
         args="load wildos_explorfm/ExploRFMNodelet $(arg manager) $(arg loader_args)">
     <rosparam command="load" file="$(find wildos_explorfm)/config/explorfm.yaml"/>
     <rosparam subst_value="true">cameras: $(arg cameras)</rosparam>
@@ -77,6 +81,7 @@
 
   <!-- Stage 4: frontier scoring, for the planners that plan on the scored graph. -->
   <node if="$(eval planner == 'scored_graph')" pkg="nodelet" type="nodelet" name="scoring" output="screen"
+        respawn="$(arg respawn)"
         args="load wildos_scoring/ScoringNodelet $(arg manager) $(arg loader_args)">
     <rosparam command="load" file="$(arg scoring_config)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
@@ -85,6 +90,7 @@
 
   <!-- Goal triangulation (Algorithms 6-7): the object's position from its masks, or LiDAR in range. -->
   <node if="$(arg triangulation)" pkg="nodelet" type="nodelet" name="triangulation" output="screen"
+        respawn="$(arg respawn)"
         args="load wildos_triangulation/TriangulationNodelet $(arg manager) $(arg loader_args)">
     <rosparam command="load" file="$(arg triangulation_config)"/>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
@@ -96,6 +102,7 @@
   </node>
 
   <node unless="$(eval planner == 'none')" pkg="nodelet" type="nodelet" name="planner" output="screen"
+        respawn="$(arg respawn)"
         args="load wildos_planner/PlannerNodelet $(arg manager) $(arg loader_args)">
     <rosparam command="load" file="$(arg planner_config)"/>
     <rosparam subst_value="true">$(arg planner_params)</rosparam>

@@ -49,6 +49,27 @@ class MissionLaunchTest(unittest.TestCase):
         _, sim = load("world:=fence_corridor")
         self.assertTrue(sim["world"].endswith("/worlds/fence_corridor.yaml"))
 
+    def test_respawn_restarts_the_manager_and_loads_every_stage_again(self):
+        def stack(*argv):
+            cfg = roslaunch.config.load_config_default([(LAUNCH, list(argv))], None, verbose=False)
+            nodes = {n.name: n for n in cfg.nodes if n.package == "nodelet"}
+            return nodes.pop("wildos_manager"), nodes, cfg.params
+        manager, loaders, _ = stack()
+        self.assertTrue(manager.required)  # a dead manager ends the mission
+        self.assertFalse(manager.respawn)
+        for name, loader in loaders.items():
+            self.assertIn("--no-bond", loader.args, name)
+            self.assertFalse(loader.respawn, name)
+        manager, loaders, params = stack("respawn:=true", "graph_file:=/data/g.txt", "load_graph:=true")
+        self.assertFalse(manager.required)
+        self.assertTrue(manager.respawn)
+        self.assertGreaterEqual(len(loaders), 3)  # navgraph, scoring, triangulation, planner
+        for name, loader in loaders.items():
+            self.assertNotIn("--no-bond", loader.args, name)  # the bond tells a loader its manager died
+            self.assertTrue(loader.respawn, name)
+        self.assertEqual(params["/navgraph/graph_file"].value, "/data/g.txt")
+        self.assertTrue(params["/navgraph/load_graph"].value)
+
 
 if __name__ == "__main__":
     if any(a.startswith("--gtest_output=xml:") for a in sys.argv):
