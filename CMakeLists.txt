@@ -58,6 +58,13 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests wildos_zero_copy_probe)
   add_rostest_gtest(test_stack_object_search test/stack_object_search.test test/test_stack_object_search.cpp)
   target_link_libraries(test_stack_object_search ${catkin_LIBRARIES})
+  # Fault injection in closed loop: the manager killed and respawned; the graph folder
+  # read-only, then full, at save time (the manager under test/unprivileged_writer).
+  add_rostest_gtest(test_fault_manager_respawn test/fault_manager_respawn.test
+                    test/test_fault_manager_respawn.cpp)
+  target_link_libraries(test_fault_manager_respawn ${catkin_LIBRARIES})
+  add_rostest_gtest(test_fault_graph_folder test/fault_graph_folder.test test/test_fault_graph_folder.cpp)
+  target_link_libraries(test_fault_graph_folder ${catkin_LIBRARIES})
   # Python unit tests with Debian's /usr/bin/python3: the launch files, the ./wildos script and its
   # package list. rosunit writes the JUnit file that ctest's wrapper reads.
   # Extra arguments are VAR=value settings of the test's environment.
@@ -73,7 +80,8 @@ if(CATKIN_ENABLE_TESTING)
   wildos_python_test(test_install_space WILDOS_BUILD_DIR=${CMAKE_BINARY_DIR})  # runs from an install prefix
   foreach(t test_navgraph_pipeline test_navgraph_bad_input test_navgraph_persistence test_sim_mission
             test_planner_bad_input
-            test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe)
+            test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe
+            test_fault_manager_respawn test_fault_graph_folder)
     add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   endforeach()
 endif()
