@@ -1,6 +1,9 @@
 #include "wildos_navgraph/navgraph_nodelet.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <stdexcept>
 
@@ -266,8 +269,12 @@ void NavGraphNodelet::loadGraphFile(bool load_graph) {
   }
   try {
     wildos::loadNavGraph(*graph_, graph_file_);
-    NODELET_INFO("loaded navigation graph from %s: %zu nodes, %zu edges", graph_file_.c_str(),
-                 graph_->numNodes(), graph_->numEdges());
+    // Its age: after a crash, what the graph lacks (mapped since then, to be mapped again).
+    struct stat st {};
+    const double age_s =
+        ::stat(graph_file_.c_str(), &st) == 0 ? std::difftime(std::time(nullptr), st.st_mtime) : NAN;
+    NODELET_INFO("loaded navigation graph from %s: %zu nodes, %zu edges (saved %.0f s ago)",
+                 graph_file_.c_str(), graph_->numNodes(), graph_->numEdges(), age_s);
   } catch (const std::exception& e) {
     policy_->keep(graph_file_);
     const std::string bak = wildos::backupPath(graph_file_);
