@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -163,6 +164,11 @@ TEST(FaultGraphFolder, SavesFailCleanlyAndResumeWhenTheFolderCanBeWrittenAgain) 
   EXPECT_EQ(watch.outcome, "success");
   EXPECT_EQ(log.count({kSaveFailed}, rosgraph_msgs::Log::ERROR), 2u) << "one error line per fault kind";
   EXPECT_EQ(log.count({"works again"}), 2u);
+  // The manager's save lines as /rosout had them, for the record (its own stdout may be a
+  // file that the size limit stopped too).
+  for (const auto& l : log.lines())
+    if (l.msg.find("navigation graph") != std::string::npos && l.msg.find("save") != std::string::npos)
+      std::printf("manager [%s]: %s\n", l.level >= rosgraph_msgs::Log::ERROR ? "ERROR" : "INFO", l.msg.c_str());
   fs::remove_all(dir);
 }
 

@@ -9,6 +9,7 @@
 #include <sys/types.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -49,17 +50,34 @@ struct Watch {
   void onLocalGoal(const geometry_msgs::PoseStamped::ConstPtr&) { local_goal_time = ros::WallTime::now(); }
 };
 
-// The graph file as it is now; nullopt-like empty map while it does not load.
-std::map<uint32_t, Eigen::Vector2d> savedNodes(const std::string& file) {
-  std::map<uint32_t, Eigen::Vector2d> nodes;
+struct Saved {
+  std::map<uint32_t, Eigen::Vector2d> nodes;  // empty while the file does not load
+  size_t edges = 0;
+};
+
+// The graph file as it is now.
+Saved savedGraph(const std::string& file) {
+  Saved saved;
   wildos::NavGraph graph{wildos::NavGraphParams()};
   try {
     wildos::loadNavGraph(graph, file);
   } catch (const std::exception&) {
-    return nodes;
+    return saved;
   }
-  graph.forEachNode([&](const wildos::NavNode& v) { nodes[v.id] = v.position; });
-  return nodes;
+  graph.forEachNode([&](const wildos::NavNode& v) { saved.nodes[v.id] = v.position; });
+  saved.edges = graph.numEdges();
+  return saved;
+}
+
+// The counts of the manager's line "loaded navigation graph from F: N nodes, E edges (...)".
+bool loadedCounts(const RosoutWatch& log, const std::string& file, size_t& nodes, size_t& edges) {
+  const std::string head = "loaded navigation graph from " + file + ": ";
+  for (const auto& l : log.lines()) {
+    const size_t at = l.msg.find(head);
+    if (at == std::string::npos) continue;
+    return std::sscanf(l.msg.c_str() + at + head.size(), "%zu nodes, %zu edges", &nodes, &edges) == 2;
+  }
+  return false;
 }
 
 TEST(FaultManagerRespawn, TheMissionGoesOnWithTheAutosavedGraph) {
@@ -74,7 +92,7 @@ TEST(FaultManagerRespawn, TheMissionGoesOnWithTheAutosavedGraph) {
   auto d = nh.subscribe("local_goal", 1, &Watch::onLocalGoal, &watch);
 
   // Mid-mission, after a few autosaves: a graph of some size is on disk.
-  ASSERT_TRUE(spinUntil([&] { return savedNodes(file).size() >= 15 && watch.graphs >= 20; }, 240.0))
+  ASSERT_TRUE(spinUntil([&] { return savedGraph(file).nodes.size() >= 15 && watch.graphs >= 20; }, 240.0))
       << "no autosaved graph of 15 nodes at " << file;
   ASSERT_TRUE(watch.outcome.empty()) << "the mission ended before the fault: " << watch.outcome;
   const pid_t before = nodePid(kManager);
@@ -84,11 +102,27 @@ TEST(FaultManagerRespawn, TheMissionGoesOnWithTheAutosavedGraph) {
   const ros::WallTime killed = ros::WallTime::now();
   const double clock_at_kill = watch.clock;
   const size_t nodes_at_kill = watch.graph ? watch.graph->nodes.size() : 0;
+  const size_t edges_at_kill = watch.graph ? watch.graph->edges.size() : 0;
   ASSERT_TRUE(spinUntil([&] { return processGone(before); }, 10.0, 0.001));
   // What the dead manager left: its last autosave (the new one has not started yet).
-  const std::map<uint32_t, Eigen::Vector2d> saved = savedNodes(file);
+  const Saved saved_graph = savedGraph(file);
+  const std::map<uint32_t, Eigen::Vector2d>& saved = saved_graph.nodes;
   ASSERT_FALSE(saved.empty()) << file << " does not load after the kill";
   const ros::WallTime gone = ros::WallTime::now();
+
+  // The phases of the recovery: a new manager process, the graph stage loaded into it
+  // with the autosave, its first graph, the planner's first local goal.
+  pid_t after = -1;
+  ASSERT_TRUE(spinUntil([&] { return (after = nodePid(kManager)) > 0 && after != before; }, 60.0, 0.02))
+      << "the manager was not started again";
+  const double manager_up_s = (ros::WallTime::now() - killed).toSec();
+  size_t loaded_nodes = 0, loaded_edges = 0;
+  ASSERT_TRUE(spinUntil([&] { return loadedCounts(log, file, loaded_nodes, loaded_edges); }, 60.0))
+      << "the new manager did not load " << file;
+  const double graph_loaded_s = (ros::WallTime::now() - killed).toSec();
+  // The whole autosave came back: every node and edge of the file.
+  EXPECT_EQ(loaded_nodes, saved.size());
+  EXPECT_EQ(loaded_edges, saved_graph.edges);
 
   ASSERT_TRUE(spinUntil([&] { return watch.graph && watch.graph_time > gone; }, 120.0))
       << "no graph from a new manager within 120 s of the kill";
@@ -98,9 +132,7 @@ TEST(FaultManagerRespawn, TheMissionGoesOnWithTheAutosavedGraph) {
   // The whole stack is back when the planner answers again.
   ASSERT_TRUE(spinUntil([&] { return watch.local_goal_time > gone; }, 60.0)) << "no local goal since";
   const double planner_recovery_s = (watch.local_goal_time - killed).toSec();
-  const pid_t after = nodePid(kManager);
-  EXPECT_GT(after, 0);
-  EXPECT_NE(after, before) << "the manager was not started again";
+  EXPECT_EQ(nodePid(kManager), after) << "the new manager died too";
 
   // No autosaved node lost: each is in the new manager's first graph, at the same place.
   std::map<uint32_t, Eigen::Vector2d> now;
@@ -124,15 +156,22 @@ TEST(FaultManagerRespawn, TheMissionGoesOnWithTheAutosavedGraph) {
   // recovery outlasted its ack_timeout; then it went on alone and said so.
   const size_t lockstep_timeouts = sim_log.count({"answered the sensors"});
   auto record = [](const char* key, double v) { ::testing::Test::RecordProperty(key, std::to_string(v)); };
+  record("manager_up_s", manager_up_s);  // kill -> the new manager answers getPid [s wall]
+  record("graph_loaded_s", graph_loaded_s);  // kill -> its "loaded navigation graph" line
   record("recovery_s", recovery_s);  // kill -> first graph from the new manager [s wall]
   record("planner_recovery_s", planner_recovery_s);  // kill -> first local goal again
   record("sim_clock_at_kill", clock_at_kill);
   record("sim_clock_at_recovery", clock_at_recovery);
   record("lockstep_timeouts", static_cast<double>(lockstep_timeouts));
   record("nodes_at_kill", static_cast<double>(nodes_at_kill));  // the last graph before the kill
+  record("edges_at_kill", static_cast<double>(edges_at_kill));
   record("autosaved_nodes", static_cast<double>(saved.size()));
+  record("autosaved_edges", static_cast<double>(saved_graph.edges));
+  record("loaded_nodes", static_cast<double>(loaded_nodes));
+  record("loaded_edges", static_cast<double>(loaded_edges));
   record("lost_autosaved_nodes", static_cast<double>(lost));
   record("nodes_after_recovery", static_cast<double>(first->nodes.size()));
+  record("edges_after_recovery", static_cast<double>(first->edges.size()));
   fs::remove_all(fs::path(file).parent_path());
 }
 
