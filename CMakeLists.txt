@@ -8,7 +8,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs rosgraph_msgs tf2_ros wildos_msgs wildos_core)
+  roscpp nodelet pluginlib geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs rosgraph_msgs tf2_msgs tf2_ros
+  wildos_msgs wildos_core)
 find_package(Eigen3 REQUIRED)
 catkin_package()
 include_directories(${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -53,6 +54,9 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests wildos_zero_copy_probe)
   add_rostest_gtest(test_stack_object_search test/stack_object_search.test test/test_stack_object_search.cpp)
   target_link_libraries(test_stack_object_search ${catkin_LIBRARIES})
+  # The fuzzer: every input type of the stack in one manager, seeded (test/fuzz_messages.h).
+  add_rostest_gtest(test_stack_fuzz test/stack_fuzz.test test/test_stack_fuzz.cpp)
+  target_link_libraries(test_stack_fuzz ${catkin_LIBRARIES})
   # Python unit tests with Debian's /usr/bin/python3: the launch files, the ./wildos script and its
   # package list. rosunit writes the JUnit file that ctest's wrapper reads.
   function(wildos_python_test name)
@@ -65,7 +69,8 @@ if(CATKIN_ENABLE_TESTING)
   wildos_python_test(test_setup_packages)     # ./wildos setup's list is exactly what is used
   foreach(t test_navgraph_pipeline test_navgraph_bad_input test_navgraph_persistence test_sim_mission
             test_planner_bad_input
-            test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe)
+            test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe
+            test_stack_fuzz)
     add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   endforeach()
 endif()

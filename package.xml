@@ -16,6 +16,9 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2_msgs</depend>
   <exec_depend>wildos_navgraph</exec_depend>
   <exec_depend>wildos_sim</exec_depend>
   <exec_depend>wildos_planner</exec_depend>

@@ -3,6 +3,7 @@
 // load_nodelet service, feeds it local maps and checks what is on disk.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -47,6 +48,37 @@ std::string freshDir(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return fs::canonical(dir).string();
+}
+
+// The graph on disk is the graph the nodelet published: every field of every node and
+// edge (the message carries radii and points as float, as the graph holds them).
+void expectSameGraph(const wildos_msgs::NavGraph& published, const wildos::NavGraph& saved) {
+  ASSERT_EQ(saved.numNodes(), published.nodes.size());
+  EXPECT_EQ(saved.numEdges(), published.edges.size());
+  for (const wildos_msgs::NavGraphNode& n : published.nodes) {
+    SCOPED_TRACE(::testing::Message() << "node " << n.id);
+    const wildos::NavNode* v = saved.node(n.id);
+    ASSERT_NE(v, nullptr);
+    EXPECT_EQ(v->position.x(), n.position.x);
+    EXPECT_EQ(v->position.y(), n.position.y);
+    EXPECT_EQ(v->free_radius, n.free_radius);
+    EXPECT_EQ(v->explored_radius, n.explored_radius);
+    EXPECT_EQ(v->isFrontier(), n.is_frontier);
+    ASSERT_EQ(v->frontier_points.size(), n.frontier_points.size());
+    for (size_t k = 0; k < n.frontier_points.size(); ++k) {
+      EXPECT_EQ(v->frontier_points[k].x(), n.frontier_points[k].x) << "frontier point " << k;
+      EXPECT_EQ(v->frontier_points[k].y(), n.frontier_points[k].y) << "frontier point " << k;
+    }
+  }
+  for (const wildos_msgs::NavGraphEdge& e : published.edges) {
+    SCOPED_TRACE(::testing::Message() << "edge " << e.source << " - " << e.target);
+    const wildos::NavNode* v = saved.node(e.source);
+    ASSERT_NE(v, nullptr);
+    const auto it = std::find_if(v->edges.begin(), v->edges.end(),
+                                 [&](const wildos::NavEdge& s) { return s.to == e.target; });
+    ASSERT_NE(it, v->edges.end()) << "the saved graph lacks this edge";
+    EXPECT_EQ(it->cost, e.cost);
+  }
 }
 
 class NavGraphPersistence : public ::testing::Test {
@@ -188,7 +220,7 @@ TEST_F(NavGraphPersistence, AGraphFileThatFailedToLoadIsNeverOverwritten) {
   EXPECT_TRUE(r.success) << r.message;
   wildos::NavGraph recovered;
   ASSERT_NO_THROW(wildos::loadNavGraph(recovered, dir + "/recovered.txt"));
-  EXPECT_EQ(recovered.numNodes(), graph_->nodes.size());
+  expectSameGraph(*graph_, recovered);
 
   // Outside the graph folder: refused with the reason.
   const std::string outside = freshDir("unreadable_outside") + "/graph.txt";
@@ -229,6 +261,8 @@ TEST_F(NavGraphPersistence, AutosaveWritesTheGraphPeriodicallyAndAtShutdown) {
       5.0))
       << "the autosaved graph has " << saved.numNodes() << " nodes, the nodelet "
       << graph_->nodes.size();
+  expectSameGraph(*graph_, saved);
+  const wildos_msgs::NavGraph::ConstPtr first_mission = graph_;
   unload();
 
   // A restart continues from the autosave; without periodic saves in the test's
@@ -243,9 +277,11 @@ TEST_F(NavGraphPersistence, AutosaveWritesTheGraphPeriodicallyAndAtShutdown) {
   wildos::NavGraph after;
   ASSERT_NO_THROW(wildos::loadNavGraph(after, file));
   EXPECT_EQ(after.numNodes(), grown);
+  expectSameGraph(*graph_, after);
   wildos::NavGraph previous;
   ASSERT_NO_THROW(wildos::loadNavGraph(previous, file + ".bak"));
   EXPECT_EQ(previous.numNodes(), before);
+  expectSameGraph(*first_mission, previous);
   EXPECT_FALSE(fs::exists(file + ".tmp"));
 }
 

@@ -3,10 +3,12 @@
 // give a clear status, the manager must survive, and planning must resume.
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <wildos_msgs/NavGraph.h>
 #include <wildos_msgs/PlannerStatus.h>
 
@@ -51,9 +53,27 @@ class PlannerBadInput : public ::testing::Test {
     g0_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("prior_goal", 1, true);
     status_sub_ = nh_.subscribe<wildos_msgs::PlannerStatus>(
         "planner_status", 10, [this](const wildos_msgs::PlannerStatus::ConstPtr& s) { status_ = s; });
+    log_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 100, [this](const rosgraph_msgs::Log::ConstPtr& l) {
+      if (l->level >= rosgraph_msgs::Log::WARN) lines_.push_back(l->msg);
+    });
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-    while (ros::ok() && graph_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline)
+    while (ros::ok() && (graph_pub_.getNumSubscribers() == 0 || g0_pub_.getNumSubscribers() == 0) &&
+           ros::WallTime::now() < deadline)
       ros::WallDuration(0.05).sleep();
+    // The planner's lines reach /rosout's subscriber: its first warning (no goal yet) arrives.
+    planOn(line(0.0));
+    waitForLine("no goal yet", 10.0);
+  }
+  size_t linesContaining(const std::string& needle) const {
+    size_t n = 0;
+    for (const auto& l : lines_) n += l.find(needle) != std::string::npos;
+    return n;
+  }
+  // True once a line containing `needle` arrived (or within `seconds`).
+  bool waitForLine(const std::string& needle, double seconds) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::ok() && linesContaining(needle) == 0 && ros::WallTime::now() < deadline) spin(0.02);
+    return linesContaining(needle) > 0;
   }
   void sendGoal(double x, double y) {
     geometry_msgs::PoseStamped g;
@@ -83,8 +103,9 @@ class PlannerBadInput : public ::testing::Test {
   }
   ros::NodeHandle nh_;
   ros::Publisher graph_pub_, g0_pub_;
-  ros::Subscriber status_sub_;
+  ros::Subscriber status_sub_, log_sub_;
   wildos_msgs::PlannerStatus::ConstPtr status_;
+  std::vector<std::string> lines_;  // warnings and errors on /rosout
 };
 
 TEST_F(PlannerBadInput, ReportsEachBadProblemAndResumes) {
@@ -93,10 +114,12 @@ TEST_F(PlannerBadInput, ReportsEachBadProblemAndResumes) {
   EXPECT_EQ(planOn(line(0.0)), "approximate_solution");
 
   sendGoal(NAN, 0.0);  // refused: the previous g0 stays
+  EXPECT_TRUE(waitForLine("prior goal g0 is not finite", 5.0)) << "the NaN g0 never reached the planner";
   EXPECT_EQ(planOn(line(0.0)), "approximate_solution");
 
   sendGoal(1e7, 1e7);  // far outside any grid
   EXPECT_EQ(planOn(line(0.0)), "invalid_problem");
+  EXPECT_TRUE(waitForLine("km away", 5.0)) << "no line says why the far goal is refused";
 
   sendGoal(60.0, 0.0);
   EXPECT_EQ(planOn(wildos_msgs::NavGraph()), "invalid_problem");  // empty graph

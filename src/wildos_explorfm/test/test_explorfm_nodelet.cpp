@@ -81,6 +81,15 @@ struct Rig {
       images[i].publish(img);
     }
   }
+  // Spins until an error line containing `text` arrived or `seconds` passed.
+  bool waitForLine(const std::string& text, double seconds) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::WallTime::now() < end && (text.empty() || errorsContaining(text) == 0)) {
+      ros::spinOnce();
+      ros::WallDuration(0.02).sleep();
+    }
+    return !text.empty() && errorsContaining(text) > 0;
+  }
   // Spins until a message for this stamp arrived or the wall-clock budget is spent.
   wildos_msgs::VisionMaps::ConstPtr waitFor(const ros::Time& stamp, double seconds) {
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
@@ -134,12 +143,17 @@ TEST(ExploRFMNodelet, PublishesVisionMapsOfTheImageSizeForTheThreeCameras) {
 TEST(ExploRFMNodelet, GivesNoMapsForABadEncodingOrSizeAndKeepsRunning) {
   Rig rig;
   ASSERT_TRUE(rig.connected());
+  rig.waitForLine("", 1.0);  // the manager's log lines reach /rosout's subscriber
+  // Each bad set reaches the nodelet (its error line says so), and gives no maps.
   const ros::Time bad = ros::Time::now();
   rig.publish(bad, "16UC1");
   EXPECT_FALSE(rig.waitFor(bad, 2.0));
+  EXPECT_TRUE(rig.waitForLine("encoding '16UC1' is not supported", 5.0)) << "the 16UC1 images never reached it";
   const ros::Time wrong_size = ros::Time::now();
   rig.publish(wrong_size, "rgb8", kW / 2);  // CameraInfo says another size
   EXPECT_FALSE(rig.waitFor(wrong_size, 2.0));
+  EXPECT_TRUE(rig.waitForLine("image 96 x 64 but camera_info 48 x 64", 5.0))
+      << "the images with a CameraInfo of another size never reached it";
   wildos_msgs::VisionMaps::ConstPtr maps;
   for (int k = 0; k < 10 && !maps; ++k) {
     const ros::Time good = ros::Time::now();

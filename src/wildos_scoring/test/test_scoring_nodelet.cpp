@@ -5,7 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
+#include <nodelet/NodeletList.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/Image.h>
@@ -159,6 +162,20 @@ TEST(ScoringNodelet, CarriesOnAfterTheClockJumpsBackAndOutlivesBadOpenings) {
   const size_t wide = rig.linesContaining("cannot score 600 px wide images");
   EXPECT_GE(wide, 1u);
   EXPECT_LE(wide, 2u);
+  // The instance whose opening is no fraction was loaded (the manager lists it) and refused
+  // to run: it never advertised its output, so no input could reach a scorer of it.
+  nodelet::NodeletList list;
+  ASSERT_TRUE(ros::service::call("/manager/list", list));
+  const auto& loaded = list.response.nodelets;
+  EXPECT_NE(std::find(loaded.begin(), loaded.end(), "/scoring_bad"), loaded.end());
+  EXPECT_NE(std::find(loaded.begin(), loaded.end(), "/scoring_wide"), loaded.end());
+  ros::master::V_TopicInfo topics;
+  ASSERT_TRUE(ros::master::getTopics(topics));
+  const auto advertised = [&](const std::string& name) {
+    return std::any_of(topics.begin(), topics.end(), [&](const ros::master::TopicInfo& t) { return t.name == name; });
+  };
+  EXPECT_TRUE(advertised("/wide/scored_nav_graph"));
+  EXPECT_FALSE(advertised("/bad/scored_nav_graph")) << "the instance with frontier_opening 7 runs";
 }
 
 int main(int argc, char** argv) {

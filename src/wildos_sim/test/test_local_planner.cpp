@@ -1,5 +1,7 @@
+#include <chrono>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -298,13 +300,31 @@ TEST(LocalPlanner, StopsAtTheTimeBudget) {
   LocalPlannerConfig config;
   config.time_budget = 0.03;
   config.max_iterations = 1000000;
-  LocalPlanner planner(config);
+  // A clock that moves 1 ms on each reading: the budget is 30 readings, whatever the load.
+  auto now = std::make_shared<std::chrono::steady_clock::time_point>();
+  unsigned readings = 0;
+  LocalPlanner planner(config, [now, &readings] {
+    ++readings;
+    return *now += std::chrono::milliseconds(1);
+  });
   const LocalPlanner::Plan plan = planner.plan(Pose2D{-5.0, -3.0, 0.0}, {5.0, -3.0}, map);
   EXPECT_NE(plan.status, Status::kPlanned);
-  EXPECT_LT(plan.iterations, config.max_iterations);
   EXPECT_GT(plan.iterations, 0u);
-  // Map preparation and smoothing come on top of the search.
-  EXPECT_LT(plan.planning_time, config.time_budget + 0.3);
+  EXPECT_LE(plan.iterations, 31u) << "the search ran past its budget";
+  // planning_time is read on the same clock: from the first reading to the last.
+  EXPECT_DOUBLE_EQ(plan.planning_time, 1e-3 * (readings - 1));
+  EXPECT_GE(plan.planning_time, config.time_budget);
+  EXPECT_LT(plan.planning_time, config.time_budget + 0.01);
+}
+
+TEST(LocalPlanner, MeasuresPlanningTimeOnTheSteadyClockByDefault) {
+  LocalPlannerConfig config;
+  config.time_budget = 0.03;
+  config.max_iterations = 1000000;
+  LocalPlanner planner(config);
+  const LocalPlanner::Plan plan = planner.plan(Pose2D{-5.0, -3.0, 0.0}, {5.0, -3.0}, makeMap(wall(100.0, 100.0)));
+  EXPECT_LT(plan.iterations, config.max_iterations);  // the wall-clock budget ended it
+  EXPECT_GE(plan.planning_time, config.time_budget);
 }
 
 TEST(LocalPlanner, ReportsUnreachableOnAnEmptyMap) {

@@ -11,8 +11,10 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
+#include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -120,6 +122,12 @@ class TriangulationBadInput : public ::testing::Test {
     graph_pub_ = nh_.advertise<wildos_msgs::NavGraph>("nav_graph", 10);
     status_sub_ = nh_.subscribe<wildos_msgs::PlannerStatus>(
         "planner_status", 10, [this](const wildos_msgs::PlannerStatus::ConstPtr& s) { status_ = s; });
+    // Delivery: the nodelet's warnings and errors, and its time per vision maps it went through.
+    log_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 200, [this](const rosgraph_msgs::Log::ConstPtr& l) {
+      if (l->level >= rosgraph_msgs::Log::WARN && l->name == "/triangulation_manager") lines_.push_back(l->msg);
+    });
+    time_sub_ = nh_.subscribe<std_msgs::Float64>("triangulation/time_ms", 100,
+                                                 [this](const std_msgs::Float64::ConstPtr&) { ++processed_; });
     // The LiDAR 0.6 m above the fixed frame's origin: the cloud goes through TF.
     geometry_msgs::TransformStamped t;
     t.header.frame_id = "map";
@@ -132,6 +140,23 @@ class TriangulationBadInput : public ::testing::Test {
            ros::WallTime::now() < deadline)
       ros::WallDuration(0.05).sleep();
     spin(1.0);  // the latched source and the static TF settle
+  }
+  // True when a warning or error containing `needle` arrived since line `from` (within 5 s).
+  bool lineSince(size_t from, const std::string& needle) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(5.0);
+    auto found = [&] {
+      for (size_t i = from; i < lines_.size(); ++i)
+        if (lines_[i].find(needle) != std::string::npos) return true;
+      return false;
+    };
+    while (ros::ok() && !found() && ros::WallTime::now() < deadline) spin(0.02);
+    return found();
+  }
+  // True when the nodelet went through `n` more vision maps than `from` (within 5 s).
+  bool processedSince(size_t from, size_t n = 1) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(5.0);
+    while (ros::ok() && processed_ < from + n && ros::WallTime::now() < deadline) spin(0.02);
+    return processed_ >= from + n;
   }
   void send(std::vector<wildos_msgs::CameraVisionMaps> cameras, const std::string& query = "sign",
             const std::string& frame = "map") {
@@ -186,7 +211,9 @@ class TriangulationBadInput : public ::testing::Test {
 
   ros::NodeHandle nh_;
   ros::Publisher maps_pub_, cloud_pub_;
-  ros::Subscriber goal_sub_, source_sub_, status_sub_;
+  ros::Subscriber goal_sub_, source_sub_, status_sub_, log_sub_, time_sub_;
+  std::vector<std::string> lines_;  // the manager's warnings and errors
+  size_t processed_ = 0;            // vision maps the nodelet went through (triangulation/time_ms)
   ros::Publisher prior_pub_, graph_pub_;
   wildos_msgs::PlannerStatus::ConstPtr status_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
@@ -211,14 +238,23 @@ TEST_F(TriangulationBadInput, RefusesBadInputThenTriangulatesAndLocalisesWithLid
   nan_k.camera_info.K[2] = NAN;
   auto rotation = view(cameraAt(0.0), board(far));
   rotation.camera_pose.orientation.w = 5.0;
-  for (const auto& bad : {nan_pose, rgb, small, truncated, nan_k, rotation}) {
+  // Each reaches the nodelet and is refused with its own line (they differ in their reason).
+  const std::vector<wildos_msgs::CameraVisionMaps> bad_views{nan_pose, rgb, small, truncated, nan_k, rotation};
+  for (size_t i = 0; i < bad_views.size(); ++i) {
+    const size_t lines = lines_.size(), processed = processed_;
     tick();
-    send({bad});
+    send({bad_views[i]});
+    EXPECT_TRUE(processedSince(processed)) << "bad view " << i << " never reached the nodelet";
+    EXPECT_TRUE(lineSince(lines, "skipping that camera")) << "bad view " << i << " was not refused with a line";
   }
+  size_t lines = lines_.size(), processed = processed_;
   tick();
   send({view(cameraAt(0.0), board(far))}, "sign", "odom");  // poses not in the fixed frame
+  EXPECT_TRUE(lineSince(lines, "not the fixed frame 'map'")) << "vision maps in odom were not refused";
+  processed = processed_;
   tick();
   send({}, "sign");  // no cameras
+  EXPECT_TRUE(processedSince(processed)) << "vision maps without cameras never reached the nodelet";
   EXPECT_EQ(goals_, 0u);
   EXPECT_TRUE(managerAlive());
 
@@ -226,12 +262,16 @@ TEST_F(TriangulationBadInput, RefusesBadInputThenTriangulatesAndLocalisesWithLid
   sensor_msgs::PointCloud2 no_z = boardCloud(far, 4, "test_lidar");
   no_z.fields.pop_back();
   no_z.fields.pop_back();  // label and z
+  lines = lines_.size();
   tick();
   sendCloud(no_z);
   send({view(cameraAt(0.0), board(far))});
+  EXPECT_TRUE(lineSince(lines, "LiDAR cloud refused")) << "the cloud without z was not refused with a line";
+  lines = lines_.size();
   tick();
   sendCloud(boardCloud(far, 4, "nowhere"));  // no TF for it
   send({view(cameraAt(4.0), board(far))});
+  EXPECT_TRUE(lineSince(lines, "no transform of the LiDAR cloud")) << "the cloud in no known frame went unnoticed";
   EXPECT_EQ(goals_, 0u);  // two views: below min_inlier_views
   EXPECT_TRUE(managerAlive());
 

@@ -3,18 +3,23 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 namespace wildos {
 
 class LogThrottle {
  public:
-  explicit LogThrottle(double period_s) : period_(period_s) {}
-  // True when this line was not let through within the period (wall time: the
-  // simulated clock may stand still while the simulator waits).
+  using Clock = std::function<std::chrono::steady_clock::time_point()>;
+  // Wall time by default: the simulated clock may stand still while the simulator
+  // waits. Tests pass a clock of their own.
+  explicit LogThrottle(double period_s, Clock clock = &std::chrono::steady_clock::now)
+      : period_(period_s), clock_(std::move(clock)) {}
+  // True when this line was not let through within the period.
   bool due(const std::string& line) {
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = clock_();
     if (last_.size() > kMaxLines) last_.clear();  // lines with changing numbers: stay bounded
     auto [it, fresh] = last_.try_emplace(line, now);
     if (!fresh && std::chrono::duration<double>(now - it->second).count() < period_) return false;
@@ -25,6 +30,7 @@ class LogThrottle {
  private:
   static constexpr size_t kMaxLines = 256;
   double period_;
+  Clock clock_;
   std::unordered_map<std::string, std::chrono::steady_clock::time_point> last_;
 };
 

@@ -502,9 +502,9 @@ class PathSmoother {
 // direct curve tried first, RRT* otherwise, and the result as poses.
 class Query {
  public:
-  Query(const LocalPlannerConfig& config, const wildos::Pose2D& start, const Eigen::Vector2d& goal,
-        const FootprintChecker& checker, const wildos::LocalMap& map)
-      : config_(config), goal_(goal), checker_(checker), map_(map),
+  Query(const LocalPlannerConfig& config, const LocalPlanner::Clock& clock, const wildos::Pose2D& start,
+        const Eigen::Vector2d& goal, const FootprintChecker& checker, const wildos::LocalMap& map)
+      : config_(config), clock_(clock), goal_(goal), checker_(checker), map_(map),
         space_(std::make_shared<ReedsSheppSearchSpace>(config.turning_radius)),
         sampling_(*space_, config.turning_radius, checker.footprint().circumradius(),
                   config.motion_check_step),
@@ -621,10 +621,10 @@ class Query {
   // RRT* until the iteration bound (deterministic) or the time budget.
   bool search(og::PathGeometric& path, bool& exact, unsigned& iterations) {
     unsigned evaluations = 0;
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration<double>(std::max(0.0, config_.time_budget));
+    const auto deadline = clock_() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                         std::chrono::duration<double>(std::max(0.0, config_.time_budget)));
     const ob::PlannerTerminationCondition stop([&]() {
-      return ++evaluations > config_.max_iterations || std::chrono::steady_clock::now() > deadline;
+      return ++evaluations > config_.max_iterations || clock_() > deadline;
     });
     setup_.solve(stop);
     iterations = planner_->numIterations();
@@ -660,6 +660,7 @@ class Query {
   }
 
   const LocalPlannerConfig& config_;
+  const LocalPlanner::Clock& clock_;
   Eigen::Vector2d goal_;
   const FootprintChecker& checker_;
   const wildos::LocalMap& map_;
@@ -676,13 +677,14 @@ class Query {
 
 }  // namespace
 
-LocalPlanner::LocalPlanner(const LocalPlannerConfig& config) : config_(config) {
+LocalPlanner::LocalPlanner(const LocalPlannerConfig& config, Clock clock)
+    : config_(config), clock_(std::move(clock)) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 }
 
 LocalPlanner::Plan LocalPlanner::plan(const wildos::Pose2D& start, const Eigen::Vector2d& goal,
                                       const wildos::LocalMap& map) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = clock_();
   Plan result;
   const double start_distance = std::hypot(goal.x() - start.x, goal.y() - start.y);
   if (start_distance <= config_.goal_tolerance) {
@@ -696,7 +698,7 @@ LocalPlanner::Plan LocalPlanner::plan(const wildos::Pose2D& start, const Eigen::
         if (margin <= 0.0) break;
         continue;
       }
-      result = Query(config_, start, goal, checker, map).run();
+      result = Query(config_, clock_, start, goal, checker, map).run();
       result.margin = margin;
       break;
     }
@@ -707,7 +709,7 @@ LocalPlanner::Plan LocalPlanner::plan(const wildos::Pose2D& start, const Eigen::
     result.goal_distance = start_distance;
   }
   result.planning_time =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::chrono::duration<double>(clock_() - t0).count();
   return result;
 }
 

@@ -3,7 +3,9 @@
 // traversability map (OMPL RRT*), or to the reachable state nearest the goal.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -55,13 +57,18 @@ class LocalPlanner {
     double length = 0.0;          // [m] along the curves
     double goal_distance = 0.0;   // [m] from the path end to the goal
     double margin = 0.0;          // [m] safety margin the path was planned with
-    double planning_time = 0.0;   // [s] wall clock, including map preparation
+    double planning_time = 0.0;   // [s] on the planner's clock, including map preparation
     unsigned iterations = 0;      // RRT* iterations run
   };
 
+  // The clock time_budget and planning_time are measured on: the steady clock,
+  // or a test's own (deterministic budgets).
+  using Clock = std::function<std::chrono::steady_clock::time_point()>;
+
   // Lowers OMPL's console output to warnings: it is process-wide, and OMPL
   // would otherwise log every solve.
-  explicit LocalPlanner(const LocalPlannerConfig& config = {});
+  explicit LocalPlanner(const LocalPlannerConfig& config = {},
+                        Clock clock = &std::chrono::steady_clock::now);
 
   // Plans on map from start to the goal position (fixed frame): a single free
   // forward curve to the goal when there is one, else RRT* followed by
@@ -78,6 +85,7 @@ class LocalPlanner {
 
  private:
   LocalPlannerConfig config_;
+  Clock clock_;
 };
 
 const char* statusName(LocalPlanner::Status status);
