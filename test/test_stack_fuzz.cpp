@@ -231,7 +231,9 @@ TEST_F(StackFuzz, TheManagerOutlivesEveryInputAndEachStageStillAnswersCorrectly)
   for (int round = 0; round < messages_; ++round) {
     fuzzRound(random, round);
     spinUntil([] { return false; }, period_, 0.002);
-    if (round % 100 == 99) ASSERT_TRUE(processAlive(pid_)) << "the manager died in round " << round;
+    if (round % 100 == 99) {
+      ASSERT_TRUE(processAlive(pid_)) << "the manager died in round " << round;
+    }
   }
   spinFor(2.0);  // what is queued reaches the stages
   ASSERT_TRUE(processAlive(pid_)) << "the manager (pid " << pid_ << ") died in the fuzz";
@@ -357,7 +359,9 @@ TEST_F(StackFuzz, TheManagerOutlivesEveryInputAndEachStageStillAnswersCorrectly)
   EXPECT_GT(local_goal.pose.position.x, -3.0);  // on the line graph (0..15 m) or its frontier
   EXPECT_LT(local_goal.pose.position.x, 20.0);
   EXPECT_LT(std::abs(local_goal.pose.position.y), 3.0);
-  if (status) EXPECT_NE(status->status, "invalid_problem") << status->message;
+  if (status) {
+    EXPECT_NE(status->status, "invalid_problem");
+  }
 
   // Triangulation: after ~reset, six views of a board 60 m away along a 20 m baseline
   // (g0 near it) give a goal estimate at the board.

@@ -445,6 +445,25 @@ TEST(VisualCostLayer, BadInputIsRefusedWithoutLosingState) {
   EXPECT_GT(layer.numBlocked(), 100u);
 }
 
+// Discs far outside the window, yet finite (a graph node at 1e12 m from a corrupt
+// message): they touch no cell. Their cell range once went through an int cast that
+// wrapped to INT_MIN and wrote outside the grid (the fuzzer's segfault in the planner).
+TEST(VisualCostLayer, FarDiscsTouchNoCellAndNothingOutsideTheGrid) {
+  const RiverScene scene;
+  VisualCostLayer layer(riverParams());
+  for (int k = 0; k < 3; ++k) scene.observe(layer, scene.river_T);
+  const Snapshot before = snapshot(layer);
+  for (double far : {1e12, -1e12, 3e9, -3e9, 1e300}) {
+    SCOPED_TRACE(::testing::Message() << "at " << far << " m");
+    layer.contradict({{{far, 0.0}, 3.0}});
+    layer.contradict({{{0.0, far}, 3.0}});
+    layer.contradict({{{far, far}, 3.0}});
+    EXPECT_TRUE(snapshot(layer) == before);
+  }
+  layer.contradict({{{0.0, 0.0}, 1e12}});  // a disc over the whole window contradicts all of it
+  EXPECT_EQ(layer.numBlocked(), 0u);
+}
+
 TEST(VisualCostLayer, RejectsParametersOutsideTheirDomain) {
   EXPECT_NO_THROW(VisualCostLayer());
   auto rejects = [](const std::function<void(VisualCostLayerParams&)>& edit) {

@@ -9,6 +9,15 @@
 #include "wildos_core/planning/planning_graph.h"
 
 namespace wildos {
+
+namespace {
+// A cell index from a double, clamped in double before the cast: a far position
+// (finite, but beyond int) must give an empty range, not an undefined cast that
+// wraps to INT_MIN and indexes outside the grid. First of a range: in [0, cells];
+// last: in [-1, cells - 1].
+int firstCell(double v, int cells) { return static_cast<int>(std::clamp(v, 0.0, double(cells))); }
+int lastCell(double v, int cells) { return static_cast<int>(std::clamp(v, -1.0, double(cells - 1))); }
+}  // namespace
 namespace {
 
 constexpr int kMaxWindowCells = 8192;  // per side: 67 M cells, about 0.5 GB of state
@@ -289,8 +298,8 @@ void VisualCostLayer::splatQuad(const Eigen::Vector2d (&q)[4], float t_vis) {
   // the row's strip gives the run of cells it overlaps (it is convex).
   double y_min = q[0].y(), y_max = q[0].y();
   for (const auto& p : q) y_min = std::min(y_min, p.y()), y_max = std::max(y_max, p.y());
-  const int iy0 = static_cast<int>(std::max(0.0, std::floor(y_min)));
-  const int iy1 = static_cast<int>(std::min(double(cells_ - 1), std::ceil(y_max) - 1.0));
+  const int iy0 = firstCell(std::floor(y_min), cells_);
+  const int iy1 = lastCell(std::ceil(y_max) - 1.0, cells_);
   for (int iy = iy0; iy <= iy1; ++iy) {
     const double lo = std::max(y_min, double(iy)), hi = std::min(y_max, iy + 1.0);
     if (!(hi > lo)) continue;
@@ -308,8 +317,8 @@ void VisualCostLayer::splatQuad(const Eigen::Vector2d (&q)[4], float t_vis) {
         x_min = std::min(x_min, x), x_max = std::max(x_max, x);
       }
     }
-    const int ix0 = static_cast<int>(std::max(0.0, std::floor(x_min)));
-    const int ix1 = static_cast<int>(std::min(double(cells_ - 1), std::ceil(x_max) - 1.0));
+    const int ix0 = firstCell(std::floor(x_min), cells_);
+    const int ix1 = lastCell(std::ceil(x_max) - 1.0, cells_);
     for (int ix = ix0; ix <= ix1; ++ix) addToFrame(index(ix, iy), t_vis);
   }
 }
@@ -357,8 +366,8 @@ void VisualCostLayer::contradict(const std::vector<TraversableDisc>& discs) {
     const double y1 = std::min(double(cells_ - 1), std::floor(gy + rc));
     for (double y = y0; y <= y1; ++y) {
       const double half = std::sqrt(std::max(0.0, rc * rc - (y - gy) * (y - gy)));
-      const int x0 = static_cast<int>(std::max(0.0, std::ceil(gx - half)));
-      const int x1 = static_cast<int>(std::min(double(cells_ - 1), std::floor(gx + half)));
+      const int x0 = firstCell(std::ceil(gx - half), cells_);
+      const int x1 = lastCell(std::floor(gx + half), cells_);
       for (int x = x0; x <= x1; ++x) {
         const size_t i = index(x, static_cast<int>(y));
         if (stamp_[i] == contradict_calls_) continue;
