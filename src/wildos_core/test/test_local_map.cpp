@@ -34,6 +34,20 @@ TEST(LocalMap, RejectsMisSizedZeroSizedAndOutOfRangeData) {
   EXPECT_THROW(LocalMap(1, 1, 0.1, Pose2D{NAN, 0, 0}, {1.0f}, 0.5f), std::invalid_argument);
 }
 
+// A finite origin too far out (the fuzzer's 1e300 m) once gave graph nodes whose cell
+// indices overflowed int and wrote outside the grid: such maps are refused whole.
+TEST(LocalMap, RejectsMapsReachingBeyondTheFramesRange) {
+  const std::vector<float> free(100, 1.0f);
+  for (double far : {1e300, -1e300, 1e12, 1.0001e8}) {
+    EXPECT_THROW(LocalMap(10, 10, 0.1, Pose2D{far, 0, 0}, free, 0.5f), std::invalid_argument) << far;
+    EXPECT_THROW(LocalMap(10, 10, 0.1, Pose2D{0, far, 0}, free, 0.5f), std::invalid_argument) << far;
+  }
+  EXPECT_THROW(LocalMap(10, 10, 1e8, Pose2D{}, free, 0.5f), std::invalid_argument);  // 1e9 m wide
+  // UTM northings (up to 1e7 m) and ordinary maps stay usable.
+  const LocalMap utm(10, 10, 0.1, Pose2D{5e5, 9.9e6, 0.3}, free, 0.5f);
+  EXPECT_EQ(utm.state(9, 9), CellState::kFree);
+}
+
 TEST(LocalMap, PlacesRotatedCellsInTheFixedFrame) {
   const LocalMap map(10, 4, 0.5, Pose2D{2.0, 1.0, M_PI / 2}, std::vector<float>(40, 1.0f), 0.5f);
   const Eigen::Vector2d c = map.cellCenter(0, 0);

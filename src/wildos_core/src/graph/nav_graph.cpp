@@ -16,6 +16,11 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// A cell index from a double, clamped before the cast (as in visual_cost_layer.cpp):
+// first of a range in [0, cells], last in [-1, cells - 1]; out of the grid: empty.
+int firstCell(double v, int cells) { return static_cast<int>(std::clamp(v, 0.0, double(cells))); }
+int lastCell(double v, int cells) { return static_cast<int>(std::clamp(v, -1.0, double(cells - 1))); }
+
 }  // namespace
 
 struct NavGraph::Local {
@@ -158,16 +163,18 @@ void NavGraph::markExplored(const LocalMap& map, const std::vector<NodeId>& node
   for (NodeId id : nodes) {
     const NavNode& v = nodes_[id];
     const double r = (v.explored_radius - tolerance) / map.resolution();
-    if (r <= 0.0) continue;
     const Eigen::Vector2d g = map.worldToGrid(v.position);
-    const int y0 = std::max(0, static_cast<int>(std::floor(g.y() - r - 0.5)));
-    const int y1 = std::min(h - 1, static_cast<int>(std::ceil(g.y() + r - 0.5)));
+    if (!(r > 0.0) || !g.allFinite()) continue;
+    // Clamped in double before the int cast: a cast beyond int is undefined, and the
+    // optimiser turned one into an index outside the row (a map at 1e300 m).
+    const int y0 = firstCell(std::floor(g.y() - r - 0.5), h);
+    const int y1 = lastCell(std::ceil(g.y() + r - 0.5), h);
     for (int iy = y0; iy <= y1; ++iy) {
       const double dy = iy + 0.5 - g.y();
       if (dy * dy >= r * r) continue;
       const double half = std::sqrt(r * r - dy * dy);
-      const int x0 = std::max(0, static_cast<int>(std::floor(g.x() - half - 0.5)) + 1);
-      const int x1 = std::min(w - 1, static_cast<int>(std::ceil(g.x() + half - 0.5)) - 1);
+      const int x0 = firstCell(std::floor(g.x() - half - 0.5) + 1.0, w);
+      const int x1 = lastCell(std::ceil(g.x() + half - 0.5) - 1.0, w);
       if (x0 > x1) continue;
       int32_t* row = &coverage_[static_cast<size_t>(iy) * (w + 1)];
       ++row[x0];

@@ -23,6 +23,16 @@ LocalMap::LocalMap(int width, int height, double resolution, const Pose2D& origi
   if (!std::isfinite(origin.x) || !std::isfinite(origin.y) || !std::isfinite(origin.yaw)) {
     throw std::invalid_argument("local map origin is not finite");
   }
+  // Beyond this, positions (doubles) near the map no longer resolve its cells: a map
+  // at 1e300 m gave nodes whose cell indices overflowed int and wrote outside the
+  // grid (found by test/stack_fuzz.test). 1e8 m still holds UTM and ECEF frames.
+  if (std::abs(origin.x) > kMaxCoordinate || std::abs(origin.y) > kMaxCoordinate ||
+      width * resolution > kMaxCoordinate || height * resolution > kMaxCoordinate) {
+    std::ostringstream msg;
+    msg << "local map at (" << origin.x << ", " << origin.y << ") m, " << width * resolution << " x "
+        << height * resolution << " m, reaches beyond " << kMaxCoordinate << " m";
+    throw std::invalid_argument(msg.str());
+  }
   const size_t expected = static_cast<size_t>(width) * static_cast<size_t>(height);
   if (traversability_.size() != expected) {
     std::ostringstream msg;

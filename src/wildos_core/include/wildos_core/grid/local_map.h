@@ -25,6 +25,9 @@ class LocalMap {
  public:
   static constexpr float kUnknown = -1.0f;
 
+  // [m] the farthest a map may reach from the frame's origin (the constructor throws).
+  static constexpr double kMaxCoordinate = 1e8;
+
   LocalMap() = default;
 
   // traversability: row-major (x fastest), value in [0, 1] (1 = safe), or a
