@@ -51,10 +51,10 @@ class FuzzRandom {
   }
   double uniform(double lo = 0.0, double hi = 1.0) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
   uint32_t below(uint32_t n) { return n == 0 ? 0 : rng_() % n; }
-  // A stamp fault: backwards, far ahead, zero, or at the very end of ros::Time (where
-  // adding any duration throws).
-  ros::Time badStamp(const ros::Time& now) {
-    switch (below(4)) {
+  // A stamp fault: backwards, far ahead, zero, or (with end_of_time) past 2038, where a
+  // duration to an ordinary stamp overflows and roscpp throws.
+  ros::Time badStamp(const ros::Time& now, bool end_of_time = true) {
+    switch (below(end_of_time ? 4 : 3)) {
       case 0: return ros::Time(std::max(1.0, now.toSec() - 1000.0 * (1 + below(100))));
       case 1: return ros::Time(now.toSec() + 1e6 * (1 + below(1000)));
       case 2: return ros::Time();
@@ -453,6 +453,9 @@ inline std_msgs::String fuzzQuery(FuzzRandom& r) {
 // unnormalised rotations, a frame its own parent, empty names, loops between the fuzz
 // frames, stamps backwards and far ahead; now and then a NaN or Inf for one of the
 // stack's own frames (tf2 refuses NaN; the test sends the static tree again afterwards).
+// No stamps past 2038 here: tf2's own TimeCache::insertData throws on them inside
+// tf2_ros::TransformListener's thread and ends its process (every ROS 1 process that
+// listens to TF, rviz too); no stage can catch that without replacing tf2_ros's listener.
 inline tf2_msgs::TFMessage fuzzTf(FuzzRandom& r, const ros::Time& now) {
   geometry_msgs::TransformStamped t;
   t.header.stamp = now;
@@ -468,7 +471,7 @@ inline tf2_msgs::TFMessage fuzzTf(FuzzRandom& r, const ros::Time& now) {
     case 3: t.header.frame_id = t.child_frame_id; break;
     case 4: t.child_frame_id = ""; break;
     case 5: t.header.frame_id = "fuzz_a"; t.child_frame_id = "fuzz_b"; break;  // a loop with fuzz_b -> fuzz_a
-    case 6: t.header.stamp = r.badStamp(now); break;
+    case 6: t.header.stamp = r.badStamp(now, false); break;
     case 7: t.child_frame_id = "base_link"; t.header.frame_id = "odom"; t.transform.translation.x = kNaN; break;
     case 8: t.child_frame_id = "odom"; t.header.frame_id = "map"; t.transform.rotation.w = kNaN; break;
     default: t.child_frame_id = "camera_front_optical"; t.header.frame_id = "base_link";

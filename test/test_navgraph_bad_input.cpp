@@ -130,6 +130,15 @@ TEST_F(NavGraphBadInput, EachBadMapIsLoggedOnceSkippedAndTheGraphKept) {
   old.header.stamp = graph_->header.stamp - ros::Duration(5.0);  // a bag restarting its loop
   expectSkipped(old, "older than");
 
+  // A map from the far future would make every later one "older than the last" (found by
+  // the fuzzer, test/stack_fuzz.test); past 2038 ROS durations overflow.
+  nav_msgs::OccupancyGrid ahead = goodMap(1.0);
+  ahead.header.stamp = ros::Time::now() + ros::Duration(1e6);
+  expectSkipped(ahead, "ahead of the clock");
+  nav_msgs::OccupancyGrid end_of_time = goodMap(1.0);
+  end_of_time.header.stamp = ros::Time(4294967295u, 999999999u);
+  expectSkipped(end_of_time, "past 2038");
+
   nav_msgs::OccupancyGrid garbage = goodMap(1.0);
   std::fill(garbage.data.begin(), garbage.data.begin() + 10, int8_t(-7));
   expectSkipped(garbage, "outside [-1, 100]");

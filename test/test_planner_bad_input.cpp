@@ -131,6 +131,14 @@ TEST_F(PlannerBadInput, ReportsEachBadProblemAndResumes) {
 
   EXPECT_EQ(planOn(line(500.0)), "invalid_problem");  // robot far from every node
 
+  // A graph stamped past 2038 (ROS durations overflow): the blacklist's clock once threw
+  // on it out of the callback and ended the manager (found by test/stack_fuzz.test).
+  EXPECT_EQ(planOn(line(0.0)), "approximate_solution");
+  wildos_msgs::NavGraph end_of_time = line(0.0);
+  end_of_time.header.stamp = ros::Time(4294967295u, 0);
+  graph_pub_.publish(end_of_time);
+  EXPECT_TRUE(waitForLine("past 2038", 5.0)) << "the graph past 2038 never reached the planner";
+
   EXPECT_EQ(planOn(line(0.0)), "approximate_solution");  // sane again
 }
 

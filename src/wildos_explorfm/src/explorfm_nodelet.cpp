@@ -1,5 +1,6 @@
 #include "wildos_explorfm/explorfm_nodelet.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include <geometry_msgs/TransformStamped.h>
@@ -7,6 +8,7 @@
 #include <std_msgs/Float64.h>
 #include <wildos_msgs/VisionMaps.h>
 
+#include "wildos_core/util/stamp_range.h"
 #include "wildos_explorfm/image_conversion.h"
 #include "wildos_explorfm/similarity.h"
 #include "wildos_explorfm/vision_visualisation.h"
@@ -83,7 +85,9 @@ void ExploRFMNodelet::onInit() {
   time_pub_ = nh.advertise<std_msgs::Float64>("explorfm/time_ms", 10);
   infos_.resize(kCameras);
   for (size_t i = 0; i < kCameras; ++i) {
-    image_subs_.push_back(std::make_unique<message_filters::Subscriber<Image>>(nh, cameras[i] + "/image_raw", queue_size));
+    image_inputs_.push_back(std::make_unique<message_filters::PassThrough<Image>>());
+    image_subs_.push_back(nh.subscribe<Image>(cameras[i] + "/image_raw", static_cast<uint32_t>(std::max(1, queue_size)),
+                                              [this, i](const Image::ConstPtr& m) { onImage(i, m); }));
     info_subs_.push_back(nh.subscribe<sensor_msgs::CameraInfo>(
         cameras[i] + "/camera_info", 1, [this, i](const sensor_msgs::CameraInfo::ConstPtr& m) { onInfo(i, m); }));
     overlay_pubs_.push_back(nh.advertise<Image>("explorfm/" + cameras[i] + "/overlay", 1));
@@ -92,11 +96,11 @@ void ExploRFMNodelet::onInit() {
   // on as soon as it is complete; ApproximateTime may hold it until later images arrive.
   if (slop <= 0.0) {
     exact_sync_ = std::make_unique<message_filters::Synchronizer<ExactSyncPolicy>>(
-        ExactSyncPolicy(queue_size), *image_subs_[0], *image_subs_[1], *image_subs_[2]);
+        ExactSyncPolicy(queue_size), *image_inputs_[0], *image_inputs_[1], *image_inputs_[2]);
     exact_sync_->registerCallback(&ExploRFMNodelet::onImages, this);
   } else {
-    sync_ = std::make_unique<message_filters::Synchronizer<SyncPolicy>>(SyncPolicy(queue_size), *image_subs_[0],
-                                                                        *image_subs_[1], *image_subs_[2]);
+    sync_ = std::make_unique<message_filters::Synchronizer<SyncPolicy>>(SyncPolicy(queue_size), *image_inputs_[0],
+                                                                        *image_inputs_[1], *image_inputs_[2]);
     sync_->getPolicy()->setMaxIntervalDuration(ros::Duration(slop));
     sync_->registerCallback(&ExploRFMNodelet::onImages, this);
   }
@@ -161,6 +165,17 @@ void ExploRFMNodelet::setQuery(const std::string& query) {
   } catch (const std::exception& e) {
     NODELET_ERROR("query '%s' cannot be embedded: %s; no object masks", query.c_str(), e.what());
   }
+}
+
+// The synchronisers subtract stamps: one past 2038 would throw from inside them.
+void ExploRFMNodelet::onImage(size_t camera, const Image::ConstPtr& image) {
+  if (!wildos::stampUsable(image->header.stamp.sec)) {
+    if (logDue("stamp"))
+      NODELET_ERROR("camera %zu (%s): image stamp %u s is past 2038, where ROS durations overflow; skipping it",
+                    camera, image->header.frame_id.c_str(), image->header.stamp.sec);
+    return;
+  }
+  image_inputs_[camera]->add(image);
 }
 
 void ExploRFMNodelet::onImages(const Image::ConstPtr& a, const Image::ConstPtr& b, const Image::ConstPtr& c) {

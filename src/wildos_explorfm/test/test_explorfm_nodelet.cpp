@@ -154,6 +154,15 @@ TEST(ExploRFMNodelet, GivesNoMapsForABadEncodingOrSizeAndKeepsRunning) {
   EXPECT_FALSE(rig.waitFor(wrong_size, 2.0));
   EXPECT_TRUE(rig.waitForLine("image 96 x 64 but camera_info 48 x 64", 5.0))
       << "the images with a CameraInfo of another size never reached it";
+  // Stamps past 2038 (ros::Duration overflows): the synchroniser once threw from inside
+  // message_filters and ended the manager (found by the fuzzer, test/stack_fuzz.test).
+  for (uint32_t sec : {4294967295u, 3000000000u}) {
+    const ros::Time end_of_time(sec, 999999999);
+    rig.publish(end_of_time);
+    rig.publish(ros::Time(1.0));  // a stamp the synchroniser must subtract from it
+    EXPECT_FALSE(rig.waitFor(end_of_time, 1.0));
+  }
+  EXPECT_TRUE(rig.waitForLine("is past 2038", 5.0));
   wildos_msgs::VisionMaps::ConstPtr maps;
   for (int k = 0; k < 10 && !maps; ++k) {
     const ros::Time good = ros::Time::now();

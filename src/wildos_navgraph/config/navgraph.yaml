@@ -16,6 +16,7 @@ revalidate_edges: true              # remove edges that the current map shows bl
 fixed_frame: map          # REP 105: the graph lives in map (or odom on a robot without localisation)
 robot_frame: base_link
 tf_timeout: 0.2           # [s] wait for the map's transform at its stamp
+max_stamp_ahead: 60.0     # [s] refuse maps stamped further ahead of the clock (one would block all later ones)
 expected_resolution: 0.0  # [m] 0 = take the first map's; maps of another resolution are refused
 marker_rate: 2.0          # [Hz] rviz markers
 explored_circle_range: 25.0  # [m] draw r^e circles of nodes this close to the robot

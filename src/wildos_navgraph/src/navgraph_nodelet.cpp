@@ -12,6 +12,7 @@
 
 #include "wildos_core/graph/nav_graph_io.h"
 #include "wildos_core/util/atomic_file.h"
+#include "wildos_core/util/stamp_range.h"
 #include "wildos_navgraph/conversions.h"
 
 namespace wildos_navgraph {
@@ -44,6 +45,7 @@ void NavGraphNodelet::onInit() {
   pnh.param<std::string>("fixed_frame", fixed_frame_, "map");
   pnh.param<std::string>("robot_frame", robot_frame_, "base_link");
   pnh.param("tf_timeout", tf_timeout_, tf_timeout_);
+  pnh.param("max_stamp_ahead", max_stamp_ahead_, max_stamp_ahead_);
   pnh.param("expected_resolution", expected_resolution_, expected_resolution_);
   double marker_rate = 2.0;
   pnh.param("marker_rate", marker_rate, marker_rate);
@@ -118,6 +120,19 @@ bool NavGraphNodelet::acceptable(const nav_msgs::OccupancyGrid& msg) {
                            "local map resolution changed from %.3f m to %.3f m; skipping it "
                            "(set ~expected_resolution to accept another)",
                            expected_resolution_, msg.info.resolution);
+    return false;
+  }
+  if (!wildos::stampUsable(msg.header.stamp.sec)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "local map stamp %u s is past 2038, where ROS durations overflow; "
+                           "skipping it", msg.header.stamp.sec);
+    return false;
+  }
+  // One map from the far future would make every later one "older than the last".
+  const double now = ros::Time::now().toSec();
+  if (wildos::stampFarAhead(msg.header.stamp.toSec(), now, max_stamp_ahead_)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "local map stamp %.3f is %.0f s ahead of the clock (%.3f; "
+                           "~max_stamp_ahead %.0f s); skipping it", msg.header.stamp.toSec(),
+                           msg.header.stamp.toSec() - now, now, max_stamp_ahead_);
     return false;
   }
   if (!last_stamp_.isZero() && msg.header.stamp < last_stamp_) {

@@ -14,6 +14,7 @@
 #include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/PlanningDecision.h>
 
+#include "wildos_core/util/stamp_range.h"
 #include "wildos_scoring/vision_maps_conversion.h"
 
 namespace wildos_planner {
@@ -237,8 +238,9 @@ void PlannerNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg) 
 
 void PlannerNodelet::publishVisualLayer(const std_msgs::Header& header) {
   // At most once a second: the grid is 400 x 400 cells.
+  // In seconds, not ros::Duration, which throws when the stamps are ~68 years apart.
   if (!visual_published_.isZero() && header.stamp >= visual_published_ &&
-      (header.stamp - visual_published_).toSec() < 1.0)
+      header.stamp.toSec() - visual_published_.toSec() < 1.0)
     return;
   visual_published_ = header.stamp;
   auto grid = boost::make_shared<nav_msgs::OccupancyGrid>();
@@ -261,7 +263,7 @@ void PlannerNodelet::publishVisualLayer(const std_msgs::Header& header) {
 }
 
 void PlannerNodelet::writeVisualSnapshot(const ros::Time& stamp) {
-  if (!visual_written_.isZero() && stamp >= visual_written_ && (stamp - visual_written_).toSec() < 5.0) return;
+  if (!visual_written_.isZero() && stamp >= visual_written_ && stamp.toSec() - visual_written_.toSec() < 5.0) return;
   visual_written_ = stamp;
   const wildos::VisualCostLayer& layer = *visual_layer_;
   const int n = layer.windowCells();
@@ -311,6 +313,13 @@ void PlannerNodelet::onScoredGraph(const wildos_msgs::ScoredNavGraph::ConstPtr& 
 
 void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
                           const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins) {
+  // Its stamp goes into every answer and into the blacklist's clock: past 2038 ROS
+  // durations overflow (and throw) in whatever subtracts it.
+  if (!wildos::stampUsable(graph.header.stamp.sec)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "graph stamped %u s, past 2038 (ROS durations overflow); "
+                           "skipping it", graph.header.stamp.sec);
+    return;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const Eigen::Vector2d robot(graph.robot_position.x, graph.robot_position.y);
   wildos_msgs::PlannerStatus status;
@@ -511,7 +520,7 @@ std::vector<wildos::NodeId> PlannerNodelet::updateBlacklist(const PlannerData& d
     progress_time_ = now;
     return added;
   }
-  if ((now - progress_time_).toSec() < progress_timeout_ || !data.has_chosen_frontier) return added;
+  if (now.toSec() - progress_time_.toSec() < progress_timeout_ || !data.has_chosen_frontier) return added;
   blacklisted_regions_.push_back(data.chosen_frontier_position);
   if (blacklist_.insert(data.chosen_frontier).second) added.push_back(data.chosen_frontier);
   for (const PlannerData::GoalEdge& e : data.goal_edges) {

@@ -8,6 +8,7 @@
 #include <visualization_msgs/MarkerArray.h>
 #include <wildos_msgs/ScoredNavGraph.h>
 
+#include "wildos_core/util/stamp_range.h"
 #include "wildos_scoring/score_visualisation.h"
 #include "wildos_scoring/vision_maps_conversion.h"
 
@@ -80,6 +81,12 @@ void ScoringNodelet::onInit() {
 
 void ScoringNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& maps) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!wildos::stampUsable(maps->header.stamp.sec)) {
+    if (throttle_.due("vision stamp"))
+      NODELET_ERROR("vision maps stamped %u s, past 2038 (ROS durations overflow); skipping them",
+                    maps->header.stamp.sec);
+    return;
+  }
   vision_ = maps;
 }
 
@@ -112,7 +119,8 @@ std::vector<wildos::NodeScore> ScoringNodelet::scoreFrontiers(
     case VisionStampGate::Verdict::kNew:
       break;
   }
-  const double age = (graph.header.stamp - vision_->header.stamp).toSec();
+  // In seconds, not ros::Duration: a graph stamp past 2038 would overflow it and throw.
+  const double age = graph.header.stamp.toSec() - vision_->header.stamp.toSec();
   if (age > max_vision_age_) {
     NODELET_WARN_THROTTLE(kThrottle, "vision maps are %.1f s older than the graph (max_vision_age "
                           "%.1f s); not scoring with them", age, max_vision_age_);

@@ -157,6 +157,17 @@ TEST(ScoringNodelet, CarriesOnAfterTheClockJumpsBackAndOutlivesBadOpenings) {
   ASSERT_TRUE(rig.step(11.0));
   EXPECT_TRUE(rig.overlayAt(11.1));
   EXPECT_EQ(rig.linesContaining("the clock jumped back"), 2u);  // one from each scoring instance
+  // Stamps past 2038, where ros::Duration overflows: a graph so stamped against good vision
+  // maps once threw out of the callback and ended the manager (found by the fuzzer).
+  rig.vision_pub.publish(visionMaps(ros::Time(12.0)));
+  rig.spin(0.3);
+  rig.graph_pub.publish(graph(ros::Time(4294967295u, 0)));
+  rig.spin(0.5);
+  rig.vision_pub.publish(visionMaps(ros::Time(4294967295u, 0)));  // refused with a line
+  rig.spin(0.5);
+  ASSERT_TRUE(rig.step(13.0)) << "the manager stopped answering after stamps past 2038";
+  EXPECT_TRUE(rig.overlayAt(13.1));
+  EXPECT_GE(rig.linesContaining("past 2038"), 1u);
   // The instance whose opening is wider than 255 px for these images says so, throttled to
   // a line in 5 s though every graph met it (the steps take a few seconds).
   const size_t wide = rig.linesContaining("cannot score 600 px wide images");

@@ -239,7 +239,9 @@ bool TriangulationNodelet::triangulate(const std::vector<MaskedView>& views, dou
 
 std::optional<Eigen::Vector3d> TriangulationNodelet::localiseWithLidar(const std::vector<MaskedView>& views,
                                                                       const ros::Time& stamp) {
-  if (!cloud_ || std::abs((cloud_->header.stamp - stamp).toSec()) > max_cloud_age_) return std::nullopt;
+  // In seconds, not ros::Duration: that throws for stamps ~68 years apart (one past 2038),
+  // which skipped the whole vision maps after their views were already added.
+  if (!cloud_ || std::abs(cloud_->header.stamp.toSec() - stamp.toSec()) > max_cloud_age_) return std::nullopt;
   Eigen::Isometry3d T_fixed_cloud;
   try {  // at the cloud's stamp, without waiting: the simulated clock may be frozen
     T_fixed_cloud = tf2::transformToEigen(

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include <message_filters/subscriber.h>
+#include <message_filters/pass_through.h>
 #include <message_filters/sync_policies/approximate_time.h>
 #include <message_filters/sync_policies/exact_time.h>
 #include <message_filters/synchronizer.h>
@@ -39,6 +39,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   using ExactSyncPolicy = message_filters::sync_policies::ExactTime<Image, Image, Image>;
 
   void onInit() override;
+  void onImage(size_t camera, const Image::ConstPtr& image);  // the stamp check, then the synchroniser
   void onImages(const Image::ConstPtr& a, const Image::ConstPtr& b, const Image::ConstPtr& c);
   void onInfo(size_t camera, const sensor_msgs::CameraInfo::ConstPtr& info);
   void onQuery(const std_msgs::String::ConstPtr& query);
@@ -65,7 +66,8 @@ class ExploRFMNodelet : public nodelet::Nodelet {
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  std::vector<std::unique_ptr<message_filters::Subscriber<Image>>> image_subs_;
+  std::vector<ros::Subscriber> image_subs_;
+  std::vector<std::unique_ptr<message_filters::PassThrough<Image>>> image_inputs_;  // the synchroniser's
   std::unique_ptr<message_filters::Synchronizer<SyncPolicy>> sync_;
   std::unique_ptr<message_filters::Synchronizer<ExactSyncPolicy>> exact_sync_;  // slop 0
   std::vector<ros::Subscriber> info_subs_;

@@ -59,6 +59,7 @@ class NavGraphNodelet : public nodelet::Nodelet {
   bool autosave_ = false;  // to ~graph_file: periodically and at shutdown
   ros::WallTimer autosave_timer_;
   double tf_timeout_ = 0.2;
+  double max_stamp_ahead_ = 60.0;  // [s] maps stamped further ahead of the clock are refused
   double expected_resolution_ = 0.0;  // 0: taken from the first map
   ros::Time last_stamp_;
   ros::WallDuration marker_period_;
