@@ -4,9 +4,11 @@
 #include <string>
 #include <vector>
 
+#include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <rosgraph_msgs/Log.h>
+#include <sensor_msgs/Image.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <wildos_msgs/NavGraph.h>
@@ -37,8 +39,17 @@ class NavGraphBadInput : public ::testing::Test {
     }
     tf_.sendTransform(transforms_);
     scene_.circles = {{{3.0, 1.0}, 0.6}, {{-2.0, -3.0}, 0.8}};
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-    while (ros::ok() && map_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) spin(0.05);
+    // The whole stack loaded, not just the graph: ExploRFM loading its model (its image
+    // subscribers come after) starved the manager on a busy machine, and the first bad
+    // maps were handled seconds late, after their check.
+    ros::Publisher explorfm_probe = nh_.advertise<sensor_msgs::Image>("camera_front/image_raw", 1);
+    ros::Publisher planner_probe = nh_.advertise<geometry_msgs::PoseStamped>("prior_goal", 1);
+    const ros::WallTime stack_deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+    while (ros::ok() && (map_pub_.getNumSubscribers() == 0 || explorfm_probe.getNumSubscribers() == 0 ||
+                         planner_probe.getNumSubscribers() == 0) &&
+           ros::WallTime::now() < stack_deadline)
+      spin(0.05);
+    spin(1.0);
   }
 
   nav_msgs::OccupancyGrid goodMap(double x) const {

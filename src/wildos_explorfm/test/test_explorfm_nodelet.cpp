@@ -51,7 +51,7 @@ struct Rig {
       tfs.push_back(t);
     }
     tf.sendTransform(tfs);
-    for (int k = 0; k < 100 && !connected(); ++k) ros::WallDuration(0.05).sleep();
+    for (int k = 0; k < 600 && !connected(); ++k) ros::WallDuration(0.05).sleep();  // up to 30 s: libtorch loads slowly on a busy machine
   }
   bool connected() const {
     for (const auto& p : images)
