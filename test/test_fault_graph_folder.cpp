@@ -87,12 +87,12 @@ TEST(FaultGraphFolder, SavesFailCleanlyAndResumeWhenTheFolderCanBeWrittenAgain) 
   auto b = nh.subscribe("nav_graph", 1, &Watch::onGraph, &watch);
 
   pid_t manager = -1;
-  ASSERT_TRUE(spinUntil([&] { return (manager = nodePid(kManager)) > 0; }, 60.0));
+  ASSERT_TRUE(spinUntil([&] { return (manager = wildos_test::nodePid(kManager)) > 0; }, 60.0));
   // The faults bind the manager only without root's override and with SIGXFSZ ignored.
-  const unsigned long long caps = std::stoull(processStatus(manager, "CapEff"), nullptr, 16);
+  const unsigned long long caps = std::stoull(wildos_test::processStatus(manager, "CapEff"), nullptr, 16);
   EXPECT_EQ(caps & (1ull << 1), 0u) << "the manager may write through a read-only folder "
                                        "(CAP_DAC_OVERRIDE): is it run by test/unprivileged_writer?";
-  const unsigned long long ignored = std::stoull(processStatus(manager, "SigIgn"), nullptr, 16);
+  const unsigned long long ignored = std::stoull(wildos_test::processStatus(manager, "SigIgn"), nullptr, 16);
   ASSERT_NE(ignored & (1ull << (SIGXFSZ - 1)), 0u) << "SIGXFSZ would kill the manager";
 
   // A previous good graph file and its .bak exist (two autosaves or more).

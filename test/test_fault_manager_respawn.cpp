@@ -95,7 +95,7 @@ TEST(FaultManagerRespawn, TheMissionGoesOnWithTheAutosavedGraph) {
   ASSERT_TRUE(spinUntil([&] { return savedGraph(file).nodes.size() >= 15 && watch.graphs >= 20; }, 240.0))
       << "no autosaved graph of 15 nodes at " << file;
   ASSERT_TRUE(watch.outcome.empty()) << "the mission ended before the fault: " << watch.outcome;
-  const pid_t before = nodePid(kManager);
+  const int before = wildos_test::nodePid(kManager);
   ASSERT_GT(before, 0);
 
   ASSERT_EQ(::kill(before, SIGKILL), 0);
@@ -103,7 +103,7 @@ TEST(FaultManagerRespawn, TheMissionGoesOnWithTheAutosavedGraph) {
   const double clock_at_kill = watch.clock;
   const size_t nodes_at_kill = watch.graph ? watch.graph->nodes.size() : 0;
   const size_t edges_at_kill = watch.graph ? watch.graph->edges.size() : 0;
-  ASSERT_TRUE(spinUntil([&] { return processGone(before); }, 10.0, 0.001));
+  ASSERT_TRUE(spinUntil([&] { return !wildos_test::processAlive(before); }, 10.0, 0.001));
   // What the dead manager left: its last autosave (the new one has not started yet).
   const Saved saved_graph = savedGraph(file);
   const std::map<uint32_t, Eigen::Vector2d>& saved = saved_graph.nodes;
@@ -113,7 +113,7 @@ TEST(FaultManagerRespawn, TheMissionGoesOnWithTheAutosavedGraph) {
   // The phases of the recovery: a new manager process, the graph stage loaded into it
   // with the autosave, its first graph, the planner's first local goal.
   pid_t after = -1;
-  ASSERT_TRUE(spinUntil([&] { return (after = nodePid(kManager)) > 0 && after != before; }, 60.0, 0.02))
+  ASSERT_TRUE(spinUntil([&] { return (after = wildos_test::nodePid(kManager)) > 0 && after != before; }, 60.0, 0.02))
       << "the manager was not started again";
   const double manager_up_s = (ros::WallTime::now() - killed).toSec();
   size_t loaded_nodes = 0, loaded_edges = 0;
@@ -132,7 +132,7 @@ TEST(FaultManagerRespawn, TheMissionGoesOnWithTheAutosavedGraph) {
   // The whole stack is back when the planner answers again.
   ASSERT_TRUE(spinUntil([&] { return watch.local_goal_time > gone; }, 60.0)) << "no local goal since";
   const double planner_recovery_s = (watch.local_goal_time - killed).toSec();
-  EXPECT_EQ(nodePid(kManager), after) << "the new manager died too";
+  EXPECT_EQ(wildos_test::nodePid(kManager), after) << "the new manager died too";
 
   // No autosaved node lost: each is in the new manager's first graph, at the same place.
   std::map<uint32_t, Eigen::Vector2d> now;

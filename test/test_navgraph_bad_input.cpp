@@ -4,9 +4,11 @@
 #include <string>
 #include <vector>
 
+#include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <rosgraph_msgs/Log.h>
+#include <sensor_msgs/Image.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <wildos_msgs/NavGraph.h>
@@ -37,8 +39,17 @@ class NavGraphBadInput : public ::testing::Test {
     }
     tf_.sendTransform(transforms_);
     scene_.circles = {{{3.0, 1.0}, 0.6}, {{-2.0, -3.0}, 0.8}};
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-    while (ros::ok() && map_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) spin(0.05);
+    // The whole stack loaded, not just the graph: ExploRFM loading its model (its image
+    // subscribers come after) starved the manager on a busy machine, and the first bad
+    // maps were handled seconds late, after their check.
+    ros::Publisher explorfm_probe = nh_.advertise<sensor_msgs::Image>("camera_front/image_raw", 1);
+    ros::Publisher planner_probe = nh_.advertise<geometry_msgs::PoseStamped>("prior_goal", 1);
+    const ros::WallTime stack_deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+    while (ros::ok() && (map_pub_.getNumSubscribers() == 0 || explorfm_probe.getNumSubscribers() == 0 ||
+                         planner_probe.getNumSubscribers() == 0) &&
+           ros::WallTime::now() < stack_deadline)
+      spin(0.05);
+    spin(1.0);
   }
 
   nav_msgs::OccupancyGrid goodMap(double x) const {
@@ -129,6 +140,15 @@ TEST_F(NavGraphBadInput, EachBadMapIsLoggedOnceSkippedAndTheGraphKept) {
   nav_msgs::OccupancyGrid old = goodMap(1.0);
   old.header.stamp = graph_->header.stamp - ros::Duration(5.0);  // a bag restarting its loop
   expectSkipped(old, "older than");
+
+  // A map from the far future would make every later one "older than the last" (found by
+  // the fuzzer, test/stack_fuzz.test); past 2038 ROS durations overflow.
+  nav_msgs::OccupancyGrid ahead = goodMap(1.0);
+  ahead.header.stamp = ros::Time::now() + ros::Duration(1e6);
+  expectSkipped(ahead, "ahead of the clock");
+  nav_msgs::OccupancyGrid end_of_time = goodMap(1.0);
+  end_of_time.header.stamp = ros::Time(4294967295u, 999999999u);
+  expectSkipped(end_of_time, "past 2038");
 
   nav_msgs::OccupancyGrid garbage = goodMap(1.0);
   std::fill(garbage.data.begin(), garbage.data.begin() + 10, int8_t(-7));

@@ -51,7 +51,7 @@ struct Rig {
       tfs.push_back(t);
     }
     tf.sendTransform(tfs);
-    for (int k = 0; k < 100 && !connected(); ++k) ros::WallDuration(0.05).sleep();
+    for (int k = 0; k < 600 && !connected(); ++k) ros::WallDuration(0.05).sleep();  // up to 30 s: libtorch loads slowly on a busy machine
   }
   bool connected() const {
     for (const auto& p : images)
@@ -80,6 +80,15 @@ struct Rig {
       infos[i].publish(info);
       images[i].publish(img);
     }
+  }
+  // Spins until an error line containing `text` arrived or `seconds` passed.
+  bool waitForLine(const std::string& text, double seconds) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (ros::WallTime::now() < end && (text.empty() || errorsContaining(text) == 0)) {
+      ros::spinOnce();
+      ros::WallDuration(0.02).sleep();
+    }
+    return !text.empty() && errorsContaining(text) > 0;
   }
   // Spins until a message for this stamp arrived or the wall-clock budget is spent.
   wildos_msgs::VisionMaps::ConstPtr waitFor(const ros::Time& stamp, double seconds) {
@@ -134,12 +143,26 @@ TEST(ExploRFMNodelet, PublishesVisionMapsOfTheImageSizeForTheThreeCameras) {
 TEST(ExploRFMNodelet, GivesNoMapsForABadEncodingOrSizeAndKeepsRunning) {
   Rig rig;
   ASSERT_TRUE(rig.connected());
+  rig.waitForLine("", 1.0);  // the manager's log lines reach /rosout's subscriber
+  // Each bad set reaches the nodelet (its error line says so), and gives no maps.
   const ros::Time bad = ros::Time::now();
   rig.publish(bad, "16UC1");
   EXPECT_FALSE(rig.waitFor(bad, 2.0));
+  EXPECT_TRUE(rig.waitForLine("encoding '16UC1' is not supported", 5.0)) << "the 16UC1 images never reached it";
   const ros::Time wrong_size = ros::Time::now();
   rig.publish(wrong_size, "rgb8", kW / 2);  // CameraInfo says another size
   EXPECT_FALSE(rig.waitFor(wrong_size, 2.0));
+  EXPECT_TRUE(rig.waitForLine("image 96 x 64 but camera_info 48 x 64", 5.0))
+      << "the images with a CameraInfo of another size never reached it";
+  // Stamps past 2038 (ros::Duration overflows): the synchroniser once threw from inside
+  // message_filters and ended the manager (found by the fuzzer, test/stack_fuzz.test).
+  for (uint32_t sec : {4294967295u, 3000000000u}) {
+    const ros::Time end_of_time(sec, 999999999);
+    rig.publish(end_of_time);
+    rig.publish(ros::Time(1.0));  // a stamp the synchroniser must subtract from it
+    EXPECT_FALSE(rig.waitFor(end_of_time, 1.0));
+  }
+  EXPECT_TRUE(rig.waitForLine("is past 2038", 5.0));
   wildos_msgs::VisionMaps::ConstPtr maps;
   for (int k = 0; k < 10 && !maps; ++k) {
     const ros::Time good = ros::Time::now();
