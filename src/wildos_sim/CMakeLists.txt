@@ -52,6 +52,7 @@ add_library(wildos_sim_core
   src/mission/goal_estimate_track.cpp
   src/mission/mission_picture.cpp
   src/mission/simulation.cpp
+  src/mission/fault_schedule.cpp
 )
 target_link_libraries(wildos_sim_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} yaml-cpp ${OpenCV_LIBS})
 target_compile_definitions(wildos_sim_core PUBLIC
