@@ -46,6 +46,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_planner_bad_input ${catkin_LIBRARIES})
   add_rostest_gtest(test_scored_mission test/scored_mission_fence.test test/test_scored_mission.cpp)
   target_link_libraries(test_scored_mission ${catkin_LIBRARIES})
+  # Faults the simulator injects (~fault) into a closed-loop mission, one rostest each.
+  add_rostest_gtest(test_fault_mission test/fault_camera_silent.test test/test_fault_mission.cpp)
+  target_link_libraries(test_fault_mission ${catkin_LIBRARIES})
+  add_dependencies(test_fault_mission ${catkin_EXPORTED_TARGETS})
+  foreach(f tf_missing clock_back malformed)
+    add_rostest(test/fault_${f}.test DEPENDENCIES test_fault_mission)
+  endforeach()
   # The whole stack in one manager on a short object search, and the zero-copy checks: its
   # probe nodelet (test/zero_copy_probe_plugins.xml, exported in package.xml) is test-only.
   add_library(wildos_zero_copy_probe EXCLUDE_FROM_ALL test/zero_copy_probe.cpp)

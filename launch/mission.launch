@@ -28,6 +28,7 @@
   <arg name="collision_guard" default="true" doc="brake commands after which the robot could not stop short of a mapped obstacle"/>
   <arg name="rviz" default="false"/>
   <arg name="exit_when_done" default="true" doc="false: the simulator stays up after the mission (tests)"/>
+  <arg name="fault" default="none" doc="faults the simulator injects, in mission seconds, ';'-separated: camera_silent:camera_front:at=40:for=30 | tf_missing:at=40:for=5 | clock_back:at=40:by=20 | malformed:at=40:for=5"/>
 
   <!-- ExploRFM runs only when a stage reads the vision maps: the scoring and triangulation
        (scored_graph), LRN, or the planner's visual layer (planner_params); the other baselines
@@ -78,6 +79,7 @@
     <param name="lidar" value="$(arg lidar)"/>
     <param name="stuck_timeout" value="$(arg stuck_timeout)"/>
     <param name="collision_guard" value="$(arg collision_guard)"/>
+    <param name="fault" type="str" value="$(arg fault)"/>
   </node>
 
   <node if="$(eval planner == 'straight_to_goal')" pkg="wildos_sim" type="straight_to_goal_node"

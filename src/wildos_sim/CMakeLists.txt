@@ -63,7 +63,7 @@ add_library(${PROJECT_NAME}_results STATIC src/ros/results_json.cpp)
 target_link_libraries(${PROJECT_NAME}_results wildos_sim_core nlohmann_json::nlohmann_json)
 
 add_executable(sim_node src/ros/sim_node.cpp src/ros/oracle_vision_publisher.cpp src/ros/lockstep.cpp
-  src/ros/mission_output.cpp src/ros/world_from_params.cpp)
+  src/ros/mission_output.cpp src/ros/world_from_params.cpp src/ros/malformed_messages.cpp)
 target_link_libraries(sim_node wildos_sim_core ${PROJECT_NAME}_results ${catkin_LIBRARIES})
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 

@@ -31,6 +31,11 @@ class Lockstep {
   double camera_stamp = -1.0;  // the latest camera set, which the vision maps must answer
 
   explicit Lockstep(double timeout) : timeout_(timeout) {}
+  // The stack's clock jumped back (fault injection): answers are awaited at the new stamps.
+  void restartClock() {
+    for (Ack* ack : {&graph, &local_goal, &vision_maps}) ack->stamp = -1.0;
+    camera_stamp = -1.0;
+  }
   double timeout() const { return timeout_; }
 
   // Blocks until every wanted answer to the local map of `map_stamp` has come, or warns

@@ -17,7 +17,7 @@ OracleVisionPublisher::OracleVisionPublisher(ros::NodeHandle& nh, const OracleVi
 
 void OracleVisionPublisher::publish(const ros::Time& stamp, const std::vector<CameraFrame>& frames,
                                     const CameraRig& rig, const wildos::Pose2D& robot,
-                                    const std::string& query) {
+                                    const std::string& query, const Tamper& tamper) {
   wildos_msgs::VisionMapsPtr msg(new wildos_msgs::VisionMaps);
   msg->header.stamp = stamp;
   msg->header.frame_id = fixed_frame_;
@@ -44,7 +44,8 @@ void OracleVisionPublisher::publish(const ros::Time& stamp, const std::vector<Ca
       camera.object_mask = *toImage(header, maps_.width, maps_.height, "mono8", maps_.object_mask, 1);
     msg->cameras.push_back(std::move(camera));
   }
-  pub_.publish(msg);
+  if (tamper) tamper(*msg);
+  if (!msg->cameras.empty()) pub_.publish(msg);
 }
 
 }  // namespace wildos_sim

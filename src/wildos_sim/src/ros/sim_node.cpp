@@ -34,9 +34,11 @@
 #include <wildos_msgs/VisionMaps.h>
 
 #include "wildos_core/synthetic/synthetic_scene.h"
+#include "wildos_sim/mission/fault_schedule.h"
 #include "wildos_sim/mission/goal_estimate_track.h"
 #include "wildos_sim/mission/simulation.h"
 #include "lockstep.h"
+#include "malformed_messages.h"
 #include "mission_output.h"
 #include "oracle_vision_publisher.h"
 #include "ros_images.h"
@@ -121,6 +123,8 @@ class SimNode {
       ROS_FATAL("wildos_sim: cannot start the simulation: %s", e.what());
       return 1;
     }
+
+    if (!readFaults()) return 1;
 
     clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("local_map", 1);
@@ -269,6 +273,10 @@ class SimNode {
     pending_sources_.push_back(status->goal_source == "estimate");
   }
   void trackEstimates();
+  bool readFaults();
+  void announceFaults(double from, double to);
+  ros::Time stackTime() const { return ros::Time(sim_->time() - faults_.clockLag(sim_->time())); }
+  Corruption nextCorruption() { return FaultSchedule::corruption(malformed_count_++); }
 
   void publishStatic();
   void loop();
@@ -309,7 +317,39 @@ class SimNode {
   std::optional<Vec2> pending_goal_;
   wildos_msgs::NavGraph::ConstPtr graph_;
   nav_msgs::OccupancyGridConstPtr last_map_;
+  FaultSchedule faults_;  // ~fault: what to withhold or break, and when
+  uint64_t malformed_count_ = 0;
 };
+
+// ~fault (FaultSchedule's spec; "none" by default): faults injected into what the simulator
+// publishes, at mission times. A spec that does not parse stops the node with its reason.
+bool SimNode::readFaults() {
+  std::string spec;
+  pnh_.param<std::string>("fault", spec, "none");
+  try {
+    faults_ = FaultSchedule::parse(spec);
+    std::vector<std::string> cameras;
+    for (size_t i = 0; i < sim_->rig().size(); ++i) cameras.push_back(sim_->rig().mount(i).name);
+    faults_.checkCameras(cameras);
+  } catch (const std::invalid_argument& e) {
+    ROS_FATAL("wildos_sim: ~fault refused: %s", e.what());
+    return false;
+  }
+  for (const Fault& f : faults_.faults())
+    ROS_INFO("wildos_sim: fault injection planned: %s", FaultSchedule::describe(f).c_str());
+  return true;
+}
+
+// One line per fault start and end; at a jump of the clock, the lockstep awaits answers at
+// the new, earlier stamps.
+void SimNode::announceFaults(double from, double to) {
+  for (const std::string& line : faults_.transitions(from, to))
+    ROS_WARN("[sim %6.1f s] wildos_sim: fault injection: %s", to, line.c_str());
+  if (faults_.clockLag(to) > faults_.clockLag(from)) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    lockstep_wait_->restartClock();
+  }
+}
 
 void SimNode::publishStatic() {
   std::vector<geometry_msgs::TransformStamped> t;
@@ -331,13 +371,14 @@ void SimNode::publishStatic() {
 
 void SimNode::publishClock() {
   rosgraph_msgs::Clock c;
-  c.clock = ros::Time(sim_->time());
+  c.clock = stackTime();
   clock_pub_.publish(c);
 }
 
 void SimNode::publishPose(const ros::Time& stamp) {
   const wildos::Pose2D& p = sim_->pose();
-  tf_.sendTransform(toTransform(planar(p), "odom", "base_link", stamp));
+  if (!faults_.tfMissing(sim_->time()))
+    tf_.sendTransform(toTransform(planar(p), "odom", "base_link", stamp));
   nav_msgs::Odometry odom;
   odom.header.stamp = stamp;
   odom.header.frame_id = "odom";
@@ -389,13 +430,22 @@ void SimNode::publishCameras(const ros::Time& stamp) {
     query = query_;
   }
   const std::vector<CameraFrame>& frames = sim_->renderCameras(query);
+  const double t = sim_->time();
   for (size_t i = 0; i < frames.size() && i < cameras_.size(); ++i) {
     const CameraFrame& f = frames[i];
     const CameraPubs& pubs = cameras_[i];
+    if (faults_.cameraSilent(sim_->rig().mount(i).name, t)) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      last_camera_set_.resize(cameras_.size());
+      last_camera_set_[i] = {};  // nothing to offer again either
+      continue;
+    }
     std_msgs::Header header;
     header.stamp = stamp;
     header.frame_id = pubs.frame;
-    const sensor_msgs::ImageConstPtr image = toImage(header, f.width, f.height, "rgb8", f.rgb, 3);
+    sensor_msgs::ImageConstPtr image = toImage(header, f.width, f.height, "rgb8", f.rgb, 3);
+    if (faults_.malformed(t))
+      image = boost::make_shared<sensor_msgs::Image>(malformedImage(*image, nextCorruption()));
     const auto info = boost::make_shared<sensor_msgs::CameraInfo>(cameraInfo(header, sim_->rig().camera(i)));
     pubs.image.publish(image);
     pubs.info.publish(info);
@@ -411,7 +461,16 @@ void SimNode::publishCameras(const ros::Time& stamp) {
     pubs.frontier.publish(toImage(header, f.width, f.height, "mono8", f.frontier, 1));
     pubs.object.publish(toImage(header, f.width, f.height, "mono8", f.object_mask, 1));
   }
-  if (oracle_) oracle_->publish(stamp, frames, sim_->rig(), sim_->pose(), query);
+  if (!oracle_) return;
+  oracle_->publish(stamp, frames, sim_->rig(), sim_->pose(), query, [&](wildos_msgs::VisionMaps& maps) {
+    auto& cams = maps.cameras;
+    for (size_t i = sim_->rig().size(); i-- > 0;)
+      if (i < cams.size() && faults_.cameraSilent(sim_->rig().mount(i).name, t)) cams.erase(cams.begin() + i);
+    if (!faults_.malformed(t)) return;
+    for (wildos_msgs::CameraVisionMaps& c : cams)
+      for (sensor_msgs::Image* image : {&c.traversability, &c.frontiers, &c.object_mask})
+        if (!image->data.empty()) *image = malformedImage(*image, nextCorruption());
+  });
 }
 
 void SimNode::publishLidar(const ros::Time& stamp) {
@@ -434,7 +493,10 @@ void SimNode::publishLidar(const ros::Time& stamp) {
     *label = p.label;
     ++x, ++y, ++z, ++label;
   }
-  cloud_pub_.publish(cloud);
+  if (faults_.malformed(sim_->time()))
+    cloud_pub_.publish(malformedCloud(*cloud, nextCorruption()));
+  else
+    cloud_pub_.publish(cloud);
 }
 
 // The stack may still be starting, or a message was lost: the map again, and the camera
@@ -491,9 +553,11 @@ void SimNode::loop() {
       if (pending_command_) sim_->setCommand(*pending_command_);
       pending_command_.reset();
     }
+    const double before = sim_->time();
     const Simulation::Due due = sim_->step();
+    announceFaults(before, sim_->time());
     trackEstimates();
-    const ros::Time stamp(sim_->time());
+    const ros::Time stamp = stackTime();  // mission time, unless a fault turned the clock back
     publishClock();
     publishPose(stamp);
     if (cmd_pub_) {
