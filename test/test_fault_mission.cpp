@@ -95,7 +95,7 @@ TEST(FaultMission, StackRidesOutTheFault) {
   auto b = nh.subscribe("nav_graph", 10, &Watch::onGraph, &w);
   auto c = nh.subscribe("local_goal", 10, &Watch::onGoal, &w);
   auto d = nh.subscribe("sim/outcome", 1, &Watch::onOutcome, &w);
-  auto e = nh.subscribe("/rosout_agg", 1000, &Watch::onLog, &w);
+  auto e = nh.subscribe("/rosout", 1000, &Watch::onLog, &w);  // every node publishes there
   spinUntil([&] { return !w.outcome.empty(); }, 280.0);
   spinUntil([] { return false; }, 1.0);  // the last log lines
 
@@ -108,6 +108,14 @@ TEST(FaultMission, StackRidesOutTheFault) {
   ::testing::Test::RecordProperty("graph_recovery_s", std::to_string(w.graph_recovery));
   ::testing::Test::RecordProperty("local_goal_recovery_s", std::to_string(w.goal_recovery));
   ::testing::Test::RecordProperty("stack_warnings", w.stack_warnings);
+  ::testing::Test::RecordProperty("graphs_during_fault", w.graphs_in_fault);
+  ::testing::Test::RecordProperty("local_goals_during_fault", w.goals_in_fault);
+  ::testing::Test::RecordProperty("nodes_at_fault_end", std::to_string(w.nodes_at_fault_end));
+  ::testing::Test::RecordProperty("nodes_at_mission_end", std::to_string(w.nodes_last));
+  ::testing::Test::RecordProperty("outcome", w.outcome);
+  std::string lines;
+  for (const std::string& line : w.warnings) lines += line + "\n";
+  ::testing::Test::RecordProperty("stack_warning_lines", lines);
 
   EXPECT_EQ(w.outcome, "success");
   ASSERT_TRUE(w.over) << "the mission ended before the fault did";

@@ -26,6 +26,7 @@ class NavGraphBadInput : public ::testing::Test {
         });
     log_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 100, [this](const rosgraph_msgs::Log::ConstPtr& l) {
       if (l->level == rosgraph_msgs::Log::ERROR) errors_.push_back(l->msg);
+      if (l->level == rosgraph_msgs::Log::WARN) warnings_.push_back(l->msg);
     });
     for (const char* child : {"odom", "base_link"}) {
       geometry_msgs::TransformStamped t;
@@ -100,7 +101,7 @@ class NavGraphBadInput : public ::testing::Test {
   wildos::SyntheticScene scene_;
   wildos_msgs::NavGraph::ConstPtr graph_;
   int graphs_ = 0;
-  std::vector<std::string> errors_;
+  std::vector<std::string> errors_, warnings_;
 };
 
 TEST_F(NavGraphBadInput, EachBadMapIsLoggedOnceSkippedAndTheGraphKept) {
@@ -127,7 +128,7 @@ TEST_F(NavGraphBadInput, EachBadMapIsLoggedOnceSkippedAndTheGraphKept) {
   expectSkipped(lost, "no transform");
 
   nav_msgs::OccupancyGrid old = goodMap(1.0);
-  old.header.stamp = graph_->header.stamp - ros::Duration(5.0);  // a bag restarting its loop
+  old.header.stamp = graph_->header.stamp - ros::Duration(0.5);  // out of order, within the tolerance
   expectSkipped(old, "older than");
 
   nav_msgs::OccupancyGrid garbage = goodMap(1.0);
@@ -137,6 +138,35 @@ TEST_F(NavGraphBadInput, EachBadMapIsLoggedOnceSkippedAndTheGraphKept) {
   // The manager is alive and the graph grows on from where it was.
   feedGood(2.0);
   EXPECT_GE(graph_->nodes.size(), built);
+}
+
+// A bag restarting its loop: a map far older than the last is a jump of the clock. The graph
+// carries on from it, with one warning; skipping it would stop the graph until the clock
+// caught up again (for good with a looped bag).
+TEST_F(NavGraphBadInput, ClockJumpBackIsFollowedWithOneWarning) {
+  feedGood(0.0);
+  ASSERT_TRUE(graph_);
+  const ros::Time last = graph_->header.stamp;
+  warnings_.clear();
+  nav_msgs::OccupancyGrid looped = goodMap(0.5);
+  looped.header.stamp = last - ros::Duration(5.0);
+  const int before = graphs_;
+  map_pub_.publish(looped);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::ok() && graphs_ == before && ros::WallTime::now() < deadline) spin(0.02);
+  ASSERT_GT(graphs_, before) << "the map after the jump made no graph";
+  EXPECT_EQ(graph_->header.stamp, looped.header.stamp);
+  // The next map of the new timeline is new again.
+  nav_msgs::OccupancyGrid next = goodMap(1.0);
+  next.header.stamp = looped.header.stamp + ros::Duration(0.2);
+  map_pub_.publish(next);
+  const ros::WallTime deadline2 = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::ok() && graph_->header.stamp != next.header.stamp && ros::WallTime::now() < deadline2) spin(0.02);
+  EXPECT_EQ(graph_->header.stamp, next.header.stamp);
+  spin(0.5);
+  int matching = 0;
+  for (const auto& w : warnings_) matching += w.find("clock jumped back") != std::string::npos;
+  EXPECT_EQ(matching, 1);
 }
 
 }  // namespace

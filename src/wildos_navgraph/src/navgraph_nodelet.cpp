@@ -45,6 +45,13 @@ void NavGraphNodelet::onInit() {
   pnh.param<std::string>("robot_frame", robot_frame_, "base_link");
   pnh.param("tf_timeout", tf_timeout_, tf_timeout_);
   pnh.param("expected_resolution", expected_resolution_, expected_resolution_);
+  double clock_jump_tolerance = map_order_.tolerance();
+  pnh.param("clock_jump_tolerance", clock_jump_tolerance, clock_jump_tolerance);
+  try {
+    map_order_ = wildos::StampOrder(clock_jump_tolerance);
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR("%s; keeping %.1f s", e.what(), map_order_.tolerance());
+  }
   double marker_rate = 2.0;
   pnh.param("marker_rate", marker_rate, marker_rate);
   marker_period_ = ros::WallDuration(marker_rate > 0 ? 1.0 / marker_rate : 0.5);
@@ -120,13 +127,23 @@ bool NavGraphNodelet::acceptable(const nav_msgs::OccupancyGrid& msg) {
                            expected_resolution_, msg.info.resolution);
     return false;
   }
-  if (!last_stamp_.isZero() && msg.header.stamp < last_stamp_) {
-    NODELET_ERROR_THROTTLE(kThrottle,
-                           "local map stamp %.3f is older than the last one processed (%.3f): "
-                           "time went backwards (a bag played in a loop?); skipping it "
-                           "(call ~reset to start a new graph)",
-                           msg.header.stamp.toSec(), last_stamp_.toSec());
-    return false;
+  const double stamp = msg.header.stamp.toSec(), last = map_order_.last();
+  switch (map_order_.check(stamp)) {
+    case wildos::StampOrder::Verdict::kNew:
+      break;
+    case wildos::StampOrder::Verdict::kStale:
+      NODELET_ERROR_THROTTLE(kThrottle,
+                             "local map stamp %.3f is older than the last one processed (%.3f), by "
+                             "less than clock_jump_tolerance (%.1f s): out of order; skipping it",
+                             stamp, last, map_order_.tolerance());
+      return false;
+    case wildos::StampOrder::Verdict::kClockJumped:
+      // Skipping these would stop the graph until the clock caught up: for good with a looped bag.
+      NODELET_WARN_THROTTLE(kThrottle,
+                            "local map stamped %.3f, %.1f s before the last one processed: the clock "
+                            "jumped back (a bag loop or a restart); the graph carries on from this map "
+                            "(call ~reset to start a new graph)", stamp, last - stamp);
+      break;
   }
   return true;
 }
@@ -159,7 +176,7 @@ void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const wildos::NavGraphUpdateStats stats = graph_->update(map);
   ++changes_;
-  last_stamp_ = msg->header.stamp;
+  map_order_.accept(msg->header.stamp.toSec());
   NODELET_DEBUG("graph update %.2f ms: +%d -%d nodes, %zu nodes, %zu edges", stats.total_ms,
                 stats.nodes_added, stats.nodes_removed, graph_->numNodes(), graph_->numEdges());
   std_msgs::Float64 t;
@@ -327,7 +344,7 @@ bool NavGraphNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Respon
   std::lock_guard<std::mutex> lock(mutex_);
   graph_ = std::make_unique<wildos::NavGraph>(params_);
   ++changes_;
-  last_stamp_ = ros::Time();
+  map_order_.reset();
   NODELET_INFO("navigation graph reset");
   return true;
 }

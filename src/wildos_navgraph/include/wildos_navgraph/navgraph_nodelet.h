@@ -20,6 +20,7 @@
 #include <wildos_msgs/SaveNavGraph.h>
 
 #include "wildos_core/graph/nav_graph.h"
+#include "wildos_core/util/stamp_order.h"
 #include "wildos_navgraph/graph_file_policy.h"
 #include "wildos_navgraph/graph_markers.h"
 
@@ -60,7 +61,7 @@ class NavGraphNodelet : public nodelet::Nodelet {
   ros::WallTimer autosave_timer_;
   double tf_timeout_ = 0.2;
   double expected_resolution_ = 0.0;  // 0: taken from the first map
-  ros::Time last_stamp_;
+  wildos::StampOrder map_order_;  // the local maps' stamps: stale ones skipped, clock jumps followed
   ros::WallDuration marker_period_;
   ros::WallTime last_marker_time_;
   ros::WallTimer marker_timer_;
