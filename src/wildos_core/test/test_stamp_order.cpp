@@ -44,8 +44,8 @@ TEST(StampOrder, ResetForgetsTheLastStamp) {
 }
 
 TEST(StampOrder, RefusesABadTolerance) {
-  EXPECT_THROW(StampOrder(-1.0), std::invalid_argument);
-  EXPECT_THROW(StampOrder(NAN), std::invalid_argument);
-  EXPECT_THROW(StampOrder(INFINITY), std::invalid_argument);
-  EXPECT_NO_THROW(StampOrder(0.0));
+  EXPECT_THROW(StampOrder{-1.0}, std::invalid_argument);
+  EXPECT_THROW(StampOrder{NAN}, std::invalid_argument);
+  EXPECT_THROW(StampOrder{INFINITY}, std::invalid_argument);
+  EXPECT_NO_THROW(StampOrder{0.0});
 }
