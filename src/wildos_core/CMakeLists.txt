@@ -54,6 +54,7 @@ add_library(wildos_core
   src/scoring/score_frame.cpp
   src/util/atomic_file.cpp
   src/util/stamp_order.cpp
+  src/util/silence_watch.cpp
 )
 target_include_directories(wildos_core PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(wildos_core ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
@@ -105,7 +106,7 @@ if(CATKIN_ENABLE_TESTING)
                 triangulation_view robust_ray_intersection lidar_localisation goal_triangulator
                 reference_goal_triangulator estimate_confirmation estimate_gate
                 pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer
-                frontier_score_memory visual_cost_layer atomic_file cloud_layout log_throttle stamp_order)
+                frontier_score_memory visual_cost_layer atomic_file cloud_layout log_throttle stamp_order silence_watch)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_include_directories(test_${name} PRIVATE test ${OpenCV_INCLUDE_DIRS})
     target_link_libraries(test_${name} wildos_core gtest_main ${OpenCV_LIBS})
