@@ -567,14 +567,19 @@ void SimNode::loop() {
       cmd_pub_.publish(twist);
     }
     if (due.cameras) {
+      // A set the fault withheld or broke cannot be answered by the model: not awaited.
+      const double t = sim_->time();
+      bool whole = !faults_.malformed(t);
+      for (size_t i = 0; i < sim_->rig().size(); ++i) whole = whole && !faults_.cameraSilent(sim_->rig().mount(i).name, t);
       publishCameras(stamp);
       std::lock_guard<std::mutex> lock(mutex_);
-      lockstep_wait_->camera_stamp = stamp.toSec();
+      if (whole) lockstep_wait_->camera_stamp = stamp.toSec();
     }
     if (due.lidar) publishLidar(stamp);
     if (due.local_map) {
       publishLocalMap(stamp);
-      if (lockstep_)
+      // Without the robot's pose no stage can answer the map: time goes on, as a robot's would.
+      if (lockstep_ && !faults_.tfMissing(sim_->time()))
         lockstep_wait_->wait(stamp, mutex_, [this](bool cameras) { offerSensorsAgain(cameras); });
     }
     if (!lockstep_) {  // real time: hold each step to its share of the wall clock
