@@ -84,6 +84,8 @@ void ExploRFMNodelet::onInit() {
   infos_.resize(kCameras);
   for (size_t i = 0; i < kCameras; ++i) {
     image_subs_.push_back(std::make_unique<message_filters::Subscriber<Image>>(nh, cameras[i] + "/image_raw", queue_size));
+    image_subs_.back()->registerCallback(boost::function<void(const Image::ConstPtr&)>(
+        [this, name = cameras[i]](const Image::ConstPtr& m) { onImageHeard(name, m->header.stamp); }));
     info_subs_.push_back(nh.subscribe<sensor_msgs::CameraInfo>(
         cameras[i] + "/camera_info", 1, [this, i](const sensor_msgs::CameraInfo::ConstPtr& m) { onInfo(i, m); }));
     overlay_pubs_.push_back(nh.advertise<Image>("explorfm/" + cameras[i] + "/overlay", 1));
@@ -135,6 +137,21 @@ bool ExploRFMNodelet::logDue(const std::string& fault) {
 void ExploRFMNodelet::onInfo(size_t camera, const sensor_msgs::CameraInfo::ConstPtr& info) {
   std::lock_guard<std::mutex> lock(mutex_);
   infos_[camera] = info;
+}
+
+void ExploRFMNodelet::onImageHeard(const std::string& camera, const ros::Time& stamp) {
+  std::vector<wildos::SilenceWatch::Event> events;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    events = camera_watch_.heard({camera}, stamp.toSec());
+  }
+  for (const wildos::SilenceWatch::Event& e : events) {
+    if (e.silent)
+      NODELET_WARN("camera %s: no image for %.1f s while the others come; no vision maps until it is back "
+                   "(a set needs every camera)", e.name.c_str(), e.gap);
+    else
+      NODELET_INFO("camera %s: images back after %.1f s", e.name.c_str(), e.gap);
+  }
 }
 
 void ExploRFMNodelet::onQuery(const std_msgs::String::ConstPtr& query) { setQuery(query->data); }

@@ -22,6 +22,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "wildos_core/log_throttle.h"
+#include "wildos_core/util/silence_watch.h"
 #include "wildos_explorfm/explorfm.h"
 #include "wildos_explorfm/text_encoder.h"
 #include "wildos_explorfm/trained_vocabulary.h"
@@ -41,6 +42,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   void onInit() override;
   void onImages(const Image::ConstPtr& a, const Image::ConstPtr& b, const Image::ConstPtr& c);
   void onInfo(size_t camera, const sensor_msgs::CameraInfo::ConstPtr& info);
+  void onImageHeard(const std::string& camera, const ros::Time& stamp);
   void onQuery(const std_msgs::String::ConstPtr& query);
   void onTimer(const ros::TimerEvent&);
   void process(const std::vector<Image::ConstPtr>& images);
@@ -62,6 +64,8 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   std::string query_;
   std::vector<float> q_goal_;  // empty: no S_vis
   wildos::LogThrottle throttle_{5.0};
+  // A silent camera stops the synchroniser (it hands on sets of all three) without a word.
+  wildos::SilenceWatch camera_watch_{5.0};
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

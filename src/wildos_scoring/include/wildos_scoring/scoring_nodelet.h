@@ -20,6 +20,7 @@
 #include "wildos_core/log_throttle.h"
 #include "wildos_core/scoring/frontier_score_memory.h"
 #include "wildos_core/scoring/frontier_scorer.h"
+#include "wildos_core/util/silence_watch.h"
 #include "wildos_scoring/vision_stamp_gate.h"
 
 namespace wildos_scoring {
@@ -49,6 +50,7 @@ class ScoringNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   wildos_msgs::VisionMaps::ConstPtr vision_;  // the latest vision maps
   std::unique_ptr<VisionStampGate> stamp_gate_;  // which vision maps are new
+  std::unique_ptr<wildos::SilenceWatch> camera_watch_;  // cameras missing from the vision maps
   wildos::LogThrottle throttle_{5.0};         // one line per kind of fault and period
   std::set<uint32_t> removed_;                // blacklisted frontier nodes already removed
   std::map<uint32_t, Eigen::Vector2d> frontier_positions_;  // of the last graph, for removals
