@@ -14,6 +14,7 @@
 #include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/PlanningDecision.h>
 
+#include "wildos_core/util/refused_cameras.h"
 #include "wildos_scoring/vision_maps_conversion.h"
 
 namespace wildos_planner {
@@ -220,7 +221,9 @@ void PlannerNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg) 
   }
   std::vector<std::string> errors;
   const std::vector<wildos_scoring::CameraMaps> maps = wildos_scoring::toCameraMaps(*msg, errors);
-  for (const std::string& e : errors) NODELET_ERROR_THROTTLE(kThrottle, "visual layer: %s; skipping that camera", e.c_str());
+  if (!errors.empty())  // one line naming every camera refused (the throttle is per call site)
+    NODELET_ERROR_THROTTLE(kThrottle, "visual layer: vision maps: %s; skipping those cameras",
+                           wildos::refusedCameras(errors, msg->cameras.size()).c_str());
   if (maps.empty()) return;
   std::vector<wildos::TraversabilityView> views;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();

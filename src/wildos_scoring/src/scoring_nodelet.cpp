@@ -8,6 +8,7 @@
 #include <visualization_msgs/MarkerArray.h>
 #include <wildos_msgs/ScoredNavGraph.h>
 
+#include "wildos_core/util/refused_cameras.h"
 #include "wildos_scoring/score_visualisation.h"
 #include "wildos_scoring/vision_maps_conversion.h"
 
@@ -54,12 +55,15 @@ void ScoringNodelet::onInit() {
   pnh.param("max_vision_age", max_vision_age_, max_vision_age_);
   double clock_jump_tolerance = 1.0;
   pnh.param("clock_jump_tolerance", clock_jump_tolerance, clock_jump_tolerance);
+  double camera_silence_timeout = 5.0;
+  pnh.param("camera_silence_timeout", camera_silence_timeout, camera_silence_timeout);
   try {
     wildos::validateScoringParams(p);
     // The kernel in pixels is known only with the image width (scoreFrontiers).
     if (!(frontier_opening_fraction_ >= 0.0 && frontier_opening_fraction_ < 1.0))
       throw std::invalid_argument("frontier_opening must be a fraction of the image width in [0, 1)");
     stamp_gate_ = std::make_unique<VisionStampGate>(clock_jump_tolerance);
+    camera_watch_ = std::make_unique<wildos::SilenceWatch>(camera_silence_timeout);
     memory_ = std::make_unique<wildos::FrontierScoreMemory>(m);
   } catch (const std::invalid_argument& e) {
     NODELET_FATAL("scoring parameters refused (%s); this nodelet will not score", e.what());
@@ -81,6 +85,20 @@ void ScoringNodelet::onInit() {
 void ScoringNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& maps) {
   std::lock_guard<std::mutex> lock(mutex_);
   vision_ = maps;
+  if (!camera_watch_) return;
+  // A camera missing from the maps is scored without, quietly: say so, once each way.
+  std::vector<std::string> names;
+  for (size_t i = 0; i < maps->cameras.size(); ++i) {
+    const std::string& frame = maps->cameras[i].camera_info.header.frame_id;
+    names.push_back(frame.empty() ? "camera " + std::to_string(i) : frame);
+  }
+  for (const wildos::SilenceWatch::Event& e : camera_watch_->heard(names, maps->header.stamp.toSec())) {
+    if (e.silent)
+      NODELET_WARN("camera %s: missing from the vision maps for %.1f s (the camera or its model silent?); "
+                   "scoring with the other cameras", e.name.c_str(), e.gap);
+    else
+      NODELET_INFO("camera %s: back in the vision maps after %.1f s", e.name.c_str(), e.gap);
+  }
 }
 
 // Frontier nodes the planner gave up on: the authors score frontiers near them 0.
@@ -126,8 +144,10 @@ std::vector<wildos::NodeScore> ScoringNodelet::scoreFrontiers(
   stamp_gate_->markUsed(vision_->header.stamp.toSec());
   std::vector<std::string> errors;
   const std::vector<CameraMaps> maps = toCameraMaps(*vision_, errors);
-  for (const std::string& e : errors)  // per reason: one camera's fault must not hide another's
-    if (throttle_.due(e)) NODELET_ERROR("vision maps: %s; skipping that camera", e.c_str());
+  // One line naming every camera refused and why, throttled as one kind of fault.
+  if (!errors.empty() && throttle_.due("vision maps refused"))
+    NODELET_ERROR("vision maps: %s; scoring with the other cameras",
+                  wildos::refusedCameras(errors, vision_->cameras.size()).c_str());
   if (maps.empty()) return fresh;
   // The opening kernel is a fraction of the image width: build the scorer for it.
   if (!scorer_ || scorer_width_ != maps.front().camera.width()) {

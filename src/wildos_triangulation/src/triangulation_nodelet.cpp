@@ -14,6 +14,7 @@
 #include <std_msgs/String.h>
 #include <tf2_eigen/tf2_eigen.h>
 
+#include "wildos_core/util/refused_cameras.h"
 #include "wildos_triangulation/cloud_conversion.h"
 #include "wildos_triangulation/estimate_messages.h"
 
@@ -203,8 +204,10 @@ void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr&
   std::vector<std::string> errors;
   // Every usable camera, those not seeing the object too: they confirm or reject the goal.
   const std::vector<MaskedView> cameras = cameraViews(*msg, static_cast<uint8_t>(mask_threshold_), errors);
-  for (const std::string& e : errors)
-    if (throttle_.due(e)) NODELET_ERROR("vision maps: %s; skipping that camera", e.c_str());
+  // One line naming every camera refused and why, throttled as one kind of fault.
+  if (!errors.empty() && throttle_.due("vision maps refused"))
+    NODELET_ERROR("vision maps: %s; triangulating with the other cameras",
+                  wildos::refusedCameras(errors, msg->cameras.size()).c_str());
   std::vector<MaskedView> views;  // the cameras that see the object
   std::copy_if(cameras.begin(), cameras.end(), std::back_inserter(views),
                [](const MaskedView& v) { return !v.pixels.empty(); });
