@@ -28,6 +28,7 @@
   <arg name="collision_guard" default="true" doc="brake commands after which the robot could not stop short of a mapped obstacle"/>
   <arg name="rviz" default="false"/>
   <arg name="exit_when_done" default="true" doc="false: the simulator stays up after the mission (tests)"/>
+  <arg name="graph_file" default="" doc="the navigation graph's file, autosaved every 30 s (empty: none)"/>
   <arg name="fault" default="none" doc="faults the simulator injects, in mission seconds, ';'-separated: camera_silent:camera_front:at=40:for=30 | tf_missing:at=40:for=5 | clock_back:at=40:by=20 | malformed:at=40:for=5"/>
 
   <!-- ExploRFM runs only when a stage reads the vision maps: the scoring and triangulation
@@ -39,6 +40,7 @@
 
   <include file="$(find wildos)/launch/wildos.launch">
     <arg name="loader_args" value="--no-bond"/>
+    <arg name="graph_file" value="$(arg graph_file)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="planner_params" value="$(arg planner_params)"/>
     <arg name="decision_log" value="$(eval arg('out_dir') + '/decisions.jsonl' if arg('out_dir') else '')"/>
