@@ -578,8 +578,7 @@ void SimNode::loop() {
     if (due.lidar) publishLidar(stamp);
     if (due.local_map) {
       publishLocalMap(stamp);
-      // Without the robot's pose no stage can answer the map: time goes on, as a robot's would.
-      if (lockstep_ && !faults_.tfMissing(sim_->time()))
+      if (lockstep_)  // without TF the graph still answers (the map's centre for the robot)
         lockstep_wait_->wait(stamp, mutex_, [this](bool cameras) { offerSensorsAgain(cameras); });
     }
     if (!lockstep_) {  // real time: hold each step to its share of the wall clock
