@@ -30,8 +30,9 @@
   <arg name="exit_when_done" default="true" doc="false: the simulator stays up after the mission (tests)"/>
   <arg name="respawn" default="false" doc="true: the manager respawns when it dies and the stages are loaded into it again (bonded loaders; false: --no-bond, a dead manager ends the mission)"/>
   <arg name="manager_prefix" default="" doc="launch-prefix of the nodelet manager"/>
-  <arg name="graph_file" default="" doc="the navigation graph's file: autosaved, and read at start with load_graph"/>
+  <arg name="graph_file" default="" doc="the navigation graph's file: autosaved every 30 s and at shutdown (empty: none), read at start with load_graph"/>
   <arg name="load_graph" default="false"/>
+  <arg name="fault" default="none" doc="faults the simulator injects, in mission seconds, ';'-separated: camera_silent:camera_front:at=40:for=30 | tf_missing:at=40:for=5 | clock_back:at=40:by=20 | malformed:at=40:for=5"/>
 
   <!-- ExploRFM runs only when a stage reads the vision maps: the scoring and triangulation
        (scored_graph), LRN, or the planner's visual layer (planner_params); the other baselines
@@ -86,6 +87,7 @@
     <param name="lidar" value="$(arg lidar)"/>
     <param name="stuck_timeout" value="$(arg stuck_timeout)"/>
     <param name="collision_guard" value="$(arg collision_guard)"/>
+    <param name="fault" type="str" value="$(arg fault)"/>
   </node>
 
   <node if="$(eval planner == 'straight_to_goal')" pkg="wildos_sim" type="straight_to_goal_node"

@@ -52,6 +52,7 @@ add_library(wildos_sim_core
   src/mission/goal_estimate_track.cpp
   src/mission/mission_picture.cpp
   src/mission/simulation.cpp
+  src/mission/fault_schedule.cpp
 )
 target_link_libraries(wildos_sim_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} yaml-cpp ${OpenCV_LIBS})
 target_compile_definitions(wildos_sim_core PUBLIC
@@ -62,7 +63,7 @@ add_library(${PROJECT_NAME}_results STATIC src/ros/results_json.cpp)
 target_link_libraries(${PROJECT_NAME}_results wildos_sim_core nlohmann_json::nlohmann_json)
 
 add_executable(sim_node src/ros/sim_node.cpp src/ros/oracle_vision_publisher.cpp src/ros/lockstep.cpp
-  src/ros/mission_output.cpp src/ros/world_from_params.cpp)
+  src/ros/mission_output.cpp src/ros/world_from_params.cpp src/ros/malformed_messages.cpp)
 target_link_libraries(sim_node wildos_sim_core ${PROJECT_NAME}_results ${catkin_LIBRARIES})
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 

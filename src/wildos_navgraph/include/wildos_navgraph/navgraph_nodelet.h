@@ -20,6 +20,7 @@
 #include <wildos_msgs/SaveNavGraph.h>
 
 #include "wildos_core/graph/nav_graph.h"
+#include "wildos_core/util/stamp_order.h"
 #include "wildos_navgraph/graph_file_policy.h"
 #include "wildos_navgraph/graph_markers.h"
 #include "wildos_navgraph/save_failure_log.h"
@@ -67,7 +68,7 @@ class NavGraphNodelet : public nodelet::Nodelet {
   double tf_timeout_ = 0.2;
   double max_stamp_ahead_ = 60.0;  // [s] maps stamped further ahead of the clock are refused
   double expected_resolution_ = 0.0;  // 0: taken from the first map
-  ros::Time last_stamp_;
+  wildos::StampOrder map_order_;  // the local maps' stamps: stale ones skipped, clock jumps followed
   ros::WallDuration marker_period_;
   ros::WallTime last_marker_time_;
   ros::WallTimer marker_timer_;
