@@ -5,6 +5,7 @@
 <launch>
   <arg name="world" default="open_field" doc="a name in wildos_sim/worlds, a path to a .yaml world, or procedural_off_road / procedural_urban (generated from seed)"/>
   <arg name="procedural_size" default="200.0" doc="[m] side of a procedural world"/>
+  <arg name="procedural_width" default="0.0" doc="[m] across a procedural world: a strip procedural_size long (0: a square)"/>
   <arg name="procedural_goal_distance" default="100.0" doc="[m] start to goal in a procedural world"/>
   <arg name="procedural_time_limit" default="900.0" doc="[s] of simulated time in a procedural world"/>
   <arg name="planner" default="scored_graph" doc="scored_graph (WildOS) | vanilla_graphnav | lrn | straight_to_goal | octomap_frontier (dense baseline)"/>
@@ -59,6 +60,7 @@
     <!-- A path (a / or a .yaml/.yml ending) is a world file; else a name in wildos_sim/worlds. -->
     <param name="world" value="$(eval arg('world') if '/' in arg('world') or arg('world').endswith(('.yaml', '.yml')) or arg('world').startswith('procedural_') else find('wildos_sim') + '/worlds/' + arg('world') + '.yaml')"/>
     <param name="procedural_size" value="$(arg procedural_size)"/>
+    <param name="procedural_width" value="$(arg procedural_width)"/>
     <param name="procedural_goal_distance" value="$(arg procedural_goal_distance)"/>
     <param name="procedural_time_limit" value="$(arg procedural_time_limit)"/>
     <param name="planner" value="$(arg planner)"/>

@@ -140,6 +140,26 @@ class WildosScriptTest(unittest.TestCase):
         self.assertEqual(code, 0, err)
         self.assertEqual(os.listdir(self.path("work")), [".wildos-work-folder"])
 
+    def test_soak_is_listed_and_draws_a_soak_already_run(self):
+        self.assertIn("soak [--distance 2000]", wildos("help")[1])
+        self.assertEqual(wildos("soak", "--distance", "2km")[0], 2)
+        sys.path.insert(0, os.path.join(ROOT, "src", "wildos_sim", "scripts"))
+        import soak_report
+        rows = [",".join(soak_report.columns())]
+        for d in range(0, 110, 10):  # RSS +50 MB/km, graph 1,000 B/m, navgraph 2 ms flat
+            cells = {c: "0" for c in soak_report.columns()}
+            cells.update(driven_m=str(d), manager_rss_kb=str(int((300 + 0.05 * d) * 1024)),
+                         graph_bytes=str(1000 * d), navgraph_msgs="5", navgraph_cpu_ms="2", navgraph_wall_ms="2")
+            rows.append(",".join(cells[c] for c in soak_report.columns()))
+        with open(self.path("soak.csv"), "w") as f:
+            f.write("\n".join(rows) + "\n")
+        code, out = wildos("soak", "--report-only", "--out", self.dir)
+        self.assertEqual(code, 0, out)
+        self.assertIn("growth 50.0 MB/km", out)
+        self.assertIn("1000 B per metre", out)
+        self.assertTrue(os.path.getsize(self.path("soak.png")) > 0)
+        self.assertTrue(os.path.exists(self.path("soak_summary.json")))
+
 
 if __name__ == "__main__":
     if any(a.startswith("--gtest_output=xml:") for a in sys.argv):

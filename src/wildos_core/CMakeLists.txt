@@ -53,6 +53,7 @@ add_library(wildos_core
   src/scoring/frontier_score_memory.cpp
   src/scoring/score_frame.cpp
   src/util/atomic_file.cpp
+  src/util/compute_timer.cpp
 )
 target_include_directories(wildos_core PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(wildos_core ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
@@ -109,6 +110,8 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_${name} PRIVATE test ${OpenCV_INCLUDE_DIRS})
     target_link_libraries(test_${name} wildos_core gtest_main ${OpenCV_LIBS})
   endforeach()
+  catkin_add_gtest(test_compute_timer test/test_compute_timer.cpp)
+  target_link_libraries(test_compute_timer wildos_core gtest_main)
   # Runs the built tool on a generated example (views, mask PNGs, JSON).
   catkin_add_gtest(test_triangulate_tool test/test_triangulate_tool.cpp)
   target_include_directories(test_triangulate_tool PRIVATE test ${OpenCV_INCLUDE_DIRS})

@@ -97,4 +97,8 @@ if(CATKIN_ENABLE_TESTING)
   set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_mission_batch.xml)
   catkin_run_tests_target("python" "test_mission_batch" "rosunit-test_mission_batch.xml" COMMAND
     "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_mission_batch.py --gtest_output=xml:${xml}")
+  # soak_report.py's figures and picture on a synthetic soak.csv.
+  set(soak_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_soak_report.xml)
+  catkin_run_tests_target("python" "test_soak_report" "rosunit-test_soak_report.xml" COMMAND
+    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_soak_report.py --gtest_output=xml:${soak_xml}")
 endif()

@@ -217,3 +217,22 @@ TEST(NavGraph, NearestNodeMatchesBruteForce) {
   }
   EXPECT_FALSE(NavGraph().nearestNode({0, 0}).has_value());
 }
+
+// The working buffers (SDFs and their scratch, coverage, explored, owned) are sized by the
+// local map and counted apart from the graph: they stay put over a drive, the graph grows.
+TEST(NavGraph, WorkingBytesFollowTheMapNotTheDistanceDriven) {
+  NavGraph graph;
+  EXPECT_EQ(graph.workingBytes(), 0u);
+  const int n = 120;
+  graph.update(openField(0.0, 0.0, n));
+  const size_t working = graph.workingBytes();
+  const size_t graph_bytes = graph.memoryBytes();
+  // Two float SDFs, int32 coverage, byte explored and owned maps over n x n cells at least.
+  EXPECT_GE(working, size_t(n) * n * (2 * sizeof(float) + sizeof(int32_t) + 2));
+  for (int i = 1; i <= 40; ++i) graph.update(openField(3.0 * i, 0.0, n));
+  EXPECT_EQ(graph.workingBytes(), working);
+  EXPECT_GT(graph.memoryBytes(), graph_bytes + 10 * sizeof(NavNode));
+  // A larger map needs larger buffers.
+  graph.update(openField(130.0, 0.0, 2 * n));
+  EXPECT_GE(graph.workingBytes(), 3 * working);
+}

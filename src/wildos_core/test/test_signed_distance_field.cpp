@@ -59,3 +59,16 @@ TEST(SignedDistanceField, IsNegativeInsideTheRegion) {
   EXPECT_FLOAT_EQ(sdf.at(3, 5), -1.0f);
   EXPECT_FLOAT_EQ(sdf.at(0, 5), 3.0f);
 }
+
+// Values and scratch are counted, and a second field of the same size allocates nothing.
+TEST(SignedDistanceField, MemoryBytesCountsValuesAndScratch) {
+  SignedDistanceField sdf;
+  EXPECT_EQ(sdf.memoryBytes(), 0u);
+  const int w = 64, h = 48;
+  sdf.compute(randomRegion(w, h, 0.3, 7), w, h, 0.1, true);
+  const size_t bytes = sdf.memoryBytes();
+  // Values (float), the padded grid (byte) and two squared-distance grids (int32) at least.
+  EXPECT_GE(bytes, size_t(w) * h * (sizeof(float) + 1 + 2 * sizeof(int32_t)));
+  sdf.compute(randomRegion(w, h, 0.6, 8), w, h, 0.1, false);
+  EXPECT_EQ(sdf.memoryBytes(), bytes);
+}

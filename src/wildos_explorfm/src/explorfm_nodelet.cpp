@@ -5,11 +5,13 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/Float64.h>
+#include <wildos_msgs/ComputeTime.h>
 #include <wildos_msgs/VisionMaps.h>
 
 #include "wildos_explorfm/image_conversion.h"
 #include "wildos_explorfm/similarity.h"
 #include "wildos_explorfm/vision_visualisation.h"
+#include "wildos_core/util/compute_timer.h"
 
 namespace wildos_explorfm {
 namespace {
@@ -81,6 +83,7 @@ void ExploRFMNodelet::onInit() {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
   maps_pub_ = nh.advertise<wildos_msgs::VisionMaps>("vision_maps", 1);
   time_pub_ = nh.advertise<std_msgs::Float64>("explorfm/time_ms", 10);
+  compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);  // per message, every stage
   infos_.resize(kCameras);
   for (size_t i = 0; i < kCameras; ++i) {
     image_subs_.push_back(std::make_unique<message_filters::Subscriber<Image>>(nh, cameras[i] + "/image_raw", queue_size));
@@ -186,6 +189,7 @@ void ExploRFMNodelet::onTimer(const ros::TimerEvent&) {
 }
 
 void ExploRFMNodelet::process(const std::vector<Image::ConstPtr>& images) {
+  const wildos::ComputeTimer timer;
   std::vector<sensor_msgs::CameraInfo::ConstPtr> infos;
   std::vector<float> q_goal;
   std::string query;
@@ -268,6 +272,8 @@ void ExploRFMNodelet::process(const std::vector<Image::ConstPtr>& images) {
                                                                 mask, tau_front_)));
   }
   maps_pub_.publish(msg);
+  compute_time_pub_.publish(
+      wildos::computeTimeMsg<wildos_msgs::ComputeTime>("explorfm", msg->header.stamp, timer.elapsed()));
 }
 
 }  // namespace wildos_explorfm

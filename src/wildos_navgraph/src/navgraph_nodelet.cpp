@@ -8,10 +8,12 @@
 #include <std_msgs/Float64.h>
 #include <std_msgs/UInt64.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <wildos_msgs/ComputeTime.h>
 #include <wildos_msgs/NavGraph.h>
 
 #include "wildos_core/graph/nav_graph_io.h"
 #include "wildos_core/util/atomic_file.h"
+#include "wildos_core/util/compute_timer.h"
 #include "wildos_navgraph/conversions.h"
 
 namespace wildos_navgraph {
@@ -73,6 +75,8 @@ void NavGraphNodelet::onInit() {
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("nav_graph_markers", 1, true);
   update_time_pub_ = pnh.advertise<std_msgs::Float64>("update_time", 10);
   memory_pub_ = pnh.advertise<std_msgs::UInt64>("memory_bytes", 10);  // NavGraph::memoryBytes()
+  working_memory_pub_ = pnh.advertise<std_msgs::UInt64>("working_bytes", 10);  // NavGraph::workingBytes()
+  compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);
   save_srv_ = pnh.advertiseService("save_graph", &NavGraphNodelet::onSave, this);
   reset_srv_ = pnh.advertiseService("reset", &NavGraphNodelet::onReset, this);
   // Only the newest map matters: queue of one.
@@ -132,6 +136,7 @@ bool NavGraphNodelet::acceptable(const nav_msgs::OccupancyGrid& msg) {
 }
 
 void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  const wildos::ComputeTimer timer;
   if (!acceptable(*msg)) return;
   geometry_msgs::TransformStamped fixed_from_grid;
   try {
@@ -170,10 +175,17 @@ void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     bytes.data = graph_->memoryBytes();
     memory_pub_.publish(bytes);
   }
+  if (working_memory_pub_.getNumSubscribers() > 0) {
+    std_msgs::UInt64 bytes;
+    bytes.data = graph_->workingBytes();
+    working_memory_pub_.publish(bytes);
+  }
   std_msgs::Header header;
   header.stamp = msg->header.stamp;
   header.frame_id = fixed_frame_;
   publish(header, robot);
+  compute_time_pub_.publish(
+      wildos::computeTimeMsg<wildos_msgs::ComputeTime>("navgraph", msg->header.stamp, timer.elapsed()));
 }
 
 // Waits on the wall clock, not on ROS time: under a simulator's lockstep clock,

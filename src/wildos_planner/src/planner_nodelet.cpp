@@ -11,9 +11,11 @@
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <visualization_msgs/MarkerArray.h>
+#include <wildos_msgs/ComputeTime.h>
 #include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/PlanningDecision.h>
 
+#include "wildos_core/util/compute_timer.h"
 #include "wildos_scoring/vision_maps_conversion.h"
 
 namespace wildos_planner {
@@ -146,6 +148,7 @@ void PlannerNodelet::onInit() {
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("planner_markers", 1, true);
   decision_pub_ = nh.advertise<wildos_msgs::PlanningDecision>("planning_decision", 10);
   given_up_pub_ = nh.advertise<geometry_msgs::PointStamped>("goal_given_up", 10);
+  compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);  // per message, every stage
   if (visual_layer_) {
     visual_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("visual_cost", 1, true);
     vision_sub_ = nh.subscribe("vision_maps", 1, &PlannerNodelet::onVisionMaps, this);
@@ -299,14 +302,20 @@ bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Respons
 }
 
 void PlannerNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
+  const wildos::ComputeTimer timer;
   std::lock_guard<std::mutex> lock(mutex_);
   plan(*graph, {}, wildos::PlanningGraph::kDefaultNumBins);
+  compute_time_pub_.publish(
+      wildos::computeTimeMsg<wildos_msgs::ComputeTime>("planner", graph->header.stamp, timer.elapsed()));
 }
 
 void PlannerNodelet::onScoredGraph(const wildos_msgs::ScoredNavGraph::ConstPtr& scored) {
+  const wildos::ComputeTimer timer;
   std::lock_guard<std::mutex> lock(mutex_);
   plan(scored->graph, scored->scores, scored->n_bins > 0 ? static_cast<int>(scored->n_bins)
                                                          : wildos::PlanningGraph::kDefaultNumBins);
+  compute_time_pub_.publish(wildos::computeTimeMsg<wildos_msgs::ComputeTime>(
+      "planner", scored->graph.header.stamp, timer.elapsed()));
 }
 
 void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,

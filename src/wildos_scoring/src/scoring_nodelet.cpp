@@ -6,8 +6,10 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/Float64.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <wildos_msgs/ComputeTime.h>
 #include <wildos_msgs/ScoredNavGraph.h>
 
+#include "wildos_core/util/compute_timer.h"
 #include "wildos_scoring/score_visualisation.h"
 #include "wildos_scoring/vision_maps_conversion.h"
 
@@ -71,6 +73,7 @@ void ScoringNodelet::onInit() {
   scored_pub_ = nh.advertise<wildos_msgs::ScoredNavGraph>("scored_nav_graph", 1);
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("scoring/markers", 1);
   time_pub_ = nh.advertise<std_msgs::Float64>("scoring/time_ms", 10);
+  compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);  // per message, every stage
   for (int i = 0; i < kMaxOverlays; ++i)
     overlay_pubs_.push_back(nh.advertise<sensor_msgs::Image>("scoring/overlay_" + std::to_string(i), 1));
   vision_sub_ = nh.subscribe("vision_maps", 1, &ScoringNodelet::onVisionMaps, this);
@@ -165,6 +168,7 @@ std::vector<wildos::NodeScore> ScoringNodelet::scoreFrontiers(
 }
 
 void ScoringNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
+  const wildos::ComputeTimer timer;
   std::lock_guard<std::mutex> lock(mutex_);
   if (!memory_) return;
   const auto t0 = std::chrono::steady_clock::now();
@@ -203,6 +207,8 @@ void ScoringNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
   std_msgs::Float64 ms;
   ms.data = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   time_pub_.publish(ms);
+  compute_time_pub_.publish(
+      wildos::computeTimeMsg<wildos_msgs::ComputeTime>("scoring", graph->header.stamp, timer.elapsed()));
   if (marker_pub_.getNumSubscribers() > 0) {
     std::vector<ScoredNode> rings;
     for (const auto& s : out->scores) {

@@ -240,6 +240,33 @@ TEST(Procedural, GeneratesAndRasterisesA500mWorld) {
   }
 }
 
+// A long drive needs a long world: a strip (~procedural_width) fits a goal along it, where a
+// square as long would pass the raster limit. Only starts near an end heading along the strip
+// fit, so placing them takes many tries (64 failed for some seeds of this narrow strip).
+TEST(Procedural, FitsALongGoalAlongAStrip) {
+  for (uint32_t seed = 1; seed <= 10; ++seed) {
+    ProceduralSpec s = spec(Kind::kOffRoad, seed);
+    s.size = Vec2(1200.0, 60.0);
+    s.goal_distance = 1100.0;
+    const World w = generateWorld(s);
+    const Vec2 start = w.mission.start, goal = w.goalPosition();
+    EXPECT_NEAR((goal - start).norm(), 1100.0, 1e-6) << "seed " << seed;
+    for (const Vec2& p : {start, goal})
+      EXPECT_TRUE((p.array() > w.min.array()).all() && (p.array() < w.max.array()).all()) << "seed " << seed;
+  }
+}
+
+// The soak's world: 2.2 km x 200 m with the goal 2 km away, reachable.
+TEST(Procedural, GeneratesTheSoakStrip) {
+  ProceduralSpec s = spec(Kind::kOffRoad, 1);
+  s.size = Vec2(2200.0, 200.0);
+  s.goal_distance = 2000.0;
+  const World w = generateWorld(s);
+  EXPECT_NEAR((w.goalPosition() - w.mission.start).norm(), 2000.0, 1e-6);
+  EXPECT_TRUE(goalReachable(w));
+  EXPECT_GT(w.obstacles.size(), 1000u);  // cluttered along its whole length
+}
+
 TEST(Procedural, RejectsSpecsThatCannotBeMet) {
   EXPECT_THROW(generateWorld(spec(Kind::kOffRoad, 1, 100.0, 400.0)), std::invalid_argument);
   EXPECT_THROW(generateWorld(spec(Kind::kUrban, 1, 100.0, 400.0)), std::invalid_argument);

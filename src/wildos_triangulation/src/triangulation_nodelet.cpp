@@ -13,7 +13,9 @@
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <tf2_eigen/tf2_eigen.h>
+#include <wildos_msgs/ComputeTime.h>
 
+#include "wildos_core/util/compute_timer.h"
 #include "wildos_triangulation/cloud_conversion.h"
 #include "wildos_triangulation/estimate_messages.h"
 
@@ -128,6 +130,7 @@ void TriangulationNodelet::onInit() {
   particles_pub_ = nh.advertise<sensor_msgs::PointCloud2>("goal_estimate/particles", 1, true);
   marker_pub_ = nh.advertise<visualization_msgs::Marker>("goal_estimate/marker", 1, true);
   time_pub_ = nh.advertise<std_msgs::Float64>("triangulation/time_ms", 10);
+  compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);  // per message, every stage
   reset_srv_ = pnh.advertiseService("reset", &TriangulationNodelet::onReset, this);
   cloud_sub_ = nh.subscribe("lidar/points", 1, &TriangulationNodelet::onCloud, this);
   vision_sub_ = nh.subscribe("vision_maps", 1, &TriangulationNodelet::onVisionMaps, this);
@@ -187,6 +190,7 @@ void TriangulationNodelet::resetLocked(const std::string& why) {
 }
 
 void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg) {
+  const wildos::ComputeTimer timer;
   std::lock_guard<std::mutex> lock(mutex_);
   if (!triangulator_) return;
   const auto t0 = std::chrono::steady_clock::now();
@@ -222,6 +226,8 @@ void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr&
   std_msgs::Float64 ms;
   ms.data = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   time_pub_.publish(ms);
+  compute_time_pub_.publish(
+      wildos::computeTimeMsg<wildos_msgs::ComputeTime>("triangulation", msg->header.stamp, timer.elapsed()));
 }
 
 bool TriangulationNodelet::triangulate(const std::vector<MaskedView>& views, double stamp) {

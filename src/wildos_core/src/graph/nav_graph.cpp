@@ -389,6 +389,11 @@ size_t NavGraph::memoryBytes() const {
   return bytes + index_.memoryBytes();
 }
 
+size_t NavGraph::workingBytes() const {
+  return sdf_obs_.memoryBytes() + sdf_unk_.memoryBytes() + region_scratch_.capacity() +
+         explored_.capacity() + owned_.capacity() + coverage_.capacity() * sizeof(int32_t);
+}
+
 void NavGraph::restore(const std::vector<NavNode>& nodes, NodeId next_id) {
   std::vector<NavNode> slots(next_id);
   for (NodeId i = 0; i < next_id; ++i) slots[i].id = i;

@@ -116,4 +116,10 @@ void SignedDistanceField::squaredDistance(const std::vector<uint8_t>& grid, uint
   }
 }
 
+size_t SignedDistanceField::memoryBytes() const {
+  return values_.capacity() * sizeof(float) + padded_.capacity() +
+         (outside_sq_.capacity() + inside_sq_.capacity() + f_.capacity()) * sizeof(int32_t) +
+         (z_num_.capacity() + z_den_.capacity()) * sizeof(int64_t) + v_.capacity() * sizeof(int);
+}
+
 }  // namespace wildos

@@ -72,6 +72,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   ros::Subscriber query_sub_;
   ros::Timer timer_;
   ros::Publisher maps_pub_, time_pub_;
+  ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per camera set
   std::vector<ros::Publisher> overlay_pubs_;
 };
 

@@ -73,6 +73,7 @@ class NavGraphNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Subscriber map_sub_;
   ros::Publisher graph_pub_, marker_pub_, update_time_pub_, memory_pub_;
+  ros::Publisher working_memory_pub_, compute_time_pub_;
   ros::ServiceServer save_srv_, reset_srv_;
 };
 

@@ -97,6 +97,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   ros::Subscriber graph_sub_, prior_sub_, estimate_sub_, estimate_source_sub_, estimate_evidence_sub_;
   ros::Publisher path_pub_, local_goal_pub_, status_pub_, marker_pub_, decision_pub_, given_up_pub_,
       visual_pub_;
+  ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per graph planned on
   ros::ServiceServer reset_srv_;
 };
 

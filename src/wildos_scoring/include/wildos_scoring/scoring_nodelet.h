@@ -55,6 +55,7 @@ class ScoringNodelet : public nodelet::Nodelet {
 
   ros::Subscriber graph_sub_, vision_sub_, status_sub_;
   ros::Publisher scored_pub_, marker_pub_, time_pub_;
+  ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per graph scored
   std::vector<ros::Publisher> overlay_pubs_;
 };
 

@@ -17,9 +17,11 @@ World worldFromParams(const ros::NodeHandle& pnh, uint32_t seed) {
     ProceduralSpec spec;
     spec.kind = world_file == "procedural_urban" ? ProceduralSpec::Kind::kUrban : ProceduralSpec::Kind::kOffRoad;
     spec.seed = seed;
-    double side = spec.size.x();
+    double side = spec.size.x(), width = 0.0;
     pnh.param("procedural_size", side, side);
-    spec.size = Vec2(side, side);
+    // A strip (e.g. 2.2 km x 200 m) for long drives: a square that long would not rasterise.
+    pnh.param("procedural_width", width, width);
+    spec.size = Vec2(side, width > 0.0 ? width : side);
     pnh.param("procedural_goal_distance", spec.goal_distance, spec.goal_distance);
     pnh.param("procedural_prior_goal_error", spec.prior_goal_error, 10.0);
     pnh.param("procedural_time_limit", spec.time_limit, spec.time_limit);  // [s] long drives

@@ -521,7 +521,8 @@ std::vector<Vec2> sideTrail(Rng& rng, const Vec2& from, double heading, double l
 std::pair<Vec2, Vec2> placeStartGoal(Rng& rng, const ProceduralSpec& spec, const World& world,
                                      double margin) {
   const Vec2 lo = world.min + Vec2::Constant(margin), hi = world.max - Vec2::Constant(margin);
-  for (int attempt = 0; attempt < 64; ++attempt) {
+  // Many tries: in a long strip only starts near an end, heading along it, fit a long goal.
+  for (int attempt = 0; attempt < 1024; ++attempt) {
     const Vec2 start(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
     const double a0 = rng.angle();
     for (int k = 0; k < 32; ++k) {

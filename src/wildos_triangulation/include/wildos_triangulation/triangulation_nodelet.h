@@ -83,6 +83,7 @@ class TriangulationNodelet : public nodelet::Nodelet {
   std::optional<Eigen::Vector2d> prior_goal_;  // g0, a goal the first estimate must beat
   ros::Publisher pose_pub_, point_pub_, spread_pub_, particles_pub_, marker_pub_, source_pub_,
       evidence_pub_, time_pub_;
+  ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per vision maps handled
   ros::ServiceServer reset_srv_;
 };
 

@@ -86,6 +86,10 @@ class NavGraph {
   std::optional<NodeId> nearestNode(const Eigen::Vector2d& p) const;
   // Bytes held by the graph: nodes, frontier points, adjacency and index.
   size_t memoryBytes() const;
+  // Bytes of the working buffers an update keeps sized to the local map (the two
+  // SDFs with their scratch, coverage, explored, owned): bounded by the map, not
+  // by the distance driven. memoryBytes() + workingBytes() is all the graph holds.
+  size_t workingBytes() const;
 
   // The next id a new node gets; ids are never reused, so they stay persistent.
   NodeId nextId() const { return static_cast<NodeId>(nodes_.size()); }

@@ -3,6 +3,7 @@
 // time: the separable lower-envelope transform of Felzenszwalb & Huttenlocher.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,8 @@ class SignedDistanceField {
   const std::vector<float>& values() const { return values_; }
   int width() const { return width_; }
   int height() const { return height_; }
+  // Bytes held: the values and the scratch buffers kept between calls.
+  size_t memoryBytes() const;
 
  private:
   // Squared distance (in cells) from every cell of a w x h grid to the nearest
