@@ -45,6 +45,8 @@ PYTHON = {
     "rospy": ["python3-rospy"], "rosunit": ["python3-rosunit"], "roslaunch": ["python3-roslaunch"],
     "std_msgs": ["python3-std-msgs"], "nav_msgs": ["python3-nav-msgs"],
     "geometry_msgs": ["python3-geometry-msgs"], "sensor_msgs": ["python3-sensor-msgs"],
+    # The setup.py of each Python package (catkin_python_setup).
+    "setuptools": ["python3-setuptools"], "catkin_pkg": ["python3-catkin-pkg"],
 }
 # Python modules of the training venv (./wildos's TRAIN_PYPI, from PyPI) or installed by hand for a
 # one-off tool (make_wordpiece_reference.py says so): no Debian package.

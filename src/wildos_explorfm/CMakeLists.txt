@@ -14,6 +14,10 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Torch REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+# The Python package wildos_explorfm (src/wildos_explorfm: training, export, calibration,
+# evaluation); catkin requires this before catkin_package().
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_explorfm_core
@@ -52,35 +56,38 @@ install(TARGETS wildos_explorfm_core wildos_explorfm_nodelet render_dataset expl
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-# The user's tools (export a real model, re-export, calibrate tau_sim) beside the modules they import.
-catkin_install_python(PROGRAMS scripts/export_radio.py scripts/reexport_explorfm.py scripts/calibrate_tau_sim.py
+# The user's tools (train, evaluate, export a real model, re-export, calibrate tau_sim, tables): thin
+# scripts over the package, which catkin_python_setup() installs.
+catkin_install_python(PROGRAMS scripts/train_explorfm.py scripts/eval_explorfm.py scripts/export_radio.py
+  scripts/reexport_explorfm.py scripts/calibrate_tau_sim.py scripts/write_embedding_table.py scripts/export_minilm.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(FILES scripts/explorfm_lite.py scripts/write_embedding_table.py scripts/eval_explorfm.py
-  scripts/explorfm_data.py scripts/minilm.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # Tiny models of the contract (and broken ones), made by Debian's python3-torch at build time.
   set(TEST_MODELS ${CMAKE_CURRENT_BINARY_DIR}/test_models)
+  # The build runs the scripts with the package from the source tree (no devel environment here).
+  set(PY ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/src /usr/bin/python3)
+  file(GLOB PY_PACKAGE ${CMAKE_CURRENT_SOURCE_DIR}/src/wildos_explorfm/*.py)
   add_custom_command(OUTPUT ${TEST_MODELS}/tiny_explorfm.pt
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_test_models.py --out ${TEST_MODELS}
-    DEPENDS scripts/make_test_models.py
+    COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_test_models.py --out ${TEST_MODELS}
+    DEPENDS scripts/make_test_models.py ${PY_PACKAGE}
     COMMENT "tiny ExploRFM test models")
   # A tiny random MiniLM (2 layers, 16-d) over the tokenizer test's vocabulary, with the
   # embeddings Python gives for two phrases.
   add_custom_command(OUTPUT ${TEST_MODELS}/tiny_minilm.pt
     COMMAND ${CMAKE_COMMAND} -E make_directory ${TEST_MODELS}
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/export_minilm.py --out ${TEST_MODELS}/tiny_minilm.pt
+    COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/export_minilm.py --out ${TEST_MODELS}/tiny_minilm.pt
       --tiny-vocab ${CMAKE_CURRENT_SOURCE_DIR}/test/data/wordpiece_reference.json
       --reference "water tank" "a tree-lined dirt road"
-    DEPENDS scripts/export_minilm.py scripts/minilm.py test/data/wordpiece_reference.json
+    DEPENDS scripts/export_minilm.py ${PY_PACKAGE} test/data/wordpiece_reference.json
     COMMENT "tiny MiniLM test encoder" VERBATIM)
-  # A random ViT of C-RADIO-v3-B's shape (D = 1152) through scripts/export_radio.py, as a user's real model.
+  # A random ViT of C-RADIO-v3-B's shape (D = 1152) through export_radio, as a user's real model.
   add_custom_command(OUTPUT ${TEST_MODELS}/tiny_radio.pt ${TEST_MODELS}/tiny_radio_table.json
     COMMAND ${CMAKE_COMMAND} -E make_directory ${TEST_MODELS}
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tiny_radio.py --out ${TEST_MODELS}/tiny_radio.pt
+    COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tiny_radio.py --out ${TEST_MODELS}/tiny_radio.pt
       --table-out ${TEST_MODELS}/tiny_radio_table.json
-    DEPENDS scripts/tiny_radio.py scripts/export_radio.py scripts/explorfm_lite.py scripts/write_embedding_table.py
+    DEPENDS scripts/tiny_radio.py ${PY_PACKAGE}
     COMMENT "tiny RADIO-shaped ExploRFM through export_radio.py" VERBATIM)
   # Models whose faults libtorch reports with its own exceptions, made with libtorch itself
   # (a test-only executable: built for the tests, never run as one).
@@ -96,13 +103,14 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDS ${TEST_MODELS}/tiny_explorfm.pt ${TEST_MODELS}/tiny_minilm.pt ${TEST_MODELS}/tiny_radio.pt
             ${TEST_MODELS}/only_64_wide.pt ${TEST_MODELS}/dict_of_lists.pt)
 
-  # Python unit tests of the scripts, with Debian's python3-torch; rosunit writes the JUnit
-  # file that ctest's wrapper reads.
+  # Python unit tests of the package (test/), with Debian's python3-torch, on the package in the
+  # source tree; rosunit writes the JUnit file that ctest's wrapper reads.
   function(explorfm_python_test name)
     set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-${name}.xml)
     catkin_run_tests_target("python" "${name}" "rosunit-${name}.xml" COMMAND
-      "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${name}.py --gtest_output=xml:${xml}")
+      "env PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/src:$PYTHONPATH /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${name}.py --gtest_output=xml:${xml}")
   endfunction()
+  explorfm_python_test(test_metrics)               # IoU and F1, one definition for evaluation and calibration
   explorfm_python_test(test_export_radio)          # the real model's export path on that ViT
   explorfm_python_test(test_calibrate_tau_sim)     # tau_sim's calibration on made-up features
   explorfm_python_test(test_calibrate_head_bias)   # the heads' output biases on made-up heads

@@ -3,15 +3,13 @@
 what ConvTranspose2d(k 2, s 2) gives, and the Lite heads in inference form give the trained
 heads' outputs, also traced, frozen and at a size the trace did not see. Under ctest it writes
 JUnit XML through rosunit (--gtest_output=xml:FILE)."""
-import os
 import sys
 import unittest
 
 import torch
 import torch.nn as nn
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import explorfm_lite  # noqa: E402
+from wildos_explorfm import explorfm_lite
 
 
 def taps(h, w, seed=0):

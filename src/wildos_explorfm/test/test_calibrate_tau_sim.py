@@ -3,15 +3,13 @@
 its query beside a rock whose patches lie 0.62 from it. The threshold must keep the object and drop the
 decoy, and be the lowest of the near-best ones. Under ctest it writes JUnit XML through
 rosunit (--gtest_output=xml:FILE)."""
-import os
 import sys
 import unittest
 from types import SimpleNamespace
 
 import torch
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import calibrate_tau_sim  # noqa: E402
+from wildos_explorfm import calibrate_tau_sim
 
 H, W = 8, 8
 TARGET, DECOY = 64, 10  # a goal object's id, a rock's

@@ -10,10 +10,9 @@ import unittest
 
 import torch
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import export_radio  # noqa: E402
-import tiny_radio  # noqa: E402
-from explorfm_lite import Head  # noqa: E402
+from wildos_explorfm import export_radio
+from wildos_explorfm import tiny_radio
+from wildos_explorfm.explorfm_lite import Head
 
 H, W, D = 64, 96, 1152
 

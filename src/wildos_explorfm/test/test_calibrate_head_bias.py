@@ -5,14 +5,11 @@ biased sigmoid must select exactly what that threshold selected, and a head righ
 its bias. Traversability: a head unsure of the ground (0.7 on it, 0.2 off it) is moved so that
 T_vis > 0.9 selects the ground. Under ctest it writes JUnit XML through rosunit
 (--gtest_output=xml:FILE)."""
-import os
-import sys
 import unittest
 
 import torch
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import calibrate_head_bias  # noqa: E402
+from wildos_explorfm import calibrate_head_bias
 
 
 def band_scene():

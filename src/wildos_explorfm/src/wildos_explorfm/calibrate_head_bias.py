@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """A head's output bias, calibrated so that the consumer's threshold (paper Table I: T_vis >
 tau_trav = 0.9, F_vis > tau_front = 0.6) selects what the best threshold on the validation
 frames selects. Each head ends in a 1x1 Conv, a bilinear resize and a sigmoid, so adding
@@ -14,7 +13,7 @@ import math
 
 import torch
 
-from eval_explorfm import f1, iou  # noqa: F401 (the scores, as the evaluation computes them)
+from .metrics import f1, iou  # noqa: F401 (the scores, as the evaluation computes them)
 
 FRONT_THRESHOLDS = [0.01, 0.02, 0.03, 0.05, 0.07, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]
 TRAV_THRESHOLDS = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.97, 0.99]

@@ -5,15 +5,12 @@ computes, and computing them moves no BatchNorm statistic (until 2026-12-21 they
 with batch statistics). A small stand-in backbone with BatchNorms gives the taps, so the test
 needs no EfficientNet weights. Under ctest it writes JUnit XML through rosunit
 (--gtest_output=xml:FILE)."""
-import os
-import sys
 import unittest
 
 import torch
 import torch.nn as nn
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import explorfm_lite  # noqa: E402
+from wildos_explorfm import explorfm_lite
 
 
 class StandInBackbone(nn.Module):

@@ -13,8 +13,7 @@ import unittest
 import torch
 import torch.nn as nn
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import reexport_explorfm  # noqa: E402
+from wildos_explorfm import reexport_explorfm
 
 
 class TwoMaps(nn.Module):
