@@ -17,6 +17,9 @@ find_package(PCL REQUIRED COMPONENTS common)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(benchmark QUIET)
 
+# The Python package wildos_octomap (src/wildos_octomap); catkin requires this before catkin_package().
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_octomap_core
@@ -96,5 +99,5 @@ if(CATKIN_ENABLE_TESTING)
   # dense_vs_sparse.py's runner (Python unittest); rosunit writes the JUnit file ctest's wrapper reads.
   set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_dense_vs_sparse.xml)
   catkin_run_tests_target("python" "test_dense_vs_sparse" "rosunit-test_dense_vs_sparse.xml" COMMAND
-    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_dense_vs_sparse.py --gtest_output=xml:${xml}")
+    "env PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/src:$PYTHONPATH /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_dense_vs_sparse.py --gtest_output=xml:${xml}")
 endif()

@@ -17,6 +17,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(benchmark QUIET)
 
+# The Python package wildos_sim (src/wildos_sim); catkin requires this before catkin_package().
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_sim_core
@@ -100,5 +103,5 @@ if(CATKIN_ENABLE_TESTING)
   # Python unit tests of the scripts; rosunit writes the JUnit file that ctest's wrapper reads.
   set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_mission_batch.xml)
   catkin_run_tests_target("python" "test_mission_batch" "rosunit-test_mission_batch.xml" COMMAND
-    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_mission_batch.py --gtest_output=xml:${xml}")
+    "env PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/src:$PYTHONPATH /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_mission_batch.py --gtest_output=xml:${xml}")
 endif()

@@ -12,8 +12,7 @@ import tempfile
 import unittest
 from unittest import mock
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "scripts"))
-import dense_vs_sparse  # noqa: E402
+from wildos_octomap import dense_vs_sparse
 
 FAKE_ROSLAUNCH = """#!/bin/sh
 # Records its arguments, one a line, and writes no results (a mission that crashed).

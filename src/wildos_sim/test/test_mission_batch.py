@@ -9,8 +9,7 @@ import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "scripts"))
-import mission_batch  # noqa: E402
+from wildos_sim import mission_batch
 
 
 def result(success, spl, valid=True):

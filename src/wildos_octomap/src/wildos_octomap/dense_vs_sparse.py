@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """The dense-versus-sparse comparison from one command: missions of WildOS's graph
 planner and of OctoMap frontier exploration on the same worlds, one at a time,
 each in its own ROS master, then a Markdown table and a memory-vs-distance plot.

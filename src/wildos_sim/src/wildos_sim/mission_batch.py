@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Runs worlds x planners x queries x seeds through `wildos mission` and prints mean +- 95 % CI.
 
 Usage: mission_batch.py --wildos PATH --out DIR --worlds a,b --planners p,q --seeds 1,2,3

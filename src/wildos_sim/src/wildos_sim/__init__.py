@@ -1,0 +1,1 @@
+"""The simulator's Python tools: mission_batch (worlds x planners x seeds, mean +- 95 % CI)."""
