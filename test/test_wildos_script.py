@@ -140,6 +140,32 @@ class WildosScriptTest(unittest.TestCase):
         self.assertEqual(code, 0, err)
         self.assertEqual(os.listdir(self.path("work")), [".wildos-work-folder"])
 
+    def test_each_benchmark_runs_its_binary_with_its_json_file(self):
+        # The commands cmd_bench ran when it was a case statement, one per benchmark.
+        out_dir = self.path("out")
+        model = os.path.join(ROOT, "src", "wildos_explorfm", "models", "explorfm_lite.pt")
+        json_args = "--benchmark_format=json --benchmark_out={out}/bench/{name}.json --benchmark_out_format=json"
+        expected = {
+            "navgraph": "rosrun wildos_core navgraph_benchmark", "planner": "rosrun wildos_core planner_benchmark",
+            "triangulation": "rosrun wildos_core triangulation_benchmark",
+            "scoring": "rosrun wildos_core scoring_benchmark", "sim": "rosrun wildos_sim sim_benchmark",
+            "octomap": "rosrun wildos_octomap octomap_benchmark",
+            "explorfm": f"env EXPLORFM_MODEL={model} rosrun wildos_explorfm explorfm_benchmark"}
+        stubs = f'OUT="{out_dir}"; ensure_built() {{ :; }}; in_workspace() {{ echo "$*"; }}; '
+        for name, command in expected.items():
+            want = f"{command} {json_args.format(out=out_dir, name=name)} --benchmark_filter=x"
+            code, out, err = sourced(stubs + f"cmd_bench {name} --benchmark_filter=x",
+                                     env={"EXPLORFM_MODEL": ""})
+            self.assertEqual((code, out), (0, want), err)
+        _, out, _ = sourced(stubs + "cmd_bench", env={"EXPLORFM_MODEL": ""})
+        self.assertTrue(out.startswith("rosrun wildos_core navgraph_benchmark "), out)  # the default
+        code, out, _ = sourced(stubs + "EXPLORFM_MODEL=/m.pt cmd_bench explorfm")
+        self.assertTrue(out.startswith("env EXPLORFM_MODEL=/m.pt rosrun wildos_explorfm "), out)
+        code, out, err = sourced(stubs + "(cmd_bench nosuch)")
+        self.assertEqual(code, 2)
+        self.assertIn("unknown benchmark 'nosuch' (known: navgraph, planner, scoring, triangulation, sim, "
+                      "octomap, explorfm)", err)
+
 
 if __name__ == "__main__":
     if any(a.startswith("--gtest_output=xml:") for a in sys.argv):
