@@ -5,7 +5,9 @@ either YAML ending, never makes nested or escaping output folders, and a mistype
 worlds; catkin_make is skipped when nothing changed; --tiny never writes the shipped model and
 --work never deletes a folder the tool did not make. Its functions are called by sourcing it.
 Plain unittest; under ctest it writes JUnit XML through rosunit (--gtest_output=xml:FILE)."""
+import glob
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -165,6 +167,23 @@ class WildosScriptTest(unittest.TestCase):
         self.assertEqual(code, 2)
         self.assertIn("unknown benchmark 'nosuch' (known: navgraph, planner, scoring, triangulation, sim, "
                       "octomap, explorfm)", err)
+
+    def test_help_lists_every_environment_variable_read(self):
+        # What the script reads ($VAR / ${VAR...} not assigned in it), and what the tools it runs read.
+        script = open(WILDOS).read()
+        read = set(re.findall(r"\$\{?([A-Z][A-Z0-9_]+)", script))
+        assigned = set(re.findall(r"^\s*(?:local\s+)?([A-Z][A-Z0-9_]+)=", script, flags=re.M))
+        read -= assigned | {"BASH_SOURCE"}
+        tools = glob.glob(os.path.join(ROOT, "src", "**", "*.*"), recursive=True)  # packages' own tests aside
+        for path in [p for p in tools if "/test/" not in p] + glob.glob(os.path.join(ROOT, "test", "*.py")):
+            if path.endswith((".py", ".cpp", ".h")):
+                text = open(path, errors="replace").read()
+                read |= set(re.findall(r"(?:getenv\(|environ\.get\(|environ\[)\"([A-Z][A-Z0-9_]+)\"", text))
+        self.assertTrue({"WILDOS_JOBS", "DEMO_QUERY", "EXPLORFM_MODEL", "WILDOS_BUILD_DIR"} <= read, read)
+        code, out = wildos("help")
+        self.assertEqual(code, 0)
+        environment = out[out.index("environment"):]
+        self.assertEqual(sorted(v for v in read if not re.search(rf"\b{v}\b", environment)), [])
 
 
 if __name__ == "__main__":
