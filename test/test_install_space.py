@@ -2,7 +2,8 @@
 """The workspace installs into a bare prefix and runs from there: the build's install rules copy every
 package.xml, launch, config, world, model and plugin file, and a ROS environment that sees only that
 prefix (no source tree, no devel space) resolves the launch files' parameters, finds every nodelet and
-planner plugin, and loads each plugin library with all its symbols. Plain unittest; under ctest it
+planner plugin, loads each plugin library with all its symbols, and imports the Python packages
+(wildos_explorfm, wildos_sim, wildos_octomap) that the installed scripts run on. Plain unittest; under ctest it
 writes JUnit XML through rosunit (--gtest_output=xml:FILE). The build folder comes from WILDOS_BUILD_DIR
 (set by CMake), so that the test installs what was just built."""
 import os
@@ -23,9 +24,15 @@ class InstallSpaceTest(unittest.TestCase):
     def setUpClass(cls):
         if not os.path.isfile(os.path.join(BUILD, "cmake_install.cmake")):
             raise RuntimeError(f"WILDOS_BUILD_DIR={BUILD!r} holds no cmake_install.cmake")
-        cls.prefix = tempfile.mkdtemp(prefix="wildos_install_")
-        run = subprocess.run(["cmake", f"-DCMAKE_INSTALL_PREFIX={cls.prefix}", "-P",
-                              os.path.join(BUILD, "cmake_install.cmake")], capture_output=True, text=True)
+        # Staged with DESTDIR under the configured prefix: catkin's Python install (setup.py, run by
+        # catkin_python_setup's install script) writes to the prefix of the configure step and honours
+        # only DESTDIR, so a CMAKE_INSTALL_PREFIX given here would leave the packages outside the prefix.
+        with open(os.path.join(BUILD, "CMakeCache.txt")) as f:
+            configured = next(line.split("=", 1)[1].strip() for line in f if line.startswith("CMAKE_INSTALL_PREFIX:"))
+        cls.root = tempfile.mkdtemp(prefix="wildos_install_")
+        cls.prefix = cls.root + os.path.abspath(configured)
+        run = subprocess.run(["cmake", "-P", os.path.join(BUILD, "cmake_install.cmake")],
+                             env=dict(os.environ, DESTDIR=cls.root), capture_output=True, text=True)
         if run.returncode != 0:
             raise RuntimeError("install failed:\n" + run.stdout[-3000:] + run.stderr[-3000:])
         # Only the prefix and the system's ROS packages: nothing of the source tree or devel space.
@@ -37,7 +44,7 @@ class InstallSpaceTest(unittest.TestCase):
 
     @classmethod
     def tearDownClass(cls):
-        shutil.rmtree(cls.prefix, ignore_errors=True)
+        shutil.rmtree(cls.root, ignore_errors=True)
 
     def ros(self, *args):
         run = subprocess.run(list(args), env=self.env, capture_output=True, text=True, cwd=self.prefix)
@@ -79,6 +86,20 @@ class InstallSpaceTest(unittest.TestCase):
                     path = os.path.join(self.prefix, library.get("path") + ".so")
                     self.assertInPrefix(path)
                     self.assertLoads(path)
+
+    def test_the_python_packages_and_their_scripts_run_from_the_install(self):
+        # The installed modules (the prefix's PYTHONPATH only, run in the prefix), never the source tree's.
+        modules = ["wildos_explorfm.eval_explorfm", "wildos_explorfm.train_explorfm", "wildos_explorfm.export_radio",
+                   "wildos_explorfm.metrics", "wildos_sim.mission_batch", "wildos_octomap.dense_vs_sparse"]
+        code = "import importlib, sys; print('\\n'.join(importlib.import_module(m).__file__ for m in sys.argv[1:]))"
+        for f in self.ros(sys.executable, "-c", code, *modules).split():
+            self.assertInPrefix(f)
+        for package, script in [("wildos_explorfm", "train_explorfm.py"), ("wildos_explorfm", "eval_explorfm.py"),
+                                ("wildos_explorfm", "export_radio.py"), ("wildos_explorfm", "calibrate_tau_sim.py"),
+                                ("wildos_sim", "mission_batch.py"), ("wildos_octomap", "dense_vs_sparse.py")]:
+            path = os.path.join(self.prefix, "lib", package, script)
+            self.assertInPrefix(path)
+            self.assertIn("usage:", self.ros(path, "--help"))
 
     def assertLoads(self, path):
         # In a child with the install's library path: every symbol resolved now (RTLD_NOW).
