@@ -17,6 +17,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(benchmark QUIET)
 
+# The Python package wildos_sim (src/wildos_sim); catkin requires this before catkin_package().
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_sim_core
@@ -85,7 +88,7 @@ install(TARGETS wildos_sim_core sim_node straight_to_goal_node guard_stress
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/mission_batch.py scripts/forgotten_goals.py
+catkin_install_python(PROGRAMS scripts/mission_batch.py scripts/forgotten_goals.py scripts/soak_recorder.py scripts/soak_report.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -101,9 +104,9 @@ if(CATKIN_ENABLE_TESTING)
   # Python unit tests of the scripts; rosunit writes the JUnit file that ctest's wrapper reads.
   set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_mission_batch.xml)
   catkin_run_tests_target("python" "test_mission_batch" "rosunit-test_mission_batch.xml" COMMAND
-    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_mission_batch.py --gtest_output=xml:${xml}")
+    "env PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/src:$PYTHONPATH /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_mission_batch.py --gtest_output=xml:${xml}")
   # soak_report.py's figures and picture on a synthetic soak.csv.
   set(soak_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_soak_report.xml)
   catkin_run_tests_target("python" "test_soak_report" "rosunit-test_soak_report.xml" COMMAND
-    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_soak_report.py --gtest_output=xml:${soak_xml}")
+    "env PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/src:$PYTHONPATH /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_soak_report.py --gtest_output=xml:${soak_xml}")
 endif()

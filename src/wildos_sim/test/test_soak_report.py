@@ -11,8 +11,7 @@ import tempfile
 import unittest
 from contextlib import redirect_stdout
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "scripts"))
-import soak_report  # noqa: E402
+from wildos_sim import soak_report
 
 
 def synthetic_csv(path, driven=2000.0, step=10.0, cut_last_row=False):
