@@ -21,6 +21,7 @@
 
 #include "wildos_core/graph/nav_graph.h"
 #include "scoring_scenes.h"
+#include "strip_graph.h"
 #include "wildos_core/planning/scored_graph_planner.h"
 #include "wildos_core/planning/visual_cost_layer.h"
 #include "wildos_core/synthetic/rolling_map.h"
@@ -216,6 +217,61 @@ BENCHMARK(BM_PlanningGraphFromNavGraph)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
+
+// The soak's case (docs/soak-2km.md): one plan with the shipped scored_graph.yaml
+// parameters on a strip of growing length (100 m, 1 km, 2 km; ~4.5 nodes/m, side
+// frontiers never explored), the robot at the head of the strip and the goal 2.1 km
+// from the start, beyond it. Issue 21 wants the time at 2 km <= 1.3 x that at 100 m.
+ScoredGraphPlannerParams shippedParams() {
+  ScoredGraphPlannerParams p;
+  p.alpha = 20.0;
+  p.epsilon = 0.001;
+  p.s_def = 0.3;
+  p.bin_lookahead = 10.0;
+  p.score_horizon = 10.0;
+  p.distance_weight = 2.0;
+  p.start_radius = 2.0;
+  p.commitment.enabled = true;
+  p.commitment.cost_ratio = 1.2;
+  p.commitment.radius = 10.0;
+  p.commitment.grace_plans = 8;
+  return p;
+}
+
+void BM_PlanStrip(benchmark::State& state) {
+  const double length = static_cast<double>(state.range(0));
+  const StripLayout layout = stripLayout(length, 5);
+  PlanningGraph graph = stripGraph(layout);
+  scoreStrip(graph, 6);
+  const Eigen::Vector2d robot(length - 2.0, 0.0), goal(2100.0, 0.0);
+  ScoredGraphPlanner planner(shippedParams());
+  PlanResult result;
+  for (auto _ : state) {
+    result = planner.plan(graph, robot, goal);
+    benchmark::DoNotOptimize(result.cost);
+  }
+  state.counters["nodes"] = static_cast<double>(graph.numNodes());
+  state.counters["edges"] = static_cast<double>(graph.numEdges());
+  state.counters["frontiers"] = static_cast<double>(graph.numFrontierNodes());
+  state.counters["grid_cells"] =
+      static_cast<double>(planner.coarseGrid().width()) * planner.coarseGrid().height();
+  state.counters["chosen"] = static_cast<double>(result.chosen_frontier.value_or(0));
+}
+BENCHMARK(BM_PlanStrip)->ArgName("metres")->Arg(100)->Arg(1000)->Arg(2000)
+    ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+
+// The nodelet's copy of a graph message into a PlanningGraph (toPlanningGraph), on the
+// same strips.
+void BM_CopyStrip(benchmark::State& state) {
+  const StripLayout layout = stripLayout(static_cast<double>(state.range(0)), 5);
+  for (auto _ : state) {
+    PlanningGraph g = stripGraph(layout);
+    benchmark::DoNotOptimize(g.numEdges());
+  }
+  state.counters["edges"] = static_cast<double>(layout.edges.size());
+}
+BENCHMARK(BM_CopyStrip)->ArgName("metres")->Arg(100)->Arg(1000)->Arg(2000)
+    ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace
 
