@@ -423,6 +423,52 @@ TEST(CoarseGrid, TheRoutePointLiesOnAShortestWayOnRandomLayouts) {
   EXPECT_GT(checked, 100);
 }
 
+// way() is the planner's one pass for d~ and the route point of a frontier node:
+// it must give bit for bit what safeDistance and routePoint give apart, or the
+// planner's choices would change.
+TEST(CoarseGrid, TheWayIsExactlySafeDistanceAndRoutePointOnRandomLayouts) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> coord(-40.0, 40.0);
+  std::uniform_real_distribution<float> offset(-5.0f, 5.0f);
+  int finite = 0, infinite = 0;
+  for (int layout = 0; layout < 40; ++layout) {
+    const PlanningGraph g = randomLayout(rng, 40, 25.0, 6.0);
+    CoarseGrid grid;
+    grid.build(g);
+    EXPECT_TRUE(std::isinf(grid.way(g.node(0).frontier_points, 5.0).distance));  // no search yet
+    const Eigen::Vector2d goal(coord(rng), coord(rng));  // inside and outside the grid
+    grid.computeDistances(goal);
+    for (int k = 0; k < 60; ++k) {
+      std::vector<Eigen::Vector2f> points;
+      if (k < static_cast<int>(g.numNodes())) {
+        points = g.node(static_cast<NodeIndex>(k)).frontier_points;
+      } else {
+        const Eigen::Vector2f c(coord(rng), coord(rng));
+        for (int m = 0; m < 1 + k % 5; ++m) points.push_back(c + Eigen::Vector2f(offset(rng), offset(rng)));
+      }
+      if (k % 7 == 0) points.push_back(Eigen::Vector2f(NAN, 0.0f));  // skipped by both
+      for (double lookahead : {0.0, 3.0, 10.0, 40.0}) {
+        const CoarseGrid::Way way = grid.way(points, lookahead);
+        const double d = grid.safeDistance(points);
+        EXPECT_EQ(way.distance, d) << "layout " << layout << " set " << k;
+        if (lookahead <= 0.0) {
+          EXPECT_FALSE(way.route_point.has_value());
+          continue;
+        }
+        const auto along = grid.routePoint(points, lookahead);
+        ASSERT_EQ(way.route_point.has_value(), along.has_value()) << "layout " << layout;
+        if (along) {
+          EXPECT_EQ(way.route_point->x(), along->x());
+          EXPECT_EQ(way.route_point->y(), along->y());
+        }
+        (std::isfinite(d) ? finite : infinite)++;
+      }
+    }
+  }
+  EXPECT_GT(finite, 1000);
+  EXPECT_GT(infinite, 10);
+}
+
 TEST(CoarseGrid, NoRoutePointWithoutAWay) {
   CoarseGrid grid;
   EXPECT_FALSE(grid.routePoint({Eigen::Vector2f(1.0f, 1.0f)}, 5.0).has_value());  // no search yet

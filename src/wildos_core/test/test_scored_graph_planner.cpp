@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -10,6 +11,7 @@
 #include "wildos_core/planning/scored_graph_planner.h"
 #include "wildos_core/planning/visual_cost_layer.h"
 #include "wildos_core/synthetic/synthetic_scene.h"
+#include "strip_graph.h"
 
 using namespace wildos;
 
@@ -483,6 +485,61 @@ TEST(ScoredGraphPlanner, ABinLookaheadScoresTheWayRoundABarrierNotTheStraightHea
   EXPECT_LE(e->bin, 6);
   EXPECT_NEAR(e->score, 0.9, 1e-6);
   EXPECT_EQ(r.chosen_frontier, NodeId(100));
+}
+
+// The planner takes d~ and the route point of every frontier in one pass of the grid
+// (CoarseGrid::way). Its auxiliary edges, and so its choice, must be exactly those of
+// the separate safeDistance / routePoint calls it made before, on graphs of the soak's
+// kind, for goals inside and outside the grid, with and without a bin lookahead.
+TEST(ScoredGraphPlanner, ItsFrontierEdgesAreExactlyTheGridsSafeDistanceAndRouteOnStripGraphs) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int edges = 0, finite = 0, bent = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const double length = 40.0 + 160.0 * unit(rng);
+    PlanningGraph g = stripGraph(stripLayout(length, 100u + trial));
+    scoreStrip(g, 200u + trial);
+    ScoredGraphPlannerParams params;
+    params.bin_lookahead = trial % 3 == 0 ? 0.0 : 10.0;
+    params.score_horizon = 10.0;
+    params.distance_weight = 2.0;
+    params.start_radius = 2.0;
+    // Ahead beyond the strip, beside it, or inside it.
+    const Eigen::Vector2d goal = trial % 4 == 0 ? Eigen::Vector2d(length * unit(rng), 40.0 * unit(rng) - 20.0)
+                                                : Eigen::Vector2d(length + 300.0 * unit(rng), 200.0 * unit(rng) - 100.0);
+    ScoredGraphPlanner planner(params);
+    const PlanResult r = planner.plan(g, Eigen::Vector2d(length - 2.0, 0.0), goal);
+    ASSERT_EQ(r.frontier_edges.size(), g.numFrontierNodes());
+    const CoarseGrid& grid = planner.coarseGrid();
+    ASSERT_TRUE(grid.hasDistances());
+    for (const FrontierEdge& e : r.frontier_edges) {
+      const NodeIndex i = *g.indexOf(e.id);
+      const PlanningNode& v = g.node(i);
+      Eigen::Vector2d heading = goal - v.position;
+      if (params.bin_lookahead > 0.0 && !v.frontier_points.empty())
+        if (const auto along = grid.routePoint(v.frontier_points, params.bin_lookahead))
+          if ((*along - v.position).norm() > 1e-6) heading = *along - v.position;
+      const int bin = g.headingBin(heading);
+      bent += bin != g.headingBin(goal - v.position);
+      const double d = grid.safeDistance(g, i);
+      EXPECT_EQ(e.bin, bin) << "trial " << trial << " node " << e.id;
+      EXPECT_EQ(e.safe_distance, d) << "trial " << trial << " node " << e.id;
+      const float* s = g.scores(i);
+      const double score = s ? std::clamp(double(s[bin]), 0.0, 1.0) : params.s_def;
+      EXPECT_EQ(e.score, score);
+      const double z = 1.0 - params.alpha * std::log(score + params.epsilon);
+      if (std::isfinite(d)) {
+        EXPECT_DOUBLE_EQ(e.cost, 2.0 * d + (z - 1.0) * std::min(d, 10.0));
+        ++finite;
+      }
+      ++edges;
+    }
+    EXPECT_TRUE(r.status == PlanStatus::kApproximateSolution || r.status == PlanStatus::kExactSolution)
+        << toString(r.status);
+  }
+  EXPECT_GT(edges, 1000);
+  EXPECT_GT(finite, 1000);
+  EXPECT_GT(bent, 20);  // the route point mattered for some bins
 }
 
 TEST(ScoredGraphPlanner, AgreesWithANaiveDijkstraOnRandomGraphs) {

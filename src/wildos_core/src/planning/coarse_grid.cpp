@@ -335,11 +335,10 @@ double CoarseGrid::safeDistance(const PlanningGraph& graph, NodeIndex index) con
   return pointDistance(v.position, std::numeric_limits<double>::infinity());
 }
 
-std::optional<Eigen::Vector2d> CoarseGrid::routePoint(const std::vector<Eigen::Vector2f>& points,
-                                                      double lookahead) const {
+double CoarseGrid::bestCell(const std::vector<Eigen::Vector2f>& points, size_t& cell) const {
   double best = std::numeric_limits<double>::infinity();
-  size_t cell = 0;
-  if (!has_distances_) return std::nullopt;
+  cell = 0;
+  if (!has_distances_) return best;
   for (const Eigen::Vector2f& p : points) {
     if (!p.allFinite()) continue;
     size_t c = 0;
@@ -349,7 +348,25 @@ std::optional<Eigen::Vector2d> CoarseGrid::routePoint(const std::vector<Eigen::V
       cell = c;
     }
   }
-  if (!std::isfinite(best)) return std::nullopt;
+  return best;
+}
+
+std::optional<Eigen::Vector2d> CoarseGrid::routePoint(const std::vector<Eigen::Vector2f>& points,
+                                                      double lookahead) const {
+  size_t cell = 0;
+  if (!std::isfinite(bestCell(points, cell))) return std::nullopt;
+  return walk(cell, lookahead);
+}
+
+CoarseGrid::Way CoarseGrid::way(const std::vector<Eigen::Vector2f>& points, double lookahead) const {
+  Way out;
+  size_t cell = 0;
+  out.distance = bestCell(points, cell);
+  if (lookahead > 0.0 && std::isfinite(out.distance)) out.route_point = walk(cell, lookahead);
+  return out;
+}
+
+Eigen::Vector2d CoarseGrid::walk(size_t cell, double lookahead) const {
   const auto centre = [&](size_t c) {
     const int s = stride_;
     return cellCenter(static_cast<int>(c % s) - 1, static_cast<int>(c / s) - 1);

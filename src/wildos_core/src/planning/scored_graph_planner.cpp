@@ -174,13 +174,20 @@ void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::V
     FrontierEdge e;
     e.id = v.id;
     Eigen::Vector2d heading = goal - v.position;
-    if (params_.bin_lookahead > 0.0 && !v.frontier_points.empty())
-      if (const auto along = grid_.routePoint(v.frontier_points, params_.bin_lookahead))
-        if ((*along - v.position).norm() > 1e-6) heading = *along - v.position;
+    // d~ and the route point in one pass over the frontier points (they search the
+    // same cells): this loop runs over every frontier ever left open, so it grows with
+    // the distance driven.
+    if (!v.frontier_points.empty()) {
+      const CoarseGrid::Way way = grid_.way(v.frontier_points, params_.bin_lookahead);
+      if (way.route_point && (*way.route_point - v.position).norm() > 1e-6)
+        heading = *way.route_point - v.position;
+      e.safe_distance = way.distance;
+    } else {
+      e.safe_distance = grid_.safeDistance(graph, i);
+    }
     e.bin = graph.headingBin(heading);
     e.score = scoreOf(graph, i, e.bin);
     e.z = z(e.score);
-    e.safe_distance = grid_.safeDistance(graph, i);
     e.blacklisted = isBlacklisted(v.id);
     e.cost = e.blacklisted ? kInf : exitCost(e.z, e.safe_distance);
     // A frontier node that joins the goal directly keeps that exact exit.

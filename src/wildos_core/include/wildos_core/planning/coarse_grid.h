@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -83,6 +84,16 @@ class CoarseGrid {
   std::optional<Eigen::Vector2d> routePoint(const std::vector<Eigen::Vector2f>& points,
                                             double lookahead) const;
 
+  // safeDistance(points) and, when lookahead > 0, routePoint(points, lookahead) in one
+  // pass over the points: the planner needs both for every frontier node, and both
+  // search the same 3x3 neighbourhoods for the same best cell. Bit-identical to the
+  // two calls (test_coarse_grid checks it on random layouts).
+  struct Way {
+    double distance = std::numeric_limits<double>::infinity();
+    std::optional<Eigen::Vector2d> route_point;  // none when lookahead <= 0 or no way
+  };
+  Way way(const std::vector<Eigen::Vector2f>& points, double lookahead) const;
+
   const CoarseGridParams& params() const { return params_; }
   int width() const { return width_; }
   int height() const { return height_; }
@@ -105,6 +116,10 @@ class CoarseGrid {
   // d~ of one point (+inf when it cannot beat `best`); `cell`, when given, gets the
   // padded index of the cell its way starts in.
   double pointDistance(const Eigen::Vector2d& p, double best, size_t* cell = nullptr) const;
+  // The best point's d~ and the padded index of the cell its way starts in.
+  double bestCell(const std::vector<Eigen::Vector2f>& points, size_t& cell) const;
+  // The steepest-descent walk of routePoint from `cell`.
+  Eigen::Vector2d walk(size_t cell, double lookahead) const;
   void rasteriseExplored(const PlanningGraph& graph);
   void markVisuallyBlocked();
   void openVisualGoalRegion(const Eigen::Vector2d& goal);
