@@ -261,16 +261,16 @@ BENCHMARK(BM_PlanStrip)->ArgName("metres")->Arg(100)->Arg(1000)->Arg(2000)
     ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 
 // The nodelet's copy of a graph message into a PlanningGraph (toPlanningGraph), on the
-// same strips.
+// same strips; bulk 1: the edges by PlanningGraph::addEdges (now), 0: by addEdge (before).
 void BM_CopyStrip(benchmark::State& state) {
   const StripLayout layout = stripLayout(static_cast<double>(state.range(0)), 5);
   for (auto _ : state) {
-    PlanningGraph g = stripGraph(layout);
+    PlanningGraph g = stripGraph(layout, PlanningGraph::kDefaultNumBins, state.range(1) != 0);
     benchmark::DoNotOptimize(g.numEdges());
   }
   state.counters["edges"] = static_cast<double>(layout.edges.size());
 }
-BENCHMARK(BM_CopyStrip)->ArgName("metres")->Arg(100)->Arg(1000)->Arg(2000)
+BENCHMARK(BM_CopyStrip)->ArgNames({"metres", "bulk"})->ArgsProduct({{100, 1000, 2000}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 
 }  // namespace

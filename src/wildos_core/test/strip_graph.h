@@ -69,14 +69,23 @@ inline StripLayout stripLayout(double length, unsigned seed, double nodes_per_me
   return out;
 }
 
-// The copy the planner nodelet makes of every graph message (toPlanningGraph).
-inline PlanningGraph stripGraph(const StripLayout& layout, int n_bins = PlanningGraph::kDefaultNumBins) {
+// The copy the planner nodelet makes of every graph message (toPlanningGraph): with
+// bulk, as it does now (addEdges); without, as it did (addEdge edge by edge).
+inline PlanningGraph stripGraph(const StripLayout& layout, int n_bins = PlanningGraph::kDefaultNumBins,
+                                bool bulk = true) {
   PlanningGraph g(n_bins);
   g.reserve(layout.nodes.size());
   for (const StripNode& v : layout.nodes)
     g.addNode(v.id, v.position, v.explored_radius, v.frontier, v.frontier_points);
-  for (const StripEdge& e : layout.edges)
-    if (g.indexOf(e.a) && g.indexOf(e.b)) g.addEdge(e.a, e.b, e.cost);
+  if (bulk) {
+    std::vector<PlanningGraph::IdEdge> edges;
+    edges.reserve(layout.edges.size());
+    for (const StripEdge& e : layout.edges) edges.push_back({e.a, e.b, e.cost});
+    g.addEdges(edges);
+  } else {
+    for (const StripEdge& e : layout.edges)
+      if (g.indexOf(e.a) && g.indexOf(e.b)) g.addEdge(e.a, e.b, e.cost);
+  }
   return g;
 }
 

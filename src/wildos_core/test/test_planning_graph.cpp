@@ -233,3 +233,64 @@ TEST(PlanningGraph, LooksUpDenseAndSparseIdsAlike) {
   EXPECT_EQ(g.edges(*g.indexOf(0))[0].to, *g.indexOf(4000000000u));
   EXPECT_EQ(g.numEdges(), 2u);
 }
+
+// addEdges is the planner nodelet's copy of a message's edges: the same adjacency, in
+// the same order (the searches break ties by it), as addEdge edge by edge, with the
+// edges that name an unknown node skipped as the nodelet skipped them.
+TEST(PlanningGraph, AddEdgesBuildsExactlyWhatAddEdgeOneByOneBuilds) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 5 + static_cast<int>(unit(rng) * 200);
+    PlanningGraph one, bulk;
+    std::vector<NodeId> ids;
+    for (int i = 0; i < n; ++i) {
+      // Dense ids, and some far beyond them (the sparse table).
+      const NodeId id = unit(rng) < 0.1 ? NodeId(5000000 + i) : NodeId(3 * i + 1);
+      ids.push_back(id);
+      const Eigen::Vector2d p(100.0 * unit(rng), 100.0 * unit(rng));
+      one.addNode(id, p, 2.0f, false);
+      bulk.addNode(id, p, 2.0f, false);
+    }
+    one.addEdge(ids[0], ids[1], 1.0f);  // a list that is not empty before
+    bulk.addEdge(ids[0], ids[1], 1.0f);
+    std::vector<PlanningGraph::IdEdge> edges;
+    size_t unknown = 0;
+    for (int k = 0, m = static_cast<int>(unit(rng) * 6 * n); k < m; ++k) {
+      const NodeId a = ids[static_cast<size_t>(unit(rng) * n)];
+      NodeId b = ids[static_cast<size_t>(unit(rng) * n)];
+      if (a == b) continue;
+      if (unit(rng) < 0.05) {
+        b = NodeId(900000 + k);  // a node the message does not carry
+        ++unknown;
+      }
+      edges.push_back({a, b, static_cast<float>(10.0 * unit(rng))});
+    }
+    for (const PlanningGraph::IdEdge& e : edges)
+      if (one.indexOf(e.a) && one.indexOf(e.b)) one.addEdge(e.a, e.b, e.cost);
+    EXPECT_EQ(bulk.addEdges(edges), unknown);
+    ASSERT_EQ(bulk.numEdges(), one.numEdges());
+    for (NodeIndex i = 0; i < one.numNodes(); ++i) {
+      ASSERT_EQ(bulk.edges(i).size(), one.edges(i).size()) << "trial " << trial;
+      for (size_t k = 0; k < one.edges(i).size(); ++k) {
+        EXPECT_EQ(bulk.edges(i)[k].to, one.edges(i)[k].to);
+        EXPECT_EQ(bulk.edges(i)[k].cost, one.edges(i)[k].cost);
+      }
+    }
+  }
+}
+
+TEST(PlanningGraph, AddEdgesRefusesABadEdgeAndThenAddsNone) {
+  PlanningGraph g;
+  g.addNode(1, {0.0, 0.0}, 1.0f, false);
+  g.addNode(2, {1.0, 0.0}, 1.0f, false);
+  g.addNode(3, {2.0, 0.0}, 1.0f, false);
+  EXPECT_THROW(g.addEdges({{1, 2, 1.0f}, {2, 2, 1.0f}}), std::invalid_argument);
+  EXPECT_THROW(g.addEdges({{1, 2, 1.0f}, {2, 3, -1.0f}}), std::invalid_argument);
+  EXPECT_THROW(g.addEdges({{1, 2, 1.0f}, {2, 3, std::numeric_limits<float>::quiet_NaN()}}),
+               std::invalid_argument);
+  EXPECT_EQ(g.numEdges(), 0u);
+  EXPECT_EQ(g.addEdges({{1, 2, 1.0f}, {2, 7, 1.0f}, {2, 3, 0.5f}}), 1u);
+  EXPECT_EQ(g.numEdges(), 2u);
+  EXPECT_EQ(g.edges(1).size(), 2u);
+}

@@ -39,8 +39,10 @@ wildos::PlanningGraph toPlanningGraph(const wildos_msgs::NavGraph& msg, int n_bi
     graph.addNode(n.id, {n.position.x, n.position.y}, n.explored_radius, n.is_frontier,
                   std::move(points));
   }
-  for (const auto& e : msg.edges)
-    if (graph.indexOf(e.source) && graph.indexOf(e.target)) graph.addEdge(e.source, e.target, e.cost);
+  std::vector<wildos::PlanningGraph::IdEdge> edges;
+  edges.reserve(msg.edges.size());
+  for (const auto& e : msg.edges) edges.push_back({e.source, e.target, e.cost});
+  graph.addEdges(edges);  // edges naming an unknown node are skipped, as before
   return graph;
 }
 

@@ -12,7 +12,6 @@ namespace {
 // Bucket size of the nearest-node index: about the node spacing of a navigation
 // graph (r^f_max), so a query near the graph touches a handful of buckets.
 constexpr double kIndexCellSize = 4.0;
-constexpr NodeIndex kNoIndex = std::numeric_limits<NodeIndex>::max();
 
 }  // namespace
 
@@ -106,6 +105,38 @@ void PlanningGraph::addEdge(NodeId a, NodeId b, float cost) {
   ++num_edges_;
 }
 
+size_t PlanningGraph::addEdges(const std::vector<IdEdge>& edges) {
+  edge_ends_.clear();
+  edge_ends_.reserve(edges.size());
+  std::vector<uint32_t> degree(nodes_.size(), 0);
+  size_t skipped = 0;
+  for (const IdEdge& e : edges) {
+    const std::optional<NodeIndex> ia = indexOf(e.a), ib = indexOf(e.b);
+    if (!ia || !ib) {
+      ++skipped;
+      edge_ends_.emplace_back(kNoIndex, kNoIndex);
+      continue;
+    }
+    if (*ia == *ib) throw std::invalid_argument("PlanningGraph: self loop at " + std::to_string(e.a));
+    if (!std::isfinite(e.cost) || e.cost < 0.0f)
+      throw std::invalid_argument("PlanningGraph: edge " + std::to_string(e.a) + "-" +
+                                  std::to_string(e.b) + " has an invalid cost");
+    edge_ends_.emplace_back(*ia, *ib);
+    ++degree[*ia];
+    ++degree[*ib];
+  }
+  for (size_t i = 0; i < nodes_.size(); ++i)
+    if (degree[i] > 0) adjacency_[i].reserve(adjacency_[i].size() + degree[i]);
+  for (size_t k = 0; k < edges.size(); ++k) {
+    const auto [ia, ib] = edge_ends_[k];
+    if (ia == kNoIndex) continue;
+    adjacency_[ia].push_back({ib, edges[k].cost});
+    adjacency_[ib].push_back({ia, edges[k].cost});
+    ++num_edges_;
+  }
+  return skipped;
+}
+
 void PlanningGraph::setScores(NodeId id, const std::vector<float>& scores, float distance) {
   const NodeIndex index = requireIndex(id);
   if (static_cast<int>(scores.size()) != n_bins_)
@@ -141,8 +172,7 @@ void PlanningGraph::clearScores(NodeId id) {
   score_slot_[index] = -1;
 }
 
-std::optional<NodeIndex> PlanningGraph::indexOf(NodeId id) const {
-  if (id < index_by_id_.size() && index_by_id_[id] != kNoIndex) return index_by_id_[id];
+std::optional<NodeIndex> PlanningGraph::sparseIndexOf(NodeId id) const {
   if (sparse_index_.empty()) return std::nullopt;
   const auto it = sparse_index_.find(id);
   if (it == sparse_index_.end()) return std::nullopt;

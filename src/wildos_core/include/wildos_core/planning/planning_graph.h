@@ -5,8 +5,10 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -55,6 +57,19 @@ class PlanningGraph {
   // or not finite.
   void addEdge(NodeId a, NodeId b, float cost);
 
+  // One edge of a graph message, by node ids.
+  struct IdEdge {
+    NodeId a, b;
+    float cost;
+  };
+  // The edges of a whole graph (each undirected edge once), in order, as addEdge one by
+  // one would add them; edges that name an unknown node are skipped, and their count is
+  // returned. Every edge is checked before any is added, so a throw (a self loop, a cost
+  // that is negative or not finite) adds none; each node's list is then reserved at its
+  // final size. Why: the planner copies every graph message, and per-edge look-ups and
+  // reallocations were most of that copy's time (docs/soak-2km.md).
+  size_t addEdges(const std::vector<IdEdge>& edges);
+
   // S_t(v) = [s^(0) .. s^(N_bins-1)] and D_t(v) of node `id` (D may be +inf, as
   // Algorithm 8 sets it for never-projected frontiers). Replaces earlier scores.
   // Throws std::invalid_argument on an unknown id, scores.size() != numBins(), a score
@@ -71,7 +86,11 @@ class PlanningGraph {
   const PlanningNode& node(NodeIndex index) const { return nodes_[index]; }
   const std::vector<PlanningEdge>& edges(NodeIndex index) const { return adjacency_[index]; }
   const std::vector<NodeIndex>& frontierIndices() const { return frontier_indices_; }
-  std::optional<NodeIndex> indexOf(NodeId id) const;
+  std::optional<NodeIndex> indexOf(NodeId id) const {
+    // Inline: the dense table answers the navigation graph's ids.
+    if (id < index_by_id_.size() && index_by_id_[id] != kNoIndex) return index_by_id_[id];
+    return sparseIndexOf(id);
+  }
 
   bool hasScores(NodeIndex index) const { return score_slot_[index] >= 0; }
   // The N_bins scores of a node, or nullptr when it is unscored.
@@ -91,7 +110,10 @@ class PlanningGraph {
   void nodesWithin(const Eigen::Vector2d& p, double radius, std::vector<NodeIndex>& out) const;
 
  private:
+  static constexpr NodeIndex kNoIndex = std::numeric_limits<NodeIndex>::max();
+  std::optional<NodeIndex> sparseIndexOf(NodeId id) const;
   NodeIndex requireIndex(NodeId id) const;
+  std::vector<std::pair<NodeIndex, NodeIndex>> edge_ends_;  // scratch of addEdges
   bool insertId(NodeId id, NodeIndex index);
 
   int n_bins_;
