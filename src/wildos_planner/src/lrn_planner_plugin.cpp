@@ -58,6 +58,7 @@ void LrnPlannerPlugin::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& map
 }
 
 void LrnPlannerPlugin::setProblem(const PlanningProblem& problem) { problem_ = problem; }
+void LrnPlannerPlugin::setProblem(PlanningProblem&& problem) { problem_ = std::move(problem); }
 
 PlannerStatus LrnPlannerPlugin::solve(const TerminationCondition& done) {
   std::lock_guard<std::mutex> lock(mutex_);

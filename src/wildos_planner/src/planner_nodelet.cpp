@@ -393,6 +393,9 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   }
   problem.blacklist_radius = blacklist_radius_;
 
+  // What the status needs of the problem after solve() has taken its graph over.
+  const Eigen::Vector2d problem_goal = problem.goal;
+  const size_t frontier_nodes = problem.graph.numFrontierNodes();
   PlannerStatus result = PlannerStatus::kInvalidProblem;
   if (!finite(robot)) {
     NODELET_ERROR_THROTTLE(kThrottle, "the graph's robot position is not finite; holding");
@@ -402,16 +405,16 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
                            problem.goal.x(), problem.goal.y(), (problem.goal - robot).norm() / 1e3,
                            max_goal_distance_ / 1e3);
   } else {
-    result = solve(problem, max_planning_time_);
+    result = solve(std::move(problem), max_planning_time_);
   }
   status.goal_source = wildos::toString(goal.kind);  // the estimate's own source is in the decision
-  status.goal = point(problem.goal);
+  status.goal = point(problem_goal);
   const PlannerData data = planner_->plannerData();
   status.status = statusName(result);
   status.cost = data.cost;
   status.has_chosen_frontier = data.has_chosen_frontier;
   status.chosen_frontier = data.chosen_frontier;
-  status.frontier_nodes = static_cast<uint32_t>(problem.graph.numFrontierNodes());
+  status.frontier_nodes = static_cast<uint32_t>(frontier_nodes);
 
   wildos::DecisionRecord decision;
   nav_msgs::Path path;
@@ -429,7 +432,7 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
     local_goal.pose.position = point(planner_->localGoal());
     decision.blacklisted = updateBlacklist(data, robot, graph.header.stamp);
   } else if (result == PlannerStatus::kGoalReached) {
-    local_goal.pose.position = point(problem.goal);
+    local_goal.pose.position = point(problem_goal);
   } else {
     NODELET_WARN_THROTTLE(kThrottle, "planner '%s': %s (%u frontier nodes, %zu blacklisted); holding",
                           planner_name_.c_str(), status.status.c_str(), status.frontier_nodes,
@@ -455,13 +458,13 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   decision.robot = robot;
-  decision.goal = problem.goal;
+  decision.goal = problem_goal;
   decision.local_goal = Eigen::Vector2d(local_goal.pose.position.x, local_goal.pose.position.y);
   decision.goal_source = goal.source;
   decision.status = status.status;
   decision.planning_time_ms = status.planning_time_ms;
   recordDecision(decision, data, graph.header);
-  if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data, problem.goal, decision);
+  if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data, problem_goal, decision);
   path_pub_.publish(boost::make_shared<nav_msgs::Path>(std::move(path)));
   publish(std::move(status), local_goal);
 }
@@ -507,8 +510,8 @@ void PlannerNodelet::recordDecision(wildos::DecisionRecord& d, const PlannerData
   decision_pub_.publish(m);
 }
 
-PlannerStatus PlannerNodelet::solve(const PlanningProblem& problem, double max_time) {
-  planner_->setProblem(problem);
+PlannerStatus PlannerNodelet::solve(PlanningProblem&& problem, double max_time) {
+  planner_->setProblem(std::move(problem));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_time);
   return planner_->solve([deadline] { return std::chrono::steady_clock::now() > deadline; });
 }

@@ -36,6 +36,7 @@ void ScoredGraphPlannerPlugin::configure(const wildos::ScoredGraphPlannerParams&
 }
 
 void ScoredGraphPlannerPlugin::setProblem(const PlanningProblem& problem) { problem_ = problem; }
+void ScoredGraphPlannerPlugin::setProblem(PlanningProblem&& problem) { problem_ = std::move(problem); }
 
 PlannerStatus ScoredGraphPlannerPlugin::solve(const TerminationCondition& done) {
   if (!planner_) configure({});

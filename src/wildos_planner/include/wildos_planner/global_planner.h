@@ -81,6 +81,9 @@ class GlobalPlanner {
   // Reads the planner's parameters from its private namespace.
   virtual void initialize(const std::string& name, const ros::NodeHandle& private_nh) = 0;
   virtual void setProblem(const PlanningProblem& problem) = 0;
+  // The same, taking the problem over: the nodelet hands each plan's graph to the
+  // planner this way rather than copy it a second time (docs/soak-2km.md).
+  virtual void setProblem(PlanningProblem&& problem) { setProblem(static_cast<const PlanningProblem&>(problem)); }
   virtual PlannerStatus solve(const TerminationCondition& done) = 0;
   // Robot position first; empty without a solution.
   virtual const std::vector<Eigen::Vector2d>& solutionPath() const = 0;

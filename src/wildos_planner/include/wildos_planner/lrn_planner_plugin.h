@@ -20,6 +20,7 @@ class LrnPlannerPlugin : public GlobalPlanner {
  public:
   void initialize(const std::string& name, const ros::NodeHandle& private_nh) override;
   void setProblem(const PlanningProblem& problem) override;
+  void setProblem(PlanningProblem&& problem) override;
   PlannerStatus solve(const TerminationCondition& done) override;
   const std::vector<Eigen::Vector2d>& solutionPath() const override { return path_; }
   Eigen::Vector2d localGoal() const override { return local_goal_; }

@@ -58,7 +58,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void plan(const wildos_msgs::NavGraph& graph,
             const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins);
-  PlannerStatus solve(const PlanningProblem& problem, double max_time);
+  // Takes the problem over (its graph goes to the planner, not copied).
+  PlannerStatus solve(PlanningProblem&& problem, double max_time);
   // The frontier nodes blacklisted now (none while the robot makes progress).
   std::vector<wildos::NodeId> updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot,
                                              const ros::Time& now);

@@ -14,6 +14,7 @@ class ScoredGraphPlannerPlugin : public GlobalPlanner {
  public:
   void initialize(const std::string& name, const ros::NodeHandle& private_nh) override;
   void setProblem(const PlanningProblem& problem) override;
+  void setProblem(PlanningProblem&& problem) override;
   PlannerStatus solve(const TerminationCondition& done) override;
   const std::vector<Eigen::Vector2d>& solutionPath() const override { return result_.path; }
   Eigen::Vector2d localGoal() const override { return result_.local_goal; }
