@@ -273,6 +273,33 @@ void BM_CopyStrip(benchmark::State& state) {
 BENCHMARK(BM_CopyStrip)->ArgNames({"metres", "bulk"})->ArgsProduct({{100, 1000, 2000}, {0, 1}})
     ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
 
+// What the planner nodelet does per graph message on the strips, in the planner's core:
+// copy the message into a PlanningGraph, hand it to the plugin, plan. before 1: the
+// edges one by one (addEdge) and the plugin's second deep copy (setProblem took a const
+// reference); before 0: addEdges and a move. Both plan with this build's planner.
+void BM_MessageStrip(benchmark::State& state) {
+  const double length = static_cast<double>(state.range(0));
+  const bool before = state.range(1) != 0;
+  const StripLayout layout = stripLayout(length, 5);
+  const Eigen::Vector2d robot(length - 2.0, 0.0), goal(2100.0, 0.0);
+  ScoredGraphPlanner planner(shippedParams());
+  PlanningGraph held;  // the plugin's problem_.graph
+  PlanResult result;
+  for (auto _ : state) {
+    PlanningGraph graph = stripGraph(layout, PlanningGraph::kDefaultNumBins, !before);
+    scoreStrip(graph, 6);
+    if (before)
+      held = graph;
+    else
+      held = std::move(graph);
+    result = planner.plan(held, robot, goal);
+    benchmark::DoNotOptimize(result.cost);
+  }
+  state.counters["chosen"] = static_cast<double>(result.chosen_frontier.value_or(0));
+}
+BENCHMARK(BM_MessageStrip)->ArgNames({"metres", "before"})->ArgsProduct({{100, 1000, 2000}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+
 }  // namespace
 
 BENCHMARK_MAIN();
