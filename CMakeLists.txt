@@ -86,7 +86,7 @@ if(CATKIN_ENABLE_TESTING)
       "env ${env} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${name}.py --gtest_output=xml:${xml}")
   endfunction()
   wildos_python_test(test_mission_launch)     # ExploRFM only for planners that read vision; world paths
-  wildos_python_test(test_wildos_script PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/src/wildos_sim/src)  # ./wildos: jobs, paths, worlds, model files
+  wildos_python_test(test_wildos_script PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/../wildos_sim/src:$PYTHONPATH)  # ./wildos: jobs, paths, worlds, model files
   wildos_python_test(test_setup_packages)     # ./wildos setup's list is exactly what is used
   wildos_python_test(test_install_space WILDOS_BUILD_DIR=${CMAKE_BINARY_DIR})  # runs from an install prefix
   foreach(t test_navgraph_pipeline test_navgraph_bad_input test_navgraph_persistence test_sim_mission

@@ -55,6 +55,7 @@ approach_progress: 0.2   # [m] on the ground plane
 # Inputs
 fixed_frame: map         # the VisionMaps poses' frame; the LiDAR cloud is transformed into it
 mask_threshold: 128      # object mask pixels >= this are the object (255 = object)
+log_period: 5.0          # [s] a refused input's line repeats at most this often, per kind (wall time)
 max_cloud_age: 0.5       # [s] a cloud further than this from the vision maps' stamp is not used
 
 # Display

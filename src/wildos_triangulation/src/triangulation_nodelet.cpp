@@ -57,6 +57,9 @@ void TriangulationNodelet::onInit() {
   pnh.param("outlier_angle", p.outlier_angle, p.outlier_angle);
   pnh.param("angular_noise", p.angular_noise, p.angular_noise);
   pnh.param("seed", seed, seed);
+  double log_period = 5.0;
+  pnh.param("log_period", log_period, log_period);
+  throttle_ = wildos::LogThrottle(std::max(0.0, log_period));
   pnh.param("estimator", estimator, estimator);
   pnh.param("lidar_fix_agreement", lidar.agreement, lidar.agreement);
   pnh.param("lidar_sigma_floor", lidar.sigma_floor, lidar.sigma_floor);

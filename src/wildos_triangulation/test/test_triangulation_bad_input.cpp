@@ -245,7 +245,7 @@ TEST_F(TriangulationBadInput, RefusesBadInputThenTriangulatesAndLocalisesWithLid
     tick();
     send({bad_views[i]});
     EXPECT_TRUE(processedSince(processed)) << "bad view " << i << " never reached the nodelet";
-    EXPECT_TRUE(lineSince(lines, "skipping that camera")) << "bad view " << i << " was not refused with a line";
+    EXPECT_TRUE(lineSince(lines, "1 of 1 cameras refused")) << "bad view " << i << " was not refused with a line";
   }
   size_t lines = lines_.size(), processed = processed_;
   tick();

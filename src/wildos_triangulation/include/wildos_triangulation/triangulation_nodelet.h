@@ -75,7 +75,7 @@ class TriangulationNodelet : public nodelet::Nodelet {
   std::string source_;                         // what the published goal came from
   std::optional<Eigen::Vector3d> published_goal_;  // the last one, until a reset
   std::optional<wildos::EstimateEvidence> published_evidence_;
-  wildos::LogThrottle throttle_{5.0};          // per camera and reason
+  wildos::LogThrottle throttle_{5.0};          // ~log_period; per kind of refused input
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
