@@ -8,7 +8,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs rosgraph_msgs tf2_ros wildos_msgs wildos_core)
+  roscpp nodelet pluginlib geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs rosgraph_msgs tf2_msgs tf2_ros
+  wildos_msgs wildos_core)
 find_package(Eigen3 REQUIRED)
 catkin_package()
 include_directories(${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -51,6 +52,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_planner_bad_input ${catkin_LIBRARIES})
   add_rostest_gtest(test_scored_mission test/scored_mission_fence.test test/test_scored_mission.cpp)
   target_link_libraries(test_scored_mission ${catkin_LIBRARIES})
+  # Faults the simulator injects (~fault) into a closed-loop mission, one rostest each.
+  add_rostest_gtest(test_fault_mission test/fault_camera_silent.test test/test_fault_mission.cpp)
+  target_link_libraries(test_fault_mission ${catkin_LIBRARIES})
+  add_dependencies(test_fault_mission ${catkin_EXPORTED_TARGETS})
+  foreach(f tf_missing clock_back malformed)
+    add_rostest(test/fault_${f}.test DEPENDENCIES test_fault_mission)
+  endforeach()
   # The whole stack in one manager on a short object search, and the zero-copy checks: its
   # probe nodelet (test/zero_copy_probe_plugins.xml, exported in package.xml) is test-only.
   add_library(wildos_zero_copy_probe EXCLUDE_FROM_ALL test/zero_copy_probe.cpp)
@@ -58,6 +66,16 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(tests wildos_zero_copy_probe)
   add_rostest_gtest(test_stack_object_search test/stack_object_search.test test/test_stack_object_search.cpp)
   target_link_libraries(test_stack_object_search ${catkin_LIBRARIES})
+  # Fault injection in closed loop: the manager killed and respawned; the graph folder
+  # read-only, then full, at save time (the manager under test/unprivileged_writer).
+  add_rostest_gtest(test_fault_manager_respawn test/fault_manager_respawn.test
+                    test/test_fault_manager_respawn.cpp)
+  target_link_libraries(test_fault_manager_respawn ${catkin_LIBRARIES})
+  add_rostest_gtest(test_fault_graph_folder test/fault_graph_folder.test test/test_fault_graph_folder.cpp)
+  target_link_libraries(test_fault_graph_folder ${catkin_LIBRARIES})
+  # The fuzzer: every input type of the stack in one manager, seeded (test/fuzz_messages.h).
+  add_rostest_gtest(test_stack_fuzz test/stack_fuzz.test test/test_stack_fuzz.cpp)
+  target_link_libraries(test_stack_fuzz ${catkin_LIBRARIES})
   # Python unit tests with Debian's /usr/bin/python3: the launch files, the ./wildos script and its
   # package list. rosunit writes the JUnit file that ctest's wrapper reads.
   # Extra arguments are VAR=value settings of the test's environment.
@@ -68,12 +86,13 @@ if(CATKIN_ENABLE_TESTING)
       "env ${env} /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/${name}.py --gtest_output=xml:${xml}")
   endfunction()
   wildos_python_test(test_mission_launch)     # ExploRFM only for planners that read vision; world paths
-  wildos_python_test(test_wildos_script)      # ./wildos: jobs, paths, worlds, skipped builds, model files
+  wildos_python_test(test_wildos_script PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/../wildos_sim/src:$PYTHONPATH)  # ./wildos: jobs, paths, worlds, model files
   wildos_python_test(test_setup_packages)     # ./wildos setup's list is exactly what is used
   wildos_python_test(test_install_space WILDOS_BUILD_DIR=${CMAKE_BINARY_DIR})  # runs from an install prefix
   foreach(t test_navgraph_pipeline test_navgraph_bad_input test_navgraph_persistence test_sim_mission
             test_planner_bad_input
-            test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe)
+            test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe
+            test_fault_manager_respawn test_fault_graph_folder test_stack_fuzz)
     add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   endforeach()
 endif()

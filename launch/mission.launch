@@ -5,6 +5,7 @@
 <launch>
   <arg name="world" default="open_field" doc="a name in wildos_sim/worlds, a path to a .yaml world, or procedural_off_road / procedural_urban (generated from seed)"/>
   <arg name="procedural_size" default="200.0" doc="[m] side of a procedural world"/>
+  <arg name="procedural_width" default="0.0" doc="[m] across a procedural world: a strip procedural_size long (0: a square)"/>
   <arg name="procedural_goal_distance" default="100.0" doc="[m] start to goal in a procedural world"/>
   <arg name="procedural_time_limit" default="900.0" doc="[s] of simulated time in a procedural world"/>
   <arg name="planner" default="scored_graph" doc="scored_graph (WildOS) | vanilla_graphnav | lrn | straight_to_goal | octomap_frontier (dense baseline)"/>
@@ -28,6 +29,11 @@
   <arg name="collision_guard" default="true" doc="brake commands after which the robot could not stop short of a mapped obstacle"/>
   <arg name="rviz" default="false"/>
   <arg name="exit_when_done" default="true" doc="false: the simulator stays up after the mission (tests)"/>
+  <arg name="respawn" default="false" doc="true: the manager respawns when it dies and the stages are loaded into it again (bonded loaders; false: --no-bond, a dead manager ends the mission)"/>
+  <arg name="manager_prefix" default="" doc="launch-prefix of the nodelet manager"/>
+  <arg name="graph_file" default="" doc="the navigation graph's file: autosaved every 30 s and at shutdown (empty: none), read at start with load_graph"/>
+  <arg name="load_graph" default="false"/>
+  <arg name="fault" default="none" doc="faults the simulator injects, in mission seconds, ';'-separated: camera_silent:camera_front:at=40:for=30 | tf_missing:at=40:for=5 | clock_back:at=40:by=20 | malformed:at=40:for=5"/>
 
   <!-- ExploRFM runs only when a stage reads the vision maps: the scoring and triangulation
        (scored_graph), LRN, or the planner's visual layer (planner_params); the other baselines
@@ -37,7 +43,11 @@
   <param name="/use_sim_time" value="true"/>
 
   <include file="$(find wildos)/launch/wildos.launch">
-    <arg name="loader_args" value="--no-bond"/>
+    <arg name="loader_args" value="$(eval '' if arg('respawn') else '--no-bond')"/>
+    <arg name="respawn" value="$(arg respawn)"/>
+    <arg name="manager_prefix" value="$(arg manager_prefix)"/>
+    <arg name="graph_file" value="$(arg graph_file)"/>
+    <arg name="load_graph" value="$(arg load_graph)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="planner_params" value="$(arg planner_params)"/>
     <arg name="decision_log" value="$(eval arg('out_dir') + '/decisions.jsonl' if arg('out_dir') else '')"/>
@@ -59,6 +69,7 @@
     <!-- A path (a / or a .yaml/.yml ending) is a world file; else a name in wildos_sim/worlds. -->
     <param name="world" value="$(eval arg('world') if '/' in arg('world') or arg('world').endswith(('.yaml', '.yml')) or arg('world').startswith('procedural_') else find('wildos_sim') + '/worlds/' + arg('world') + '.yaml')"/>
     <param name="procedural_size" value="$(arg procedural_size)"/>
+    <param name="procedural_width" value="$(arg procedural_width)"/>
     <param name="procedural_goal_distance" value="$(arg procedural_goal_distance)"/>
     <param name="procedural_time_limit" value="$(arg procedural_time_limit)"/>
     <param name="planner" value="$(arg planner)"/>
@@ -78,6 +89,7 @@
     <param name="lidar" value="$(arg lidar)"/>
     <param name="stuck_timeout" value="$(arg stuck_timeout)"/>
     <param name="collision_guard" value="$(arg collision_guard)"/>
+    <param name="fault" type="str" value="$(arg fault)"/>
   </node>
 
   <node if="$(eval planner == 'straight_to_goal')" pkg="wildos_sim" type="straight_to_goal_node"

@@ -4,9 +4,11 @@
 #include <string>
 #include <vector>
 
+#include <geometry_msgs/PoseStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <rosgraph_msgs/Log.h>
+#include <sensor_msgs/Image.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <wildos_msgs/NavGraph.h>
@@ -26,6 +28,7 @@ class NavGraphBadInput : public ::testing::Test {
         });
     log_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 100, [this](const rosgraph_msgs::Log::ConstPtr& l) {
       if (l->level == rosgraph_msgs::Log::ERROR) errors_.push_back(l->msg);
+      if (l->level == rosgraph_msgs::Log::WARN) warnings_.push_back(l->msg);
     });
     for (const char* child : {"odom", "base_link"}) {
       geometry_msgs::TransformStamped t;
@@ -37,8 +40,17 @@ class NavGraphBadInput : public ::testing::Test {
     }
     tf_.sendTransform(transforms_);
     scene_.circles = {{{3.0, 1.0}, 0.6}, {{-2.0, -3.0}, 0.8}};
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-    while (ros::ok() && map_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) spin(0.05);
+    // The whole stack loaded, not just the graph: ExploRFM loading its model (its image
+    // subscribers come after) starved the manager on a busy machine, and the first bad
+    // maps were handled seconds late, after their check.
+    ros::Publisher explorfm_probe = nh_.advertise<sensor_msgs::Image>("camera_front/image_raw", 1);
+    ros::Publisher planner_probe = nh_.advertise<geometry_msgs::PoseStamped>("prior_goal", 1);
+    const ros::WallTime stack_deadline = ros::WallTime::now() + ros::WallDuration(60.0);
+    while (ros::ok() && (map_pub_.getNumSubscribers() == 0 || explorfm_probe.getNumSubscribers() == 0 ||
+                         planner_probe.getNumSubscribers() == 0) &&
+           ros::WallTime::now() < stack_deadline)
+      spin(0.05);
+    spin(1.0);
   }
 
   nav_msgs::OccupancyGrid goodMap(double x) const {
@@ -100,7 +112,7 @@ class NavGraphBadInput : public ::testing::Test {
   wildos::SyntheticScene scene_;
   wildos_msgs::NavGraph::ConstPtr graph_;
   int graphs_ = 0;
-  std::vector<std::string> errors_;
+  std::vector<std::string> errors_, warnings_;
 };
 
 TEST_F(NavGraphBadInput, EachBadMapIsLoggedOnceSkippedAndTheGraphKept) {
@@ -127,8 +139,17 @@ TEST_F(NavGraphBadInput, EachBadMapIsLoggedOnceSkippedAndTheGraphKept) {
   expectSkipped(lost, "no transform");
 
   nav_msgs::OccupancyGrid old = goodMap(1.0);
-  old.header.stamp = graph_->header.stamp - ros::Duration(5.0);  // a bag restarting its loop
+  old.header.stamp = graph_->header.stamp - ros::Duration(0.5);  // out of order, within the tolerance
   expectSkipped(old, "older than");
+
+  // A map from the far future would make every later one "older than the last" (found by
+  // the fuzzer, test/stack_fuzz.test); past 2038 ROS durations overflow.
+  nav_msgs::OccupancyGrid ahead = goodMap(1.0);
+  ahead.header.stamp = ros::Time::now() + ros::Duration(1e6);
+  expectSkipped(ahead, "ahead of the clock");
+  nav_msgs::OccupancyGrid end_of_time = goodMap(1.0);
+  end_of_time.header.stamp = ros::Time(4294967295u, 999999999u);
+  expectSkipped(end_of_time, "past 2038");
 
   nav_msgs::OccupancyGrid garbage = goodMap(1.0);
   std::fill(garbage.data.begin(), garbage.data.begin() + 10, int8_t(-7));
@@ -137,6 +158,35 @@ TEST_F(NavGraphBadInput, EachBadMapIsLoggedOnceSkippedAndTheGraphKept) {
   // The manager is alive and the graph grows on from where it was.
   feedGood(2.0);
   EXPECT_GE(graph_->nodes.size(), built);
+}
+
+// A bag restarting its loop: a map far older than the last is a jump of the clock. The graph
+// carries on from it, with one warning; skipping it would stop the graph until the clock
+// caught up again (for good with a looped bag).
+TEST_F(NavGraphBadInput, ClockJumpBackIsFollowedWithOneWarning) {
+  feedGood(0.0);
+  ASSERT_TRUE(graph_);
+  const ros::Time last = graph_->header.stamp;
+  warnings_.clear();
+  nav_msgs::OccupancyGrid looped = goodMap(0.5);
+  looped.header.stamp = last - ros::Duration(5.0);
+  const int before = graphs_;
+  map_pub_.publish(looped);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::ok() && graphs_ == before && ros::WallTime::now() < deadline) spin(0.02);
+  ASSERT_GT(graphs_, before) << "the map after the jump made no graph";
+  EXPECT_EQ(graph_->header.stamp, looped.header.stamp);
+  // The next map of the new timeline is new again.
+  nav_msgs::OccupancyGrid next = goodMap(1.0);
+  next.header.stamp = looped.header.stamp + ros::Duration(0.2);
+  map_pub_.publish(next);
+  const ros::WallTime deadline2 = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (ros::ok() && graph_->header.stamp != next.header.stamp && ros::WallTime::now() < deadline2) spin(0.02);
+  EXPECT_EQ(graph_->header.stamp, next.header.stamp);
+  spin(0.5);
+  int matching = 0;
+  for (const auto& w : warnings_) matching += w.find("clock jumped back") != std::string::npos;
+  EXPECT_EQ(matching, 1);
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ ROS_KEYS = {
     "std_srvs": ["libstd-srvs-dev"], "message_filters": ["libmessage-filters-dev"],
     "message_generation": ["ros-message-generation"], "message_runtime": ["ros-message-runtime"],
     "nodelet": ["libnodelet-dev", "libnodeletlib-dev"], "pluginlib": ["pluginlib-dev"],
-    "tf2_ros": ["libtf2-ros-dev"], "tf2_eigen": ["libtf2-eigen-dev"],
+    "tf2_ros": ["libtf2-ros-dev"], "tf2_eigen": ["libtf2-eigen-dev"], "tf2_msgs": ["libtf2-msgs-dev"],
     "rostest": ["librostest-dev", "python3-rostest"], "pcl_conversions": ["libpcl-conversions-dev"],
     "rviz": ["rviz"], "gtest": ["libgtest-dev"], "eigen": ["libeigen3-dev"], "opencv": ["libopencv-dev"],
     "ompl": ["libompl-dev"], "octomap": ["liboctomap-dev"], "yaml-cpp": ["libyaml-cpp-dev"],
@@ -45,6 +45,8 @@ PYTHON = {
     "rospy": ["python3-rospy"], "rosunit": ["python3-rosunit"], "roslaunch": ["python3-roslaunch"],
     "std_msgs": ["python3-std-msgs"], "nav_msgs": ["python3-nav-msgs"],
     "geometry_msgs": ["python3-geometry-msgs"], "sensor_msgs": ["python3-sensor-msgs"],
+    # The setup.py of each Python package (catkin_python_setup).
+    "setuptools": ["python3-setuptools"], "catkin_pkg": ["python3-catkin-pkg"],
 }
 # Python modules of the training venv (./wildos's TRAIN_PYPI, from PyPI) or installed by hand for a
 # one-off tool (make_wordpiece_reference.py says so): no Debian package.

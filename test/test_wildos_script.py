@@ -5,7 +5,9 @@ either YAML ending, never makes nested or escaping output folders, and a mistype
 worlds; catkin_make is skipped when nothing changed; --tiny never writes the shipped model and
 --work never deletes a folder the tool did not make. Its functions are called by sourcing it.
 Plain unittest; under ctest it writes JUnit XML through rosunit (--gtest_output=xml:FILE)."""
+import glob
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -139,6 +141,68 @@ class WildosScriptTest(unittest.TestCase):
         code, _, err = sourced(f'fresh_work_dir "{self.path("work")}"')
         self.assertEqual(code, 0, err)
         self.assertEqual(os.listdir(self.path("work")), [".wildos-work-folder"])
+
+    def test_soak_is_listed_and_draws_a_soak_already_run(self):
+        self.assertIn("soak [--distance 2000]", wildos("help")[1])
+        self.assertEqual(wildos("soak", "--distance", "2km")[0], 2)
+        from wildos_sim import soak_report  # PYTHONPATH from CMakeLists.txt
+        rows = [",".join(soak_report.columns())]
+        for d in range(0, 110, 10):  # RSS +50 MB/km, graph 1,000 B/m, navgraph 2 ms flat
+            cells = {c: "0" for c in soak_report.columns()}
+            cells.update(driven_m=str(d), manager_rss_kb=str(int((300 + 0.05 * d) * 1024)),
+                         graph_bytes=str(1000 * d), navgraph_msgs="5", navgraph_cpu_ms="2", navgraph_wall_ms="2")
+            rows.append(",".join(cells[c] for c in soak_report.columns()))
+        with open(self.path("soak.csv"), "w") as f:
+            f.write("\n".join(rows) + "\n")
+        code, out = wildos("soak", "--report-only", "--out", self.dir)
+        self.assertEqual(code, 0, out)
+        self.assertIn("growth 50.0 MB/km", out)
+        self.assertIn("1000 B per metre", out)
+        self.assertTrue(os.path.getsize(self.path("soak.png")) > 0)
+        self.assertTrue(os.path.exists(self.path("soak_summary.json")))
+
+    def test_each_benchmark_runs_its_binary_with_its_json_file(self):
+        # The commands cmd_bench ran when it was a case statement, one per benchmark.
+        out_dir = self.path("out")
+        model = os.path.join(ROOT, "src", "wildos_explorfm", "models", "explorfm_lite.pt")
+        json_args = "--benchmark_format=json --benchmark_out={out}/bench/{name}.json --benchmark_out_format=json"
+        expected = {
+            "navgraph": "rosrun wildos_core navgraph_benchmark", "planner": "rosrun wildos_core planner_benchmark",
+            "triangulation": "rosrun wildos_core triangulation_benchmark",
+            "scoring": "rosrun wildos_core scoring_benchmark", "sim": "rosrun wildos_sim sim_benchmark",
+            "octomap": "rosrun wildos_octomap octomap_benchmark",
+            "explorfm": f"env EXPLORFM_MODEL={model} rosrun wildos_explorfm explorfm_benchmark"}
+        stubs = f'OUT="{out_dir}"; ensure_built() {{ :; }}; in_workspace() {{ echo "$*"; }}; '
+        for name, command in expected.items():
+            want = f"{command} {json_args.format(out=out_dir, name=name)} --benchmark_filter=x"
+            code, out, err = sourced(stubs + f"cmd_bench {name} --benchmark_filter=x",
+                                     env={"EXPLORFM_MODEL": ""})
+            self.assertEqual((code, out), (0, want), err)
+        _, out, _ = sourced(stubs + "cmd_bench", env={"EXPLORFM_MODEL": ""})
+        self.assertTrue(out.startswith("rosrun wildos_core navgraph_benchmark "), out)  # the default
+        code, out, _ = sourced(stubs + "EXPLORFM_MODEL=/m.pt cmd_bench explorfm")
+        self.assertTrue(out.startswith("env EXPLORFM_MODEL=/m.pt rosrun wildos_explorfm "), out)
+        code, out, err = sourced(stubs + "(cmd_bench nosuch)")
+        self.assertEqual(code, 2)
+        self.assertIn("unknown benchmark 'nosuch' (known: navgraph, planner, scoring, triangulation, sim, "
+                      "octomap, explorfm)", err)
+
+    def test_help_lists_every_environment_variable_read(self):
+        # What the script reads ($VAR / ${VAR...} not assigned in it), and what the tools it runs read.
+        script = open(WILDOS).read()
+        read = set(re.findall(r"\$\{?([A-Z][A-Z0-9_]+)", script))
+        assigned = set(re.findall(r"^\s*(?:local\s+)?([A-Z][A-Z0-9_]+)=", script, flags=re.M))
+        read -= assigned | {"BASH_SOURCE"}
+        tools = glob.glob(os.path.join(ROOT, "src", "**", "*.*"), recursive=True)  # packages' own tests aside
+        for path in [p for p in tools if "/test/" not in p] + glob.glob(os.path.join(ROOT, "test", "*.py")):
+            if path.endswith((".py", ".cpp", ".h")):
+                text = open(path, errors="replace").read()
+                read |= set(re.findall(r"(?:getenv\(|environ\.get\(|environ\[)\"([A-Z][A-Z0-9_]+)\"", text))
+        self.assertTrue({"WILDOS_JOBS", "DEMO_QUERY", "EXPLORFM_MODEL", "WILDOS_BUILD_DIR"} <= read, read)
+        code, out = wildos("help")
+        self.assertEqual(code, 0)
+        environment = out[out.index("environment"):]
+        self.assertEqual(sorted(v for v in read if not re.search(rf"\b{v}\b", environment)), [])
 
 
 if __name__ == "__main__":

@@ -17,6 +17,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(benchmark QUIET)
 
+# The Python package wildos_sim (src/wildos_sim); catkin requires this before catkin_package().
+catkin_python_setup()
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_sim_core
@@ -52,6 +55,7 @@ add_library(wildos_sim_core
   src/mission/goal_estimate_track.cpp
   src/mission/mission_picture.cpp
   src/mission/simulation.cpp
+  src/mission/fault_schedule.cpp
 )
 target_link_libraries(wildos_sim_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} yaml-cpp ${OpenCV_LIBS})
 target_compile_definitions(wildos_sim_core PUBLIC
@@ -62,7 +66,7 @@ add_library(${PROJECT_NAME}_results STATIC src/ros/results_json.cpp)
 target_link_libraries(${PROJECT_NAME}_results wildos_sim_core nlohmann_json::nlohmann_json)
 
 add_executable(sim_node src/ros/sim_node.cpp src/ros/oracle_vision_publisher.cpp src/ros/lockstep.cpp
-  src/ros/mission_output.cpp src/ros/world_from_params.cpp)
+  src/ros/mission_output.cpp src/ros/world_from_params.cpp src/ros/malformed_messages.cpp)
 target_link_libraries(sim_node wildos_sim_core ${PROJECT_NAME}_results ${catkin_LIBRARIES})
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 
@@ -84,7 +88,7 @@ install(TARGETS wildos_sim_core sim_node straight_to_goal_node guard_stress
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/mission_batch.py scripts/forgotten_goals.py
+catkin_install_python(PROGRAMS scripts/mission_batch.py scripts/forgotten_goals.py scripts/soak_recorder.py scripts/soak_report.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -100,5 +104,9 @@ if(CATKIN_ENABLE_TESTING)
   # Python unit tests of the scripts; rosunit writes the JUnit file that ctest's wrapper reads.
   set(xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_mission_batch.xml)
   catkin_run_tests_target("python" "test_mission_batch" "rosunit-test_mission_batch.xml" COMMAND
-    "/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_mission_batch.py --gtest_output=xml:${xml}")
+    "env PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/src:$PYTHONPATH /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_mission_batch.py --gtest_output=xml:${xml}")
+  # soak_report.py's figures and picture on a synthetic soak.csv.
+  set(soak_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-test_soak_report.xml)
+  catkin_run_tests_target("python" "test_soak_report" "rosunit-test_soak_report.xml" COMMAND
+    "env PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/src:$PYTHONPATH /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_soak_report.py --gtest_output=xml:${soak_xml}")
 endif()

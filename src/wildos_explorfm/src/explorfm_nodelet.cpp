@@ -1,15 +1,19 @@
 #include "wildos_explorfm/explorfm_nodelet.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include <geometry_msgs/TransformStamped.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/Float64.h>
+#include <wildos_msgs/ComputeTime.h>
 #include <wildos_msgs/VisionMaps.h>
 
+#include "wildos_core/util/stamp_range.h"
 #include "wildos_explorfm/image_conversion.h"
 #include "wildos_explorfm/similarity.h"
 #include "wildos_explorfm/vision_visualisation.h"
+#include "wildos_core/util/compute_timer.h"
 
 namespace wildos_explorfm {
 namespace {
@@ -81,9 +85,15 @@ void ExploRFMNodelet::onInit() {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
   maps_pub_ = nh.advertise<wildos_msgs::VisionMaps>("vision_maps", 1);
   time_pub_ = nh.advertise<std_msgs::Float64>("explorfm/time_ms", 10);
+  compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);  // per message, every stage
   infos_.resize(kCameras);
   for (size_t i = 0; i < kCameras; ++i) {
-    image_subs_.push_back(std::make_unique<message_filters::Subscriber<Image>>(nh, cameras[i] + "/image_raw", queue_size));
+    image_inputs_.push_back(std::make_unique<message_filters::PassThrough<Image>>());
+    image_subs_.push_back(nh.subscribe<Image>(cameras[i] + "/image_raw", static_cast<uint32_t>(std::max(1, queue_size)),
+                                              [this, i, name = cameras[i]](const Image::ConstPtr& m) {
+                                                onImageHeard(name, m->header.stamp);
+                                                onImage(i, m);
+                                              }));
     info_subs_.push_back(nh.subscribe<sensor_msgs::CameraInfo>(
         cameras[i] + "/camera_info", 1, [this, i](const sensor_msgs::CameraInfo::ConstPtr& m) { onInfo(i, m); }));
     overlay_pubs_.push_back(nh.advertise<Image>("explorfm/" + cameras[i] + "/overlay", 1));
@@ -92,11 +102,11 @@ void ExploRFMNodelet::onInit() {
   // on as soon as it is complete; ApproximateTime may hold it until later images arrive.
   if (slop <= 0.0) {
     exact_sync_ = std::make_unique<message_filters::Synchronizer<ExactSyncPolicy>>(
-        ExactSyncPolicy(queue_size), *image_subs_[0], *image_subs_[1], *image_subs_[2]);
+        ExactSyncPolicy(queue_size), *image_inputs_[0], *image_inputs_[1], *image_inputs_[2]);
     exact_sync_->registerCallback(&ExploRFMNodelet::onImages, this);
   } else {
-    sync_ = std::make_unique<message_filters::Synchronizer<SyncPolicy>>(SyncPolicy(queue_size), *image_subs_[0],
-                                                                        *image_subs_[1], *image_subs_[2]);
+    sync_ = std::make_unique<message_filters::Synchronizer<SyncPolicy>>(SyncPolicy(queue_size), *image_inputs_[0],
+                                                                        *image_inputs_[1], *image_inputs_[2]);
     sync_->getPolicy()->setMaxIntervalDuration(ros::Duration(slop));
     sync_->registerCallback(&ExploRFMNodelet::onImages, this);
   }
@@ -137,6 +147,21 @@ void ExploRFMNodelet::onInfo(size_t camera, const sensor_msgs::CameraInfo::Const
   infos_[camera] = info;
 }
 
+void ExploRFMNodelet::onImageHeard(const std::string& camera, const ros::Time& stamp) {
+  std::vector<wildos::SilenceWatch::Event> events;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    events = camera_watch_.heard({camera}, stamp.toSec());
+  }
+  for (const wildos::SilenceWatch::Event& e : events) {
+    if (e.silent)
+      NODELET_WARN("camera %s: no image for %.1f s while the others come; no vision maps until it is back "
+                   "(a set needs every camera)", e.name.c_str(), e.gap);
+    else
+      NODELET_INFO("camera %s: images back after %.1f s", e.name.c_str(), e.gap);
+  }
+}
+
 void ExploRFMNodelet::onQuery(const std_msgs::String::ConstPtr& query) { setQuery(query->data); }
 
 // The query is embedded once per change, not once per frame.
@@ -163,6 +188,17 @@ void ExploRFMNodelet::setQuery(const std::string& query) {
   }
 }
 
+// The synchronisers subtract stamps: one past 2038 would throw from inside them.
+void ExploRFMNodelet::onImage(size_t camera, const Image::ConstPtr& image) {
+  if (!wildos::stampUsable(image->header.stamp.sec)) {
+    if (logDue("stamp"))
+      NODELET_ERROR("camera %zu (%s): image stamp %u s is past 2038, where ROS durations overflow; skipping it",
+                    camera, image->header.frame_id.c_str(), image->header.stamp.sec);
+    return;
+  }
+  image_inputs_[camera]->add(image);
+}
+
 void ExploRFMNodelet::onImages(const Image::ConstPtr& a, const Image::ConstPtr& b, const Image::ConstPtr& c) {
   std::vector<Image::ConstPtr> set{a, b, c};
   if (rate_ <= 0.0) {
@@ -186,6 +222,7 @@ void ExploRFMNodelet::onTimer(const ros::TimerEvent&) {
 }
 
 void ExploRFMNodelet::process(const std::vector<Image::ConstPtr>& images) {
+  const wildos::ComputeTimer timer;
   std::vector<sensor_msgs::CameraInfo::ConstPtr> infos;
   std::vector<float> q_goal;
   std::string query;
@@ -268,6 +305,8 @@ void ExploRFMNodelet::process(const std::vector<Image::ConstPtr>& images) {
                                                                 mask, tau_front_)));
   }
   maps_pub_.publish(msg);
+  compute_time_pub_.publish(
+      wildos::computeTimeMsg<wildos_msgs::ComputeTime>("explorfm", msg->header.stamp, timer.elapsed()));
 }
 
 }  // namespace wildos_explorfm

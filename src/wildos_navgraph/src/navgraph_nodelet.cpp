@@ -1,6 +1,9 @@
 #include "wildos_navgraph/navgraph_nodelet.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <stdexcept>
 
@@ -8,10 +11,13 @@
 #include <std_msgs/Float64.h>
 #include <std_msgs/UInt64.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <wildos_msgs/ComputeTime.h>
 #include <wildos_msgs/NavGraph.h>
 
 #include "wildos_core/graph/nav_graph_io.h"
 #include "wildos_core/util/atomic_file.h"
+#include "wildos_core/util/compute_timer.h"
+#include "wildos_core/util/stamp_range.h"
 #include "wildos_navgraph/conversions.h"
 
 namespace wildos_navgraph {
@@ -44,7 +50,15 @@ void NavGraphNodelet::onInit() {
   pnh.param<std::string>("fixed_frame", fixed_frame_, "map");
   pnh.param<std::string>("robot_frame", robot_frame_, "base_link");
   pnh.param("tf_timeout", tf_timeout_, tf_timeout_);
+  pnh.param("max_stamp_ahead", max_stamp_ahead_, max_stamp_ahead_);
   pnh.param("expected_resolution", expected_resolution_, expected_resolution_);
+  double clock_jump_tolerance = map_order_.tolerance();
+  pnh.param("clock_jump_tolerance", clock_jump_tolerance, clock_jump_tolerance);
+  try {
+    map_order_ = wildos::StampOrder(clock_jump_tolerance);
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR("%s; keeping %.1f s", e.what(), map_order_.tolerance());
+  }
   double marker_rate = 2.0;
   pnh.param("marker_rate", marker_rate, marker_rate);
   marker_period_ = ros::WallDuration(marker_rate > 0 ? 1.0 / marker_rate : 0.5);
@@ -66,6 +80,7 @@ void NavGraphNodelet::onInit() {
       params_.r_f_max, params_.n_samples, params_.r_trav, params_.r_edge, params_.edge_clearance,
       params_.obstacle_threshold, params_.seed, fixed_frame_.c_str());
   loadGraphFile(load_graph);
+  createGraphFolder();
 
   tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(30.0));
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
@@ -73,6 +88,8 @@ void NavGraphNodelet::onInit() {
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("nav_graph_markers", 1, true);
   update_time_pub_ = pnh.advertise<std_msgs::Float64>("update_time", 10);
   memory_pub_ = pnh.advertise<std_msgs::UInt64>("memory_bytes", 10);  // NavGraph::memoryBytes()
+  working_memory_pub_ = pnh.advertise<std_msgs::UInt64>("working_bytes", 10);  // NavGraph::workingBytes()
+  compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);
   save_srv_ = pnh.advertiseService("save_graph", &NavGraphNodelet::onSave, this);
   reset_srv_ = pnh.advertiseService("reset", &NavGraphNodelet::onReset, this);
   // Only the newest map matters: queue of one.
@@ -120,18 +137,42 @@ bool NavGraphNodelet::acceptable(const nav_msgs::OccupancyGrid& msg) {
                            expected_resolution_, msg.info.resolution);
     return false;
   }
-  if (!last_stamp_.isZero() && msg.header.stamp < last_stamp_) {
-    NODELET_ERROR_THROTTLE(kThrottle,
-                           "local map stamp %.3f is older than the last one processed (%.3f): "
-                           "time went backwards (a bag played in a loop?); skipping it "
-                           "(call ~reset to start a new graph)",
-                           msg.header.stamp.toSec(), last_stamp_.toSec());
+  if (!wildos::stampUsable(msg.header.stamp.sec)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "local map stamp %u s is past 2038, where ROS durations overflow; "
+                           "skipping it", msg.header.stamp.sec);
     return false;
+  }
+  // One map from the far future would make every later one "older than the last".
+  const double now = ros::Time::now().toSec();
+  if (wildos::stampFarAhead(msg.header.stamp.toSec(), now, max_stamp_ahead_)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "local map stamp %.3f is %.0f s ahead of the clock (%.3f; "
+                           "~max_stamp_ahead %.0f s); skipping it", msg.header.stamp.toSec(),
+                           msg.header.stamp.toSec() - now, now, max_stamp_ahead_);
+    return false;
+  }
+  const double stamp = msg.header.stamp.toSec(), last = map_order_.last();
+  switch (map_order_.check(stamp)) {
+    case wildos::StampOrder::Verdict::kNew:
+      break;
+    case wildos::StampOrder::Verdict::kStale:
+      NODELET_ERROR_THROTTLE(kThrottle,
+                             "local map stamp %.3f is older than the last one processed (%.3f), by "
+                             "less than clock_jump_tolerance (%.1f s): out of order; skipping it",
+                             stamp, last, map_order_.tolerance());
+      return false;
+    case wildos::StampOrder::Verdict::kClockJumped:
+      // Skipping these would stop the graph until the clock caught up: for good with a looped bag.
+      NODELET_WARN_THROTTLE(kThrottle,
+                            "local map stamped %.3f, %.1f s before the last one processed: the clock "
+                            "jumped back (a bag loop or a restart); the graph carries on from this map "
+                            "(call ~reset to start a new graph)", stamp, last - stamp);
+      break;
   }
   return true;
 }
 
 void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  const wildos::ComputeTimer timer;
   if (!acceptable(*msg)) return;
   geometry_msgs::TransformStamped fixed_from_grid;
   try {
@@ -159,7 +200,7 @@ void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const wildos::NavGraphUpdateStats stats = graph_->update(map);
   ++changes_;
-  last_stamp_ = msg->header.stamp;
+  map_order_.accept(msg->header.stamp.toSec());
   NODELET_DEBUG("graph update %.2f ms: +%d -%d nodes, %zu nodes, %zu edges", stats.total_ms,
                 stats.nodes_added, stats.nodes_removed, graph_->numNodes(), graph_->numEdges());
   std_msgs::Float64 t;
@@ -170,10 +211,17 @@ void NavGraphNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     bytes.data = graph_->memoryBytes();
     memory_pub_.publish(bytes);
   }
+  if (working_memory_pub_.getNumSubscribers() > 0) {
+    std_msgs::UInt64 bytes;
+    bytes.data = graph_->workingBytes();
+    working_memory_pub_.publish(bytes);
+  }
   std_msgs::Header header;
   header.stamp = msg->header.stamp;
   header.frame_id = fixed_frame_;
   publish(header, robot);
+  compute_time_pub_.publish(
+      wildos::computeTimeMsg<wildos_msgs::ComputeTime>("navgraph", msg->header.stamp, timer.elapsed()));
 }
 
 // Waits on the wall clock, not on ROS time: under a simulator's lockstep clock,
@@ -233,12 +281,14 @@ void NavGraphNodelet::onMarkerTimer(const ros::WallTimerEvent&) {
 bool NavGraphNodelet::onSave(wildos_msgs::SaveNavGraph::Request& req,
                              wildos_msgs::SaveNavGraph::Response& res) {
   const GraphFilePolicy::Target target = policy_->resolve(req.path);
-  res.success = target.ok && saveTo(target.path, res.message);
-  if (!target.ok) res.message = target.reason;
-  if (res.success)
-    NODELET_INFO("%s", res.message.c_str());
-  else
+  if (!target.ok) {
+    res.success = false;
+    res.message = target.reason;
     NODELET_ERROR("could not save the navigation graph: %s", res.message.c_str());
+    return true;
+  }
+  res.success = saveTo(target.path, "save_graph", res.message);  // a failure is logged there
+  if (res.success) NODELET_INFO("%s", res.message.c_str());
   return true;
 }
 
@@ -263,8 +313,12 @@ void NavGraphNodelet::loadGraphFile(bool load_graph) {
   }
   try {
     wildos::loadNavGraph(*graph_, graph_file_);
-    NODELET_INFO("loaded navigation graph from %s: %zu nodes, %zu edges", graph_file_.c_str(),
-                 graph_->numNodes(), graph_->numEdges());
+    // Its age: after a crash, what the graph lacks (mapped since then, to be mapped again).
+    struct stat st {};
+    const double age_s =
+        ::stat(graph_file_.c_str(), &st) == 0 ? std::difftime(std::time(nullptr), st.st_mtime) : NAN;
+    NODELET_INFO("loaded navigation graph from %s: %zu nodes, %zu edges (saved %.0f s ago)",
+                 graph_file_.c_str(), graph_->numNodes(), graph_->numEdges(), age_s);
   } catch (const std::exception& e) {
     policy_->keep(graph_file_);
     const std::string bak = wildos::backupPath(graph_file_);
@@ -277,9 +331,25 @@ void NavGraphNodelet::loadGraphFile(bool load_graph) {
   }
 }
 
+// A robot's first start with graph_file:=/data/wildos/graph.txt: the folder may not exist
+// yet, and every save would fail. It is made once here (only the graph folder, which is
+// the only one saves may write into).
+void NavGraphNodelet::createGraphFolder() {
+  if (graph_file_.empty() || policy_->folder().empty()) return;
+  std::error_code error;
+  if (std::filesystem::exists(policy_->folder(), error) || error) return;
+  if (std::filesystem::create_directories(policy_->folder(), error))
+    NODELET_INFO("created the navigation graph's folder %s", policy_->folder().c_str());
+  else
+    NODELET_ERROR("cannot create the navigation graph's folder %s (%s): saves there will fail",
+                  policy_->folder().c_str(), error.message().c_str());
+}
+
 // The graph is copied to text under the graph's lock and written outside it; one
-// save at a time, so that an older copy never overwrites a newer one.
-bool NavGraphNodelet::saveTo(const std::string& path, std::string& message) {
+// save at a time, so that an older copy never overwrites a newer one. A failure is
+// logged through save_log_: a full disk or a read-only folder makes every save fail
+// alike, and one line per kind of failure says it (plus one when saves work again).
+bool NavGraphNodelet::saveTo(const std::string& path, const char* what, std::string& message) {
   std::lock_guard<std::mutex> save_lock(save_mutex_);
   std::string text;
   size_t nodes = 0;
@@ -294,11 +364,21 @@ bool NavGraphNodelet::saveTo(const std::string& path, std::string& message) {
     wildos::saveNavGraphText(text, path);
   } catch (const std::exception& e) {
     message = e.what();
+    if (save_log_.failed(message, ros::WallTime::now().toSec()))
+      NODELET_ERROR("%s of the navigation graph failed: %s. The file there is kept as it was; "
+                    "saves go on and this is logged again for another reason or after %.0f s "
+                    "(%zu failed so far)",
+                    what, message.c_str(), kSaveFailureRepeat, save_log_.failures());
     return false;
   }
-  const GraphFilePolicy::Target graph_file = policy_->resolve("");
-  if (graph_file.ok && graph_file.path == path) saved_changes_ = changes;
   message = "saved " + std::to_string(nodes) + " nodes to " + path;
+  const GraphFilePolicy::Target graph_file = policy_->resolve("");
+  if (graph_file.ok && graph_file.path == path) {
+    saved_changes_ = changes;
+    if (const size_t failed = save_log_.succeeded())
+      NODELET_INFO("saving the navigation graph to %s works again (%s, after %zu failed saves)",
+                   path.c_str(), what, failed);
+  }
   return true;
 }
 
@@ -307,13 +387,14 @@ void NavGraphNodelet::onAutosaveTimer(const ros::WallTimerEvent&) { autosave("pe
 void NavGraphNodelet::autosave(const char* when) {
   if (!autosave_ || changes_ == saved_changes_) return;  // nothing new since the last save
   const GraphFilePolicy::Target target = policy_->resolve("");
-  std::string message = target.reason;
-  if (target.ok && saveTo(target.path, message)) {
-    NODELET_DEBUG("autosave (%s): %s", when, message.c_str());
+  if (!target.ok) {
+    NODELET_ERROR_THROTTLE(kSaveFailureRepeat, "autosave (%s) of the navigation graph refused: %s",
+                           when, target.reason.c_str());
     return;
   }
-  NODELET_ERROR_THROTTLE(60.0, "autosave (%s) of the navigation graph failed: %s", when,
-                         message.c_str());
+  std::string message;
+  const std::string what = std::string("autosave (") + when + ")";
+  if (saveTo(target.path, what.c_str(), message)) NODELET_DEBUG("%s: %s", what.c_str(), message.c_str());
 }
 
 // The last autosave: a clean shutdown loses nothing.
@@ -327,7 +408,7 @@ bool NavGraphNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Respon
   std::lock_guard<std::mutex> lock(mutex_);
   graph_ = std::make_unique<wildos::NavGraph>(params_);
   ++changes_;
-  last_stamp_ = ros::Time();
+  map_order_.reset();
   NODELET_INFO("navigation graph reset");
   return true;
 }

@@ -11,9 +11,13 @@
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <visualization_msgs/MarkerArray.h>
+#include <wildos_msgs/ComputeTime.h>
 #include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/PlanningDecision.h>
 
+#include "wildos_core/util/compute_timer.h"
+#include "wildos_core/util/refused_cameras.h"
+#include "wildos_core/util/stamp_range.h"
 #include "wildos_scoring/vision_maps_conversion.h"
 
 namespace wildos_planner {
@@ -35,8 +39,10 @@ wildos::PlanningGraph toPlanningGraph(const wildos_msgs::NavGraph& msg, int n_bi
     graph.addNode(n.id, {n.position.x, n.position.y}, n.explored_radius, n.is_frontier,
                   std::move(points));
   }
-  for (const auto& e : msg.edges)
-    if (graph.indexOf(e.source) && graph.indexOf(e.target)) graph.addEdge(e.source, e.target, e.cost);
+  std::vector<wildos::PlanningGraph::IdEdge> edges;
+  edges.reserve(msg.edges.size());
+  for (const auto& e : msg.edges) edges.push_back({e.source, e.target, e.cost});
+  graph.addEdges(edges);  // edges naming an unknown node are skipped, as before
   return graph;
 }
 
@@ -146,6 +152,7 @@ void PlannerNodelet::onInit() {
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("planner_markers", 1, true);
   decision_pub_ = nh.advertise<wildos_msgs::PlanningDecision>("planning_decision", 10);
   given_up_pub_ = nh.advertise<geometry_msgs::PointStamped>("goal_given_up", 10);
+  compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);  // per message, every stage
   if (visual_layer_) {
     visual_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("visual_cost", 1, true);
     vision_sub_ = nh.subscribe("vision_maps", 1, &PlannerNodelet::onVisionMaps, this);
@@ -220,7 +227,9 @@ void PlannerNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg) 
   }
   std::vector<std::string> errors;
   const std::vector<wildos_scoring::CameraMaps> maps = wildos_scoring::toCameraMaps(*msg, errors);
-  for (const std::string& e : errors) NODELET_ERROR_THROTTLE(kThrottle, "visual layer: %s; skipping that camera", e.c_str());
+  if (!errors.empty())  // one line naming every camera refused (the throttle is per call site)
+    NODELET_ERROR_THROTTLE(kThrottle, "visual layer: vision maps: %s; skipping those cameras",
+                           wildos::refusedCameras(errors, msg->cameras.size()).c_str());
   if (maps.empty()) return;
   std::vector<wildos::TraversabilityView> views;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
@@ -237,8 +246,9 @@ void PlannerNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg) 
 
 void PlannerNodelet::publishVisualLayer(const std_msgs::Header& header) {
   // At most once a second: the grid is 400 x 400 cells.
+  // In seconds, not ros::Duration, which throws when the stamps are ~68 years apart.
   if (!visual_published_.isZero() && header.stamp >= visual_published_ &&
-      (header.stamp - visual_published_).toSec() < 1.0)
+      header.stamp.toSec() - visual_published_.toSec() < 1.0)
     return;
   visual_published_ = header.stamp;
   auto grid = boost::make_shared<nav_msgs::OccupancyGrid>();
@@ -261,7 +271,7 @@ void PlannerNodelet::publishVisualLayer(const std_msgs::Header& header) {
 }
 
 void PlannerNodelet::writeVisualSnapshot(const ros::Time& stamp) {
-  if (!visual_written_.isZero() && stamp >= visual_written_ && (stamp - visual_written_).toSec() < 5.0) return;
+  if (!visual_written_.isZero() && stamp >= visual_written_ && stamp.toSec() - visual_written_.toSec() < 5.0) return;
   visual_written_ = stamp;
   const wildos::VisualCostLayer& layer = *visual_layer_;
   const int n = layer.windowCells();
@@ -299,18 +309,31 @@ bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Respons
 }
 
 void PlannerNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
+  const wildos::ComputeTimer timer;
   std::lock_guard<std::mutex> lock(mutex_);
   plan(*graph, {}, wildos::PlanningGraph::kDefaultNumBins);
+  compute_time_pub_.publish(
+      wildos::computeTimeMsg<wildos_msgs::ComputeTime>("planner", graph->header.stamp, timer.elapsed()));
 }
 
 void PlannerNodelet::onScoredGraph(const wildos_msgs::ScoredNavGraph::ConstPtr& scored) {
+  const wildos::ComputeTimer timer;
   std::lock_guard<std::mutex> lock(mutex_);
   plan(scored->graph, scored->scores, scored->n_bins > 0 ? static_cast<int>(scored->n_bins)
                                                          : wildos::PlanningGraph::kDefaultNumBins);
+  compute_time_pub_.publish(wildos::computeTimeMsg<wildos_msgs::ComputeTime>(
+      "planner", scored->graph.header.stamp, timer.elapsed()));
 }
 
 void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
                           const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins) {
+  // Its stamp goes into every answer and into the blacklist's clock: past 2038 ROS
+  // durations overflow (and throw) in whatever subtracts it.
+  if (!wildos::stampUsable(graph.header.stamp.sec)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "graph stamped %u s, past 2038 (ROS durations overflow); "
+                           "skipping it", graph.header.stamp.sec);
+    return;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const Eigen::Vector2d robot(graph.robot_position.x, graph.robot_position.y);
   wildos_msgs::PlannerStatus status;
@@ -370,6 +393,9 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   }
   problem.blacklist_radius = blacklist_radius_;
 
+  // What the status needs of the problem after solve() has taken its graph over.
+  const Eigen::Vector2d problem_goal = problem.goal;
+  const size_t frontier_nodes = problem.graph.numFrontierNodes();
   PlannerStatus result = PlannerStatus::kInvalidProblem;
   if (!finite(robot)) {
     NODELET_ERROR_THROTTLE(kThrottle, "the graph's robot position is not finite; holding");
@@ -379,16 +405,16 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
                            problem.goal.x(), problem.goal.y(), (problem.goal - robot).norm() / 1e3,
                            max_goal_distance_ / 1e3);
   } else {
-    result = solve(problem, max_planning_time_);
+    result = solve(std::move(problem), max_planning_time_);
   }
   status.goal_source = wildos::toString(goal.kind);  // the estimate's own source is in the decision
-  status.goal = point(problem.goal);
+  status.goal = point(problem_goal);
   const PlannerData data = planner_->plannerData();
   status.status = statusName(result);
   status.cost = data.cost;
   status.has_chosen_frontier = data.has_chosen_frontier;
   status.chosen_frontier = data.chosen_frontier;
-  status.frontier_nodes = static_cast<uint32_t>(problem.graph.numFrontierNodes());
+  status.frontier_nodes = static_cast<uint32_t>(frontier_nodes);
 
   wildos::DecisionRecord decision;
   nav_msgs::Path path;
@@ -406,7 +432,7 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
     local_goal.pose.position = point(planner_->localGoal());
     decision.blacklisted = updateBlacklist(data, robot, graph.header.stamp);
   } else if (result == PlannerStatus::kGoalReached) {
-    local_goal.pose.position = point(problem.goal);
+    local_goal.pose.position = point(problem_goal);
   } else {
     NODELET_WARN_THROTTLE(kThrottle, "planner '%s': %s (%u frontier nodes, %zu blacklisted); holding",
                           planner_name_.c_str(), status.status.c_str(), status.frontier_nodes,
@@ -432,13 +458,13 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   decision.robot = robot;
-  decision.goal = problem.goal;
+  decision.goal = problem_goal;
   decision.local_goal = Eigen::Vector2d(local_goal.pose.position.x, local_goal.pose.position.y);
   decision.goal_source = goal.source;
   decision.status = status.status;
   decision.planning_time_ms = status.planning_time_ms;
   recordDecision(decision, data, graph.header);
-  if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data, problem.goal, decision);
+  if (marker_pub_.getNumSubscribers() > 0) publishMarkers(path.header, data, problem_goal, decision);
   path_pub_.publish(boost::make_shared<nav_msgs::Path>(std::move(path)));
   publish(std::move(status), local_goal);
 }
@@ -484,8 +510,8 @@ void PlannerNodelet::recordDecision(wildos::DecisionRecord& d, const PlannerData
   decision_pub_.publish(m);
 }
 
-PlannerStatus PlannerNodelet::solve(const PlanningProblem& problem, double max_time) {
-  planner_->setProblem(problem);
+PlannerStatus PlannerNodelet::solve(PlanningProblem&& problem, double max_time) {
+  planner_->setProblem(std::move(problem));
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_time);
   return planner_->solve([deadline] { return std::chrono::steady_clock::now() > deadline; });
 }
@@ -511,7 +537,7 @@ std::vector<wildos::NodeId> PlannerNodelet::updateBlacklist(const PlannerData& d
     progress_time_ = now;
     return added;
   }
-  if ((now - progress_time_).toSec() < progress_timeout_ || !data.has_chosen_frontier) return added;
+  if (now.toSec() - progress_time_.toSec() < progress_timeout_ || !data.has_chosen_frontier) return added;
   blacklisted_regions_.push_back(data.chosen_frontier_position);
   if (blacklist_.insert(data.chosen_frontier).second) added.push_back(data.chosen_frontier);
   for (const PlannerData::GoalEdge& e : data.goal_edges) {

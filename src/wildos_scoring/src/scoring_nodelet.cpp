@@ -6,8 +6,12 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <std_msgs/Float64.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <wildos_msgs/ComputeTime.h>
 #include <wildos_msgs/ScoredNavGraph.h>
 
+#include "wildos_core/util/compute_timer.h"
+#include "wildos_core/util/refused_cameras.h"
+#include "wildos_core/util/stamp_range.h"
 #include "wildos_scoring/score_visualisation.h"
 #include "wildos_scoring/vision_maps_conversion.h"
 
@@ -54,12 +58,15 @@ void ScoringNodelet::onInit() {
   pnh.param("max_vision_age", max_vision_age_, max_vision_age_);
   double clock_jump_tolerance = 1.0;
   pnh.param("clock_jump_tolerance", clock_jump_tolerance, clock_jump_tolerance);
+  double camera_silence_timeout = 5.0;
+  pnh.param("camera_silence_timeout", camera_silence_timeout, camera_silence_timeout);
   try {
     wildos::validateScoringParams(p);
     // The kernel in pixels is known only with the image width (scoreFrontiers).
     if (!(frontier_opening_fraction_ >= 0.0 && frontier_opening_fraction_ < 1.0))
       throw std::invalid_argument("frontier_opening must be a fraction of the image width in [0, 1)");
     stamp_gate_ = std::make_unique<VisionStampGate>(clock_jump_tolerance);
+    camera_watch_ = std::make_unique<wildos::SilenceWatch>(camera_silence_timeout);
     memory_ = std::make_unique<wildos::FrontierScoreMemory>(m);
   } catch (const std::invalid_argument& e) {
     NODELET_FATAL("scoring parameters refused (%s); this nodelet will not score", e.what());
@@ -71,6 +78,7 @@ void ScoringNodelet::onInit() {
   scored_pub_ = nh.advertise<wildos_msgs::ScoredNavGraph>("scored_nav_graph", 1);
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("scoring/markers", 1);
   time_pub_ = nh.advertise<std_msgs::Float64>("scoring/time_ms", 10);
+  compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);  // per message, every stage
   for (int i = 0; i < kMaxOverlays; ++i)
     overlay_pubs_.push_back(nh.advertise<sensor_msgs::Image>("scoring/overlay_" + std::to_string(i), 1));
   vision_sub_ = nh.subscribe("vision_maps", 1, &ScoringNodelet::onVisionMaps, this);
@@ -80,7 +88,27 @@ void ScoringNodelet::onInit() {
 
 void ScoringNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& maps) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!wildos::stampUsable(maps->header.stamp.sec)) {
+    if (throttle_.due("vision stamp"))
+      NODELET_ERROR("vision maps stamped %u s, past 2038 (ROS durations overflow); skipping them",
+                    maps->header.stamp.sec);
+    return;
+  }
   vision_ = maps;
+  if (!camera_watch_) return;
+  // A camera missing from the maps is scored without, quietly: say so, once each way.
+  std::vector<std::string> names;
+  for (size_t i = 0; i < maps->cameras.size(); ++i) {
+    const std::string& frame = maps->cameras[i].camera_info.header.frame_id;
+    names.push_back(frame.empty() ? "camera " + std::to_string(i) : frame);
+  }
+  for (const wildos::SilenceWatch::Event& e : camera_watch_->heard(names, maps->header.stamp.toSec())) {
+    if (e.silent)
+      NODELET_WARN("camera %s: missing from the vision maps for %.1f s (the camera or its model silent?); "
+                   "scoring with the other cameras", e.name.c_str(), e.gap);
+    else
+      NODELET_INFO("camera %s: back in the vision maps after %.1f s", e.name.c_str(), e.gap);
+  }
 }
 
 // Frontier nodes the planner gave up on: the authors score frontiers near them 0.
@@ -112,7 +140,8 @@ std::vector<wildos::NodeScore> ScoringNodelet::scoreFrontiers(
     case VisionStampGate::Verdict::kNew:
       break;
   }
-  const double age = (graph.header.stamp - vision_->header.stamp).toSec();
+  // In seconds, not ros::Duration: a graph stamp past 2038 would overflow it and throw.
+  const double age = graph.header.stamp.toSec() - vision_->header.stamp.toSec();
   if (age > max_vision_age_) {
     NODELET_WARN_THROTTLE(kThrottle, "vision maps are %.1f s older than the graph (max_vision_age "
                           "%.1f s); not scoring with them", age, max_vision_age_);
@@ -126,8 +155,10 @@ std::vector<wildos::NodeScore> ScoringNodelet::scoreFrontiers(
   stamp_gate_->markUsed(vision_->header.stamp.toSec());
   std::vector<std::string> errors;
   const std::vector<CameraMaps> maps = toCameraMaps(*vision_, errors);
-  for (const std::string& e : errors)  // per reason: one camera's fault must not hide another's
-    if (throttle_.due(e)) NODELET_ERROR("vision maps: %s; skipping that camera", e.c_str());
+  // One line naming every camera refused and why, throttled as one kind of fault.
+  if (!errors.empty() && throttle_.due("vision maps refused"))
+    NODELET_ERROR("vision maps: %s; scoring with the other cameras",
+                  wildos::refusedCameras(errors, vision_->cameras.size()).c_str());
   if (maps.empty()) return fresh;
   // The opening kernel is a fraction of the image width: build the scorer for it.
   if (!scorer_ || scorer_width_ != maps.front().camera.width()) {
@@ -165,6 +196,7 @@ std::vector<wildos::NodeScore> ScoringNodelet::scoreFrontiers(
 }
 
 void ScoringNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
+  const wildos::ComputeTimer timer;
   std::lock_guard<std::mutex> lock(mutex_);
   if (!memory_) return;
   const auto t0 = std::chrono::steady_clock::now();
@@ -203,6 +235,8 @@ void ScoringNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
   std_msgs::Float64 ms;
   ms.data = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   time_pub_.publish(ms);
+  compute_time_pub_.publish(
+      wildos::computeTimeMsg<wildos_msgs::ComputeTime>("scoring", graph->header.stamp, timer.elapsed()));
   if (marker_pub_.getNumSubscribers() > 0) {
     std::vector<ScoredNode> rings;
     for (const auto& s : out->scores) {

@@ -5,7 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
+#include <nodelet/NodeletList.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/Image.h>
@@ -154,11 +157,36 @@ TEST(ScoringNodelet, CarriesOnAfterTheClockJumpsBackAndOutlivesBadOpenings) {
   ASSERT_TRUE(rig.step(11.0));
   EXPECT_TRUE(rig.overlayAt(11.1));
   EXPECT_EQ(rig.linesContaining("the clock jumped back"), 2u);  // one from each scoring instance
+  // Stamps past 2038, where ros::Duration overflows: a graph so stamped against good vision
+  // maps once threw out of the callback and ended the manager (found by the fuzzer).
+  rig.vision_pub.publish(visionMaps(ros::Time(12.0)));
+  rig.spin(0.3);
+  rig.graph_pub.publish(graph(ros::Time(4294967295u, 0)));
+  rig.spin(0.5);
+  rig.vision_pub.publish(visionMaps(ros::Time(4294967295u, 0)));  // refused with a line
+  rig.spin(0.5);
+  ASSERT_TRUE(rig.step(13.0)) << "the manager stopped answering after stamps past 2038";
+  EXPECT_TRUE(rig.overlayAt(13.1));
+  EXPECT_GE(rig.linesContaining("past 2038"), 1u);
   // The instance whose opening is wider than 255 px for these images says so, throttled to
   // a line in 5 s though every graph met it (the steps take a few seconds).
   const size_t wide = rig.linesContaining("cannot score 600 px wide images");
   EXPECT_GE(wide, 1u);
   EXPECT_LE(wide, 2u);
+  // The instance whose opening is no fraction was loaded (the manager lists it) and refused
+  // to run: it never advertised its output, so no input could reach a scorer of it.
+  nodelet::NodeletList list;
+  ASSERT_TRUE(ros::service::call("/manager/list", list));
+  const auto& loaded = list.response.nodelets;
+  EXPECT_NE(std::find(loaded.begin(), loaded.end(), "/scoring_bad"), loaded.end());
+  EXPECT_NE(std::find(loaded.begin(), loaded.end(), "/scoring_wide"), loaded.end());
+  ros::master::V_TopicInfo topics;
+  ASSERT_TRUE(ros::master::getTopics(topics));
+  const auto advertised = [&](const std::string& name) {
+    return std::any_of(topics.begin(), topics.end(), [&](const ros::master::TopicInfo& t) { return t.name == name; });
+  };
+  EXPECT_TRUE(advertised("/wide/scored_nav_graph"));
+  EXPECT_FALSE(advertised("/bad/scored_nav_graph")) << "the instance with frontier_opening 7 runs";
 }
 
 int main(int argc, char** argv) {

@@ -13,7 +13,10 @@
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <tf2_eigen/tf2_eigen.h>
+#include <wildos_msgs/ComputeTime.h>
 
+#include "wildos_core/util/compute_timer.h"
+#include "wildos_core/util/refused_cameras.h"
 #include "wildos_triangulation/cloud_conversion.h"
 #include "wildos_triangulation/estimate_messages.h"
 
@@ -54,6 +57,9 @@ void TriangulationNodelet::onInit() {
   pnh.param("outlier_angle", p.outlier_angle, p.outlier_angle);
   pnh.param("angular_noise", p.angular_noise, p.angular_noise);
   pnh.param("seed", seed, seed);
+  double log_period = 5.0;
+  pnh.param("log_period", log_period, log_period);
+  throttle_ = wildos::LogThrottle(std::max(0.0, log_period));
   pnh.param("estimator", estimator, estimator);
   pnh.param("lidar_fix_agreement", lidar.agreement, lidar.agreement);
   pnh.param("lidar_sigma_floor", lidar.sigma_floor, lidar.sigma_floor);
@@ -130,6 +136,7 @@ void TriangulationNodelet::onInit() {
   particles_pub_ = nh.advertise<sensor_msgs::PointCloud2>("goal_estimate/particles", 1, true);
   marker_pub_ = nh.advertise<visualization_msgs::Marker>("goal_estimate/marker", 1, true);
   time_pub_ = nh.advertise<std_msgs::Float64>("triangulation/time_ms", 10);
+  compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);  // per message, every stage
   reset_srv_ = pnh.advertiseService("reset", &TriangulationNodelet::onReset, this);
   cloud_sub_ = nh.subscribe("lidar/points", 1, &TriangulationNodelet::onCloud, this);
   vision_sub_ = nh.subscribe("vision_maps", 1, &TriangulationNodelet::onVisionMaps, this);
@@ -189,6 +196,7 @@ void TriangulationNodelet::resetLocked(const std::string& why) {
 }
 
 void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg) {
+  const wildos::ComputeTimer timer;
   std::lock_guard<std::mutex> lock(mutex_);
   if (!triangulator_) return;
   const auto t0 = std::chrono::steady_clock::now();
@@ -205,8 +213,10 @@ void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr&
   std::vector<std::string> errors;
   // Every usable camera, those not seeing the object too: they confirm or reject the goal.
   const std::vector<MaskedView> cameras = cameraViews(*msg, static_cast<uint8_t>(mask_threshold_), errors);
-  for (const std::string& e : errors)
-    if (throttle_.due(e)) NODELET_ERROR("vision maps: %s; skipping that camera", e.c_str());
+  // One line naming every camera refused and why, throttled as one kind of fault.
+  if (!errors.empty() && throttle_.due("vision maps refused"))
+    NODELET_ERROR("vision maps: %s; triangulating with the other cameras",
+                  wildos::refusedCameras(errors, msg->cameras.size()).c_str());
   std::vector<MaskedView> views;  // the cameras that see the object
   std::copy_if(cameras.begin(), cameras.end(), std::back_inserter(views),
                [](const MaskedView& v) { return !v.pixels.empty(); });
@@ -224,6 +234,8 @@ void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr&
   std_msgs::Float64 ms;
   ms.data = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   time_pub_.publish(ms);
+  compute_time_pub_.publish(
+      wildos::computeTimeMsg<wildos_msgs::ComputeTime>("triangulation", msg->header.stamp, timer.elapsed()));
 }
 
 bool TriangulationNodelet::triangulate(const std::vector<MaskedView>& views, double stamp) {
@@ -241,7 +253,9 @@ bool TriangulationNodelet::triangulate(const std::vector<MaskedView>& views, dou
 
 std::optional<Eigen::Vector3d> TriangulationNodelet::localiseWithLidar(const std::vector<MaskedView>& views,
                                                                       const ros::Time& stamp) {
-  if (!cloud_ || std::abs((cloud_->header.stamp - stamp).toSec()) > max_cloud_age_) return std::nullopt;
+  // In seconds, not ros::Duration: that throws for stamps ~68 years apart (one past 2038),
+  // which skipped the whole vision maps after their views were already added.
+  if (!cloud_ || std::abs(cloud_->header.stamp.toSec() - stamp.toSec()) > max_cloud_age_) return std::nullopt;
   Eigen::Isometry3d T_fixed_cloud;
   try {  // at the cloud's stamp, without waiting: the simulated clock may be frozen
     T_fixed_cloud = tf2::transformToEigen(

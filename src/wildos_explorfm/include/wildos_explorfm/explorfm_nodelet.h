@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include <message_filters/subscriber.h>
+#include <message_filters/pass_through.h>
 #include <message_filters/sync_policies/approximate_time.h>
 #include <message_filters/sync_policies/exact_time.h>
 #include <message_filters/synchronizer.h>
@@ -22,6 +22,7 @@
 #include <tf2_ros/transform_listener.h>
 
 #include "wildos_core/log_throttle.h"
+#include "wildos_core/util/silence_watch.h"
 #include "wildos_explorfm/explorfm.h"
 #include "wildos_explorfm/text_encoder.h"
 #include "wildos_explorfm/trained_vocabulary.h"
@@ -39,8 +40,10 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   using ExactSyncPolicy = message_filters::sync_policies::ExactTime<Image, Image, Image>;
 
   void onInit() override;
+  void onImage(size_t camera, const Image::ConstPtr& image);  // the stamp check, then the synchroniser
   void onImages(const Image::ConstPtr& a, const Image::ConstPtr& b, const Image::ConstPtr& c);
   void onInfo(size_t camera, const sensor_msgs::CameraInfo::ConstPtr& info);
+  void onImageHeard(const std::string& camera, const ros::Time& stamp);
   void onQuery(const std_msgs::String::ConstPtr& query);
   void onTimer(const ros::TimerEvent&);
   void process(const std::vector<Image::ConstPtr>& images);
@@ -62,16 +65,20 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   std::string query_;
   std::vector<float> q_goal_;  // empty: no S_vis
   wildos::LogThrottle throttle_{5.0};
+  // A silent camera stops the synchroniser (it hands on sets of all three) without a word.
+  wildos::SilenceWatch camera_watch_{5.0};
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  std::vector<std::unique_ptr<message_filters::Subscriber<Image>>> image_subs_;
+  std::vector<ros::Subscriber> image_subs_;
+  std::vector<std::unique_ptr<message_filters::PassThrough<Image>>> image_inputs_;  // the synchroniser's
   std::unique_ptr<message_filters::Synchronizer<SyncPolicy>> sync_;
   std::unique_ptr<message_filters::Synchronizer<ExactSyncPolicy>> exact_sync_;  // slop 0
   std::vector<ros::Subscriber> info_subs_;
   ros::Subscriber query_sub_;
   ros::Timer timer_;
   ros::Publisher maps_pub_, time_pub_;
+  ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per camera set
   std::vector<ros::Publisher> overlay_pubs_;
 };
 

@@ -58,7 +58,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void plan(const wildos_msgs::NavGraph& graph,
             const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins);
-  PlannerStatus solve(const PlanningProblem& problem, double max_time);
+  // Takes the problem over (its graph goes to the planner, not copied).
+  PlannerStatus solve(PlanningProblem&& problem, double max_time);
   // The frontier nodes blacklisted now (none while the robot makes progress).
   std::vector<wildos::NodeId> updateBlacklist(const PlannerData& data, const Eigen::Vector2d& robot,
                                              const ros::Time& now);
@@ -97,6 +98,7 @@ class PlannerNodelet : public nodelet::Nodelet {
   ros::Subscriber graph_sub_, prior_sub_, estimate_sub_, estimate_source_sub_, estimate_evidence_sub_;
   ros::Publisher path_pub_, local_goal_pub_, status_pub_, marker_pub_, decision_pub_, given_up_pub_,
       visual_pub_;
+  ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per graph planned on
   ros::ServiceServer reset_srv_;
 };
 

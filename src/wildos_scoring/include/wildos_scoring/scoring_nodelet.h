@@ -20,6 +20,7 @@
 #include "wildos_core/log_throttle.h"
 #include "wildos_core/scoring/frontier_score_memory.h"
 #include "wildos_core/scoring/frontier_scorer.h"
+#include "wildos_core/util/silence_watch.h"
 #include "wildos_scoring/vision_stamp_gate.h"
 
 namespace wildos_scoring {
@@ -49,12 +50,14 @@ class ScoringNodelet : public nodelet::Nodelet {
   std::mutex mutex_;
   wildos_msgs::VisionMaps::ConstPtr vision_;  // the latest vision maps
   std::unique_ptr<VisionStampGate> stamp_gate_;  // which vision maps are new
+  std::unique_ptr<wildos::SilenceWatch> camera_watch_;  // cameras missing from the vision maps
   wildos::LogThrottle throttle_{5.0};         // one line per kind of fault and period
   std::set<uint32_t> removed_;                // blacklisted frontier nodes already removed
   std::map<uint32_t, Eigen::Vector2d> frontier_positions_;  // of the last graph, for removals
 
   ros::Subscriber graph_sub_, vision_sub_, status_sub_;
   ros::Publisher scored_pub_, marker_pub_, time_pub_;
+  ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per graph scored
   std::vector<ros::Publisher> overlay_pubs_;
 };
 

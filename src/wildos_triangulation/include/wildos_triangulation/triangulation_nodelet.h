@@ -75,7 +75,7 @@ class TriangulationNodelet : public nodelet::Nodelet {
   std::string source_;                         // what the published goal came from
   std::optional<Eigen::Vector3d> published_goal_;  // the last one, until a reset
   std::optional<wildos::EstimateEvidence> published_evidence_;
-  wildos::LogThrottle throttle_{5.0};          // per camera and reason
+  wildos::LogThrottle throttle_{5.0};          // ~log_period; per kind of refused input
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
@@ -83,6 +83,7 @@ class TriangulationNodelet : public nodelet::Nodelet {
   std::optional<Eigen::Vector2d> prior_goal_;  // g0, a goal the first estimate must beat
   ros::Publisher pose_pub_, point_pub_, spread_pub_, particles_pub_, marker_pub_, source_pub_,
       evidence_pub_, time_pub_;
+  ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per vision maps handled
   ros::ServiceServer reset_srv_;
 };
 
