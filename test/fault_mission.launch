@@ -27,6 +27,9 @@
     <arg name="fault" value="$(arg fault)"/>
     <arg name="graph_file" value="$(arg graph_file)"/>
   </include>
+  <!-- [s] wall; 30 s on a robot. An idle machine runs this mission in ~20 s of wall time:
+       with 30 s the test would read the file before the first autosave. -->
+  <param name="/navgraph/autosave_period" value="2.0"/>
   <test test-name="fault_$(arg fault_name)" pkg="wildos" type="test_fault_mission" time-limit="180.0">
     <param name="fault_name" value="$(arg fault_name)"/>
     <param name="fault_start" value="$(arg fault_start)"/>
