@@ -9,14 +9,15 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs wildos_msgs wildos_core wildos_scoring)
+  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs tf2 tf2_ros visualization_msgs wildos_msgs wildos_core
+  wildos_navgraph wildos_scoring)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_planner_interface
-  CATKIN_DEPENDS roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs
-                 wildos_msgs wildos_core wildos_scoring
+  CATKIN_DEPENDS roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs tf2 tf2_ros
+                 visualization_msgs wildos_msgs wildos_core wildos_navgraph wildos_scoring
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})

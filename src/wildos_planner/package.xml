@@ -13,9 +13,12 @@
   <depend>nav_msgs</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <depend>wildos_msgs</depend>
   <depend>wildos_core</depend>
+  <depend>wildos_navgraph</depend>
   <depend>wildos_scoring</depend>
   <test_depend>rostest</test_depend>
   <export>

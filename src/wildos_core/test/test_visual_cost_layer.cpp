@@ -8,6 +8,7 @@
 
 #include "reference/reference_visual_cost_layer.h"
 #include "scoring_scenes.h"
+#include "wildos_core/grid/local_map.h"
 #include "wildos_core/planning/planning_graph.h"
 #include "wildos_core/planning/visual_cost_layer.h"
 
@@ -368,6 +369,103 @@ TEST(VisualCostLayer, GeometryContradictingVisionDecaysItTowardFree) {
   for (int k = 0; k < 3; ++k) layer.contradict(graph);
   EXPECT_FALSE(layer.blocked({27.5, 5.5}));
   EXPECT_TRUE(layer.blocked({28.5, 9.5}));
+}
+
+namespace {
+
+// A 20 x 20 m local map at 0.1 m whose lower-left corner is at `corner`, rotated by
+// `yaw`: t(x, y) in the map's own metres gives each cell's traversability (< 0:
+// unknown).
+LocalMap localMap(const Eigen::Vector2d& corner, double yaw,
+                  const std::function<float(double, double)>& t) {
+  const int n = 200;
+  std::vector<float> traversability(size_t(n) * n);
+  for (int iy = 0; iy < n; ++iy)
+    for (int ix = 0; ix < n; ++ix) traversability[size_t(iy) * n + ix] = t(0.1 * ix + 0.05, 0.1 * iy + 0.05);
+  return LocalMap(n, n, 0.1, Pose2D{corner.x(), corner.y(), yaw}, traversability, 0.5f);
+}
+
+}  // namespace
+
+TEST(VisualCostLayer, ALocalMapObstacleClosesItsCellHoweverThin) {
+  VisualCostLayer layer;
+  // Free ground with a fence one map cell (0.1 m) thick along x in [5.0, 5.1).
+  const LocalMap map = localMap({0.0, 0.0}, 0.0, [](double x, double) { return x >= 5.0 && x < 5.1 ? 0.0f : 1.0f; });
+  for (int k = 0; k < layer.params().min_observations; ++k) {
+    EXPECT_EQ(layer.numBlocked(), 0u) << "blocked after " << k << " frames";
+    const VisualFrameStats stats = layer.integrate(map);
+    EXPECT_EQ(stats.samples, 200u * 200u);
+    EXPECT_EQ(stats.cells_updated, 400u);  // every 1 m cell of the 20 x 20 m map, once
+  }
+  // The fence's cells x in [5, 6) are blocked however little of them it fills;
+  // their neighbours, seen free as often, are not.
+  for (double y = 0.5; y < 20.0; y += 1.0) {
+    EXPECT_TRUE(layer.blocked({5.5, y})) << y;
+    EXPECT_FALSE(layer.blocked({4.5, y})) << y;
+    EXPECT_FALSE(layer.blocked({6.5, y})) << y;
+    EXPECT_LT(layer.logOdds({6.5, y}), 0.0f) << y;
+  }
+  EXPECT_EQ(layer.numBlocked(), 20u);
+}
+
+TEST(VisualCostLayer, ALocalMapMatchesTheReferenceCellRuleOnARotatedRandomMap) {
+  // A brute-force reading of the rule, cell by cell of the window, on a map rotated
+  // by 30 degrees (its cells straddle the layer's) with unknown and obstacle cells.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<float> values(200 * 200);
+  for (float& v : values) {
+    const double r = u(rng);
+    v = r < 0.3 ? -1.0f : (r < 0.33 ? 0.1f : 0.9f);
+  }
+  const LocalMap map(200, 200, 0.1, Pose2D{3.0, -4.0, 30.0 * kDeg}, values, 0.5f);
+  VisualCostLayer layer;
+  layer.recenter({0.0, 0.0});
+  const VisualFrameStats stats = layer.integrate(map);
+  const VisualCostLayerParams& p = layer.params();
+  size_t updated = 0;
+  for (int cy = 0; cy < layer.windowCells(); ++cy)
+    for (int cx = 0; cx < layer.windowCells(); ++cx) {
+      int known = 0, obstacles = 0;
+      const Eigen::Vector2d lo = layer.windowOrigin() + p.cell_size * Eigen::Vector2d(cx, cy);
+      const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(p.cell_size);
+      // Cells beyond the map's bounds hold no map cell: none may have been touched.
+      if ((hi.array() < map.boundsMin().array()).any() || (lo.array() > map.boundsMax().array()).any()) {
+        ASSERT_EQ(layer.observationsAt(cx, cy), 0) << cx << ", " << cy;
+        continue;
+      }
+      for (int iy = 0; iy < map.height(); ++iy)
+        for (int ix = 0; ix < map.width(); ++ix) {
+          const Eigen::Vector2d c = map.cellCenter(ix, iy);
+          if (map.state(ix, iy) == CellState::kUnknown || (c.array() < lo.array()).any() ||
+              (c.array() >= hi.array()).any())
+            continue;
+          ++known;
+          obstacles += map.state(ix, iy) == CellState::kObstacle;
+        }
+      const float expected = obstacles > 0 ? p.hit_log_odds : (known >= 50 ? p.miss_log_odds : 0.0f);
+      updated += obstacles > 0 || known >= 50;
+      ASSERT_FLOAT_EQ(layer.logOddsAt(cx, cy), expected) << cx << ", " << cy;
+      ASSERT_EQ(layer.observationsAt(cx, cy), obstacles > 0 || known >= 50 ? 1 : 0);
+    }
+  EXPECT_EQ(stats.cells_updated, updated);
+  EXPECT_GT(updated, 300u);
+}
+
+TEST(VisualCostLayer, ALocalMapSeeingFreeGroundOverturnsVision) {
+  VisualCostLayer layer;
+  observeSquare(layer, {2.0, 2.0}, 4, 0.05f, 8);  // a false blob, cells x, y 2..5
+  ASSERT_TRUE(layer.blocked({3.5, 3.5}));
+  const LocalMap free_ground = localMap({0.0, 0.0}, 0.0, [](double, double) { return 1.0f; });
+  for (int k = 0; k < 20 && layer.blocked({3.5, 3.5}); ++k) layer.integrate(free_ground);
+  EXPECT_EQ(layer.numBlocked(), 0u);
+  // Unknown map cells say nothing: a blob under an unknown map stays.
+  observeSquare(layer, {2.0, 2.0}, 4, 0.05f, 8);
+  const LocalMap unknown = localMap({0.0, 0.0}, 0.0, [](double, double) { return -1.0f; });
+  EXPECT_EQ(layer.integrate(unknown).cells_updated, 0u);
+  EXPECT_EQ(layer.numBlocked(), 16u);
+  EXPECT_THROW(layer.integrate(LocalMap()), std::invalid_argument);
+  EXPECT_EQ(layer.numBlocked(), 16u);
 }
 
 TEST(VisualCostLayer, TheRollingWindowKeepsTheCellsThatStayInside) {

@@ -24,6 +24,9 @@ commitment_grace_plans: 8   # plans (~1.6 s at 5 Hz) on the last path while the 
 # the cameras projected onto flat ground beyond the local map, fused over frames; d~ never passes
 # what it marks untraversable with confidence. rviz: visual_cost (OccupancyGrid).
 visual_layer: true
+visual_cameras: true     # T_vis of the cameras (vision_maps) ...
+visual_lidar: true       # ... and the obstacles of the LiDAR's local map (local_map), which stay in d~ once seen
+obstacle_threshold: 0.5  # as the navigation graph: a known cell below this traversability is an obstacle
 visual_r_min: 8.0        # [m] nearer, the local map knows better
 visual_r_max: 80.0       # [m] farther, flat ground stops holding
 visual_stride: 4         # [px] one sample per 4 x 4 pixel block

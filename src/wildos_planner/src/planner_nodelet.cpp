@@ -18,6 +18,7 @@
 #include "wildos_core/util/compute_timer.h"
 #include "wildos_core/util/refused_cameras.h"
 #include "wildos_core/util/stamp_range.h"
+#include "wildos_navgraph/conversions.h"
 #include "wildos_scoring/vision_maps_conversion.h"
 
 namespace wildos_planner {
@@ -109,7 +110,7 @@ void PlannerNodelet::onInit() {
     NODELET_ERROR("%s; goal supervision with its defaults", e.what());
     goals_.emplace();
   }
-  bool visual_layer = false;
+  bool visual_layer = false, visual_cameras = true, visual_lidar = true;
   pnh.param("visual_layer", visual_layer, visual_layer);
   if (visual_layer) {
     wildos::VisualCostLayerParams v;
@@ -121,6 +122,12 @@ void PlannerNodelet::onInit() {
     pnh.param("visual_window", v.window_size, v.window_size);
     pnh.param("coarse_cell_size", v.cell_size, v.cell_size);
     pnh.param<std::string>("visual_snapshot", visual_snapshot_, "");
+    pnh.param("visual_cameras", visual_cameras, visual_cameras);
+    pnh.param("visual_lidar", visual_lidar, visual_lidar);
+    double threshold = obstacle_threshold_;
+    pnh.param("obstacle_threshold", threshold, threshold);
+    obstacle_threshold_ = static_cast<float>(threshold);
+    pnh.param("tf_timeout", tf_timeout_, tf_timeout_);
     try {
       visual_layer_.emplace(v);
     } catch (const std::invalid_argument& e) {
@@ -155,9 +162,16 @@ void PlannerNodelet::onInit() {
   compute_time_pub_ = pnh.advertise<wildos_msgs::ComputeTime>("compute_time", 10);  // per message, every stage
   if (visual_layer_) {
     visual_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("visual_cost", 1, true);
-    vision_sub_ = nh.subscribe("vision_maps", 1, &PlannerNodelet::onVisionMaps, this);
-    NODELET_INFO("visual layer: T_vis beyond %.0f m up to %.0f m on %.0f m cells blocks d~",
-                 visual_layer_->params().r_min, visual_layer_->params().r_max, visual_layer_->cellSize());
+    if (visual_cameras) vision_sub_ = nh.subscribe("vision_maps", 1, &PlannerNodelet::onVisionMaps, this);
+    if (visual_lidar) {
+      tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+      tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
+      local_map_sub_ = nh.subscribe("local_map", 1, &PlannerNodelet::onLocalMap, this);
+    }
+    NODELET_INFO("visual layer on %.0f m cells blocks d~: %s%s%s", visual_layer_->cellSize(),
+                 visual_cameras ? "T_vis of the cameras beyond the local map" : "",
+                 visual_cameras && visual_lidar ? ", " : "",
+                 visual_lidar ? "obstacles of the local map" : "");
   }
   reset_srv_ = pnh.advertiseService("reset", &PlannerNodelet::onReset, this);
   prior_sub_ = nh.subscribe("prior_goal", 1, &PlannerNodelet::onPriorGoal, this);
@@ -242,6 +256,32 @@ void PlannerNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg) 
   } catch (const std::invalid_argument& e) {
     NODELET_ERROR_THROTTLE(kThrottle, "visual layer refused these vision maps (%s); skipping them", e.what());
   }
+}
+
+void PlannerNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  wildos::LocalMap map;
+  try {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
+    while (!tf_buffer_->canTransform(fixed_frame_, msg->header.frame_id, msg->header.stamp) &&
+           ros::WallTime::now() < deadline)
+      ros::WallDuration(0.002).sleep();
+    const geometry_msgs::TransformStamped fixed_from_grid =
+        tf_buffer_->lookupTransform(fixed_frame_, msg->header.frame_id, msg->header.stamp);
+    map = wildos_navgraph::toLocalMap(
+        *msg, wildos_navgraph::gridOriginInFixedFrame(fixed_from_grid.transform, msg->info.origin),
+        obstacle_threshold_);
+  } catch (const tf2::TransformException& e) {
+    NODELET_ERROR_THROTTLE(kThrottle, "visual layer: no transform from '%s' to '%s' at t = %.3f (%s); "
+                           "skipping this local map", msg->header.frame_id.c_str(), fixed_frame_.c_str(),
+                           msg->header.stamp.toSec(), e.what());
+    return;
+  } catch (const std::invalid_argument& e) {  // sizes, values or origin
+    NODELET_ERROR_THROTTLE(kThrottle, "visual layer: bad local map (%s); skipping it", e.what());
+    return;
+  }
+  if (map.width() == 0 || map.height() == 0) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  visual_layer_->integrate(map);
 }
 
 void PlannerNodelet::publishVisualLayer(const std_msgs::Header& header) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "wildos_core/grid/local_map.h"
 #include "wildos_core/planning/planning_graph.h"
 
 namespace wildos {
@@ -63,6 +64,8 @@ VisualCostLayer::VisualCostLayer(const VisualCostLayerParams& params) : params_(
           "min_observations must lie in [1, 65535]");
   require(std::isfinite(p.contradict_log_odds) && p.contradict_log_odds > 0.0f,
           "contradict_log_odds must be > 0");
+  require(finite(p.min_known_fraction) && p.min_known_fraction > 0.0 && p.min_known_fraction <= 1.0,
+          "min_known_fraction must lie in (0, 1]");
   cells_ = static_cast<int>(cells);
   const size_t n = size_t(cells_) * size_t(cells_);
   log_odds_.assign(n, 0.0f);
@@ -158,6 +161,39 @@ VisualFrameStats VisualCostLayer::integrate(const std::vector<GroundSample>& sam
     addToFrame(index(ix, iy), s.t_vis);
     ++stats.samples;
   }
+  stats.cells_updated = fuseFrame();
+  return stats;
+}
+
+VisualFrameStats VisualCostLayer::integrate(const LocalMap& map) {
+  require(map.width() > 0 && map.height() > 0, "the local map is empty");
+  if (!centred_) recenter(map.gridToWorld({0.5 * map.width(), 0.5 * map.height()}));
+  // Per cell of the window: frame_count_ counts the known map cells in it,
+  // frame_sum_ the obstacles among them.
+  VisualFrameStats stats;
+  for (int iy = 0; iy < map.height(); ++iy)
+    for (int ix = 0; ix < map.width(); ++ix) {
+      const CellState state = map.state(ix, iy);
+      if (state == CellState::kUnknown) continue;
+      int cx, cy;
+      if (!worldToCell(map.cellCenter(ix, iy), cx, cy)) continue;
+      addToFrame(index(cx, cy), state == CellState::kObstacle ? 1.0f : 0.0f);
+      ++stats.samples;
+    }
+  // As one sample per cell for fuseFrame(): T_vis 0 with an obstacle, 1 when known
+  // enough; cells that know too little drop out of the frame.
+  const double per_cell = std::pow(params_.cell_size / map.resolution(), 2.0);
+  const float enough = static_cast<float>(params_.min_known_fraction * per_cell);
+  size_t kept = 0;
+  for (uint32_t cell : touched_) {
+    const bool obstacle = frame_sum_[cell] > 0.0f;
+    const bool known = static_cast<float>(frame_count_[cell]) >= enough;
+    frame_sum_[cell] = obstacle ? 0.0f : 1.0f;
+    frame_count_[cell] = obstacle || known ? 1 : 0;
+    if (frame_count_[cell] == 1) touched_[kept++] = cell;
+    else frame_sum_[cell] = 0.0f;
+  }
+  touched_.resize(kept);
   stats.cells_updated = fuseFrame();
   return stats;
 }

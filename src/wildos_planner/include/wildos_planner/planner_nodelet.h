@@ -17,11 +17,15 @@
 #include <string>
 
 #include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Empty.h>
+#include <tf2/exceptions.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 #include <wildos_msgs/NavGraph.h>
 #include <wildos_msgs/PlannerStatus.h>
 #include <wildos_msgs/ScoredNavGraph.h>
@@ -49,6 +53,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   void onGoalEstimateSource(const std_msgs::String::ConstPtr& source);
   // Long-range visual traversability: T_vis of every camera into the visual layer.
   void onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg);
+  // The LiDAR's local map into the same layer: obstacles it saw stay in d~.
+  void onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void publishVisualLayer(const std_msgs::Header& header);
   // The layer as a PGM (255 blocked, 0-200 evidence, 128 unknown) with its origin in a
   // comment, every 5 s of graph time, for ./wildos explain.
@@ -92,9 +98,13 @@ class PlannerNodelet : public nodelet::Nodelet {
   bool have_ground_ = false;
   ros::Time visual_published_, visual_written_;
   std::string visual_snapshot_;  // ~visual_snapshot: the PGM file (empty: none)
+  float obstacle_threshold_ = 0.5f;  // ~obstacle_threshold, as the navigation graph reads the map
+  double tf_timeout_ = 0.2;          // [s] wall time to wait for the local map's transform
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;  // with ~visual_lidar only
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::ofstream decision_log_;  // decisions.jsonl, when ~decision_log names a file
 
-  ros::Subscriber vision_sub_;
+  ros::Subscriber vision_sub_, local_map_sub_;
   ros::Subscriber graph_sub_, prior_sub_, estimate_sub_, estimate_source_sub_, estimate_evidence_sub_;
   ros::Publisher path_pub_, local_goal_pub_, status_pub_, marker_pub_, decision_pub_, given_up_pub_,
       visual_pub_;

@@ -19,6 +19,7 @@
 
 namespace wildos {
 
+class LocalMap;
 class PlanningGraph;
 
 struct VisualCostLayerParams {
@@ -48,6 +49,9 @@ struct VisualCostLayerParams {
   float blocked_log_odds = 2.0f;
   int min_observations = 3;
   float contradict_log_odds = 1.0f;  // removed per contradict() from explored cells
+  // integrate(LocalMap): a cell at least this full of known, obstacle-free local-map
+  // cells is seen traversable (a cell at the map's edge, mostly outside it, says little).
+  double min_known_fraction = 0.5;
 };
 
 // One camera of a vision frame: T_vis is CV_32FC1 of the camera's size, values in
@@ -105,6 +109,16 @@ class VisualCostLayer {
   // Throws std::invalid_argument (and changes nothing) on a non-finite position or
   // a t_vis outside [0, 1].
   VisualFrameStats integrate(const std::vector<GroundSample>& samples);
+
+  // The LiDAR's local map as evidence of the same kind: a cell holding one obstacle
+  // cell of the map is seen untraversable (the maximum, not the mean: a fence a
+  // tenth of a cell thick still closes the cell), a cell at least min_known_fraction
+  // full of known obstacle-free cells is seen traversable, the rest learn nothing.
+  // So a hedge, a bank or a fence the robot has driven along stays in d~ beyond the
+  // graph's explored discs, and vision is corrected where the LiDAR saw the ground.
+  // The window is not moved (a first call centres it on the map). Throws
+  // std::invalid_argument on an empty map.
+  VisualFrameStats integrate(const LocalMap& map);
 
   // Geometry wins over vision: cells whose centre lies in one of the discs lose
   // contradict_log_odds (once per call), down to min_log_odds. Throws
