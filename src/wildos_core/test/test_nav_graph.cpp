@@ -73,6 +73,34 @@ TEST(NavGraph, FrontierPointsLieInUnknownCellsAndGoWhenKnown) {
   graph.forEachNode([&](const NavNode& v) { EXPECT_FALSE(v.isFrontier()) << v.id; });
 }
 
+TEST(NavGraph, APocketBehindAGapNarrowerThanTheRobotHoldsNoFrontierPoint) {
+  // A known open field, 12 x 12 m, with two unknown pockets walled in by obstacles: one
+  // open through a 0.2 m gap (the robot's half width, edge_clearance, is 0.3 m), one
+  // through a 1.6 m gap.
+  const int n = 120;
+  std::vector<float> t(size_t(n) * n, 1.0f);
+  auto pocket = [&](int y0, int gap) {
+    for (int y = y0 - 3; y < y0 + 13; ++y)
+      for (int x = 87; x < 103; ++x) {
+        const bool inside = x >= 90 && x < 100 && y >= y0 && y < y0 + 10;
+        const bool opening = x < 90 && y >= y0 + 5 - gap / 2 && y < y0 + 5 + (gap + 1) / 2;
+        t[size_t(y) * n + x] = inside ? -1.0f : (opening ? 1.0f : 0.0f);
+      }
+  };
+  pocket(20, 2);   // y 2.0-3.0 m, gap 0.2 m
+  pocket(80, 16);  // y 8.0-9.0 m, gap 1.6 m
+  const LocalMap map(n, n, 0.1, Pose2D{0.0, 0.0, 0.0}, t, 0.5f);
+  NavGraph graph;
+  graph.update(map);
+  ASSERT_GT(graph.numNodes(), 5u);
+  size_t narrow = 0, wide = 0;
+  graph.forEachNode([&](const NavNode& v) {
+    for (const auto& pf : v.frontier_points) (pf.y() < 5.0f ? narrow : wide)++;
+  });
+  EXPECT_EQ(narrow, 0u);
+  EXPECT_GT(wide, 0u);
+}
+
 TEST(NavGraph, AssignsEachFrontierPointToTheNearestNodeThatSeesIt) {
   NavGraph graph;
   const LocalMap map = cluttered().sense({0, 0}, LocalMapSensor{});

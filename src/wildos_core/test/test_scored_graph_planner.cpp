@@ -827,6 +827,47 @@ TEST(ScoredGraphPlanner, CommitmentPassesToANeighbourWhenTheHeldFrontierGetsDear
   EXPECT_EQ(r.runner_up->id, NodeId(2));
 }
 
+TEST(ScoredGraphPlanner, CommitmentHoldsTheHeldNodeAgainstANeighbourOnTheRobotsOtherSide) {
+  // Two frontier nodes 9 m apart (one frontier, within the radius), the robot between
+  // them: A 7 m west, B 2 m east, the goal far north. A is held; B becomes a little
+  // cheaper. Taking B turns the robot round; A is kept until it is within d_local.
+  ScoredGraphPlannerParams params;
+  params.commitment.enabled = true;
+  params.commitment.radius = 10.0;
+  params.commitment.cost_ratio = 1.2;
+  params.d_local = 5.0;
+  auto graph = [](float s_a, float s_b, double a_x) {
+    PlanningGraph g;
+    g.addNode(0, {0.5, 0.5}, 0.0f, false);
+    g.addNode(1, {a_x, 0.5}, 0.0f, true, at(a_x, 1.5));
+    g.addNode(2, {2.5, 0.5}, 0.0f, true, at(2.5, 1.5));
+    g.addEdge(0, 1, static_cast<float>(0.5 - a_x));
+    g.addEdge(0, 2, 2.0f);
+    g.setScores(1, std::vector<float>(16, s_a), 1.0f);
+    g.setScores(2, std::vector<float>(16, s_b), 1.0f);
+    return g;
+  };
+  const Eigen::Vector2d robot(0.5, 0.5), goal(0.5, 60.5);
+  ScoredGraphPlanner planner(params);
+  ASSERT_EQ(planner.plan(graph(0.9f, 0.5f, -6.5), robot, goal).chosen_frontier, NodeId(1));
+  // B a little better than A: A is kept, and the robot goes on west.
+  ScoredGraphPlanner free_planner;
+  const PlanningGraph close_call = graph(0.5f, 0.52f, -6.5);
+  const PlanResult best = free_planner.plan(close_call, robot, goal);
+  ASSERT_EQ(best.chosen_frontier, NodeId(2));
+  ASSERT_LE(7.0 + edgeOf(best, 1)->cost, 1.2 * best.cost);
+  const PlanResult held = planner.plan(close_call, robot, goal);
+  EXPECT_EQ(held.chosen_frontier, NodeId(1));
+  EXPECT_TRUE(held.held_by_commitment);
+  EXPECT_LT(held.local_goal.x(), robot.x());
+  // B much better: the commitment lets go.
+  EXPECT_EQ(planner.plan(graph(0.5f, 0.95f, -6.5), robot, goal).chosen_frontier, NodeId(2));
+  // A within d_local of the robot: its best neighbour carries the frontier on.
+  ScoredGraphPlanner near(params);
+  ASSERT_EQ(near.plan(graph(0.9f, 0.5f, -3.5), robot, goal).chosen_frontier, NodeId(1));
+  EXPECT_EQ(near.plan(graph(0.5f, 0.52f, -3.5), robot, goal).chosen_frontier, NodeId(2));
+}
+
 TEST(ScoredGraphPlanner, GraceKeepsTheLastPathUntilTheNextFrontierAppears) {
   // A is explored and no frontier has appeared near it yet: without grace the planner
   // turns round to B at once; with grace it keeps on A's path for grace_plans plans.

@@ -135,6 +135,37 @@ TEST(CollisionGuard, RefusesATurnThatSwingsTheBodyIntoAWallBeside) {
   EXPECT_LT(std::abs(robot.pose().yaw), M_PI / 2);  // it could not have turned across
 }
 
+// A map that shows an obstacle under the robot (a bush's edge it grazed): every
+// command used to be refused, and the robot stood there until the mission ended.
+// Backing out, which lessens the overlap, passes; driving deeper in does not.
+TEST(CollisionGuard, LetsARobotAlreadyOverAnObstacleBackOutButNotGoDeeper) {
+  const LocalMap map = makeMap([](double x, double) { return x > 0.3 ? 0.0f : 1.0f; });
+  const Unicycle robot = robotAt({0, 0, 0});
+  ASSERT_GT(obstacleCellsUnder(map, robot.footprint(), robot.pose()), 0);
+  const CollisionGuard guard(kDt);
+  const int start = obstacleCellsUnder(map, robot.footprint(), robot.pose());
+  Unicycle forward = robot;
+  int refused = 0;
+  for (int k = 0; k < 100; ++k) {
+    const VelocityCommand cmd = guard.admit(forward, {1.0, 0.0}, map);
+    refused += cmd.v != 1.0;
+    forward.step(cmd.v, cmd.omega, kDt);
+    ASSERT_LE(obstacleCellsUnder(map, forward.footprint(), forward.pose()), start) << "step " << k;
+  }
+  EXPECT_GT(refused, 90);
+  Unicycle backing = robot;
+  int overlap = start;
+  for (int k = 0; k < 100; ++k) {
+    const VelocityCommand cmd = guard.admit(backing, {-0.3, 0.0}, map);
+    ASSERT_EQ(cmd.v, -0.3) << "refused at step " << k;
+    backing.step(cmd.v, cmd.omega, kDt);
+    const int now = obstacleCellsUnder(map, backing.footprint(), backing.pose());
+    ASSERT_LE(now, overlap);
+    overlap = now;
+  }
+  EXPECT_FALSE(touchesObstacle(map, backing.footprint(), backing.pose()));
+}
+
 // Whatever the commands, a guarded robot never touches what the map shows:
 // random commands among random rocks.
 TEST(CollisionGuard, KeepsARobotUnderRandomCommandsOffEveryObstacle) {

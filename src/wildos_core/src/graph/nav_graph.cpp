@@ -224,17 +224,23 @@ void NavGraph::updateFrontierNodes(const LocalMap& map, const Local& local,
   // Step 2 (isFrontier = frontier points non-empty) holds by construction.
 
   // Step 3: unknown cells next to a free cell, outside every explored radius, go
-  // to the nearest node that sees them.
+  // to the nearest node that sees them. The free cell must keep the robot's half
+  // width off obstacles, as an edge does: an unknown pocket in a ragged hedge's
+  // shadow, reached only through a gap narrower than the robot, is no frontier (the
+  // robot stood before such pockets until their nodes were blacklisted, with the
+  // way round the hedge among them).
   const int w = map.width(), h = map.height();
+  const float clearance = static_cast<float>(params_.edge_clearance);
+  const auto reachable = [&](int x, int y) {
+    return map.state(x, y) == CellState::kFree && sdf_obs_.at(map.index(x, y)) > clearance;
+  };
   std::vector<std::pair<double, NodeId>> by_distance;
   by_distance.reserve(local.in_map.size());
   for (int iy = 0; iy < h; ++iy) {
     for (int ix = 0; ix < w; ++ix) {
       if (map.state(ix, iy) != CellState::kUnknown) continue;
-      const bool boundary = (ix > 0 && map.state(ix - 1, iy) == CellState::kFree) ||
-                            (ix + 1 < w && map.state(ix + 1, iy) == CellState::kFree) ||
-                            (iy > 0 && map.state(ix, iy - 1) == CellState::kFree) ||
-                            (iy + 1 < h && map.state(ix, iy + 1) == CellState::kFree);
+      const bool boundary = (ix > 0 && reachable(ix - 1, iy)) || (ix + 1 < w && reachable(ix + 1, iy)) ||
+                            (iy > 0 && reachable(ix, iy - 1)) || (iy + 1 < h && reachable(ix, iy + 1));
       if (!boundary) continue;
       const int target = map.index(ix, iy);
       if (owned_[target] || explored_[target]) continue;

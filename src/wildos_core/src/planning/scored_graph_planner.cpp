@@ -308,7 +308,8 @@ bool ScoredGraphPlanner::resumeUntil(const PlanningGraph& graph, NodeIndex node,
   return done();
 }
 
-std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph, NodeIndex exit) {
+std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph, const Eigen::Vector2d& robot,
+                                                      NodeIndex exit) {
   const std::optional<NodeId> held = commitment_.held();
   // Commitment applies to exploration only: a path to the goal itself always wins.
   if (!held || exact_exit_[exit] || graph.node(exit).id == *held) return std::nullopt;
@@ -317,8 +318,20 @@ std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph
   held_let_go_ = false;
   const std::optional<NodeIndex> h = graph.indexOf(*held);
   if (radius > 0.0) {
-    // The best choice carries on the held frontier itself: nothing to hold.
-    if ((graph.node(exit).position - commitment_.heldPosition()).norm() <= radius) return std::nullopt;
+    // The best choice carries on the held frontier. Two of its nodes on either side of
+    // the robot traded places plan after plan (a reversal each time), so the held node
+    // itself is kept while it is still a frontier that costs little more and lies
+    // beyond the local goal; within reach, the best neighbour carries on.
+    if ((graph.node(exit).position - commitment_.heldPosition()).norm() <= radius) {
+      if (!h || !graph.node(*h).is_frontier || exact_exit_[*h] || !std::isfinite(exit_cost_[*h]) ||
+          (graph.node(*h).position - robot).norm() <= params_.d_local)
+        return std::nullopt;
+      const double best = dist_[exit] + exit_cost_[exit];
+      if (resumeUntil(graph, *h, commitment_.keepBound(best) - exit_cost_[*h]) &&
+          commitment_.keep(dist_[*h] + exit_cost_[*h], best))
+        return *h;
+      return std::nullopt;
+    }
     // The held node's neighbours carry its frontier on too, whether it went (explored)
     // or stayed but got dear (its d~ jumped as the layer or the map changed under it).
     graph.nodesWithin(commitment_.heldPosition(), radius, nearby_);
@@ -442,7 +455,7 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
     return result;
   }
   held_let_go_ = false;
-  if (const std::optional<NodeIndex> held = heldExit(graph, *exit)) {
+  if (const std::optional<NodeIndex> held = heldExit(graph, robot, *exit)) {
     exit = held;
     result.held_by_commitment = true;
   } else if (held_let_go_ && grace_left_ > 0 && last_.path.size() >= 2) {

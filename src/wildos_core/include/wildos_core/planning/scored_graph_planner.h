@@ -31,6 +31,8 @@ struct CommitmentParams {
   // map or the visual layer changed under it. Without it the commitment
   // let go each time the robot explored what it drove to, and the next choice lay
   // behind it as often as ahead. The authors' hold uses 10 m. 0: the held node only.
+  // While the held node is still a frontier farther than d_local from the robot, it
+  // keeps the commitment itself against its neighbours (within cost_ratio).
   double radius = 0.0;
   // Plans for which the last plan's path is kept when the commitment lets go (not for a
   // blacklisted frontier): a switch must win this many plans in a row. The graph adds
@@ -216,7 +218,7 @@ class ScoredGraphPlanner {
   void addExitEdges(const PlanningGraph& graph, const Eigen::Vector2d& goal, GoalMode mode,
                     PlanResult& result);
   // The exit the commitment keeps instead of `exit`, if any.
-  std::optional<NodeIndex> heldExit(const PlanningGraph& graph, NodeIndex exit);
+  std::optional<NodeIndex> heldExit(const PlanningGraph& graph, const Eigen::Vector2d& robot, NodeIndex exit);
   FrontierChoice choiceOf(const PlanningGraph& graph, const PlanResult& result, NodeIndex exit) const;
   void findRunnerUp(const PlanningGraph& graph, NodeIndex exit, PlanResult& result);
   // Dijkstra from `start` to the auxiliary goal node; returns the exit node (the

@@ -2,8 +2,9 @@
 // collision monitor of a real robot's own stack. A command passes only if the
 // robot, after obeying it for one step, can still brake to rest without its
 // footprint touching an obstacle the local map knows; otherwise the robot
-// brakes. The braking from the next state is the one checked a step before, so
-// as long as the map holds, the robot never drives into what it has seen —
+// brakes (a robot already over obstacle cells may move so that it overlaps no
+// more of them: the way out). The braking from the next state is the one checked
+// a step before, so as long as the map holds, the robot never drives into what it has seen —
 // whatever path the follower tracks, and however late a new plan arrives.
 #pragma once
 
@@ -38,5 +39,8 @@ class CollisionGuard {
 // the guard answers for what the robot has seen.
 bool touchesObstacle(const wildos::LocalMap& map, const Footprint& footprint,
                      const wildos::Pose2D& pose);
+// How many known obstacle cells of map the footprint at pose overlaps.
+int obstacleCellsUnder(const wildos::LocalMap& map, const Footprint& footprint,
+                       const wildos::Pose2D& pose);
 
 }  // namespace wildos_sim
