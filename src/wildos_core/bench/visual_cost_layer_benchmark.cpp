@@ -3,7 +3,8 @@
 // up, level), each with a realistic T_vis (sky above the horizon, ground with
 // trees, rocks and bushes) crossed by a river 30-40 m away, at strides 2, 4 and 8
 // (4 is the default). Also what the ROS layer pays around it: contradict() with the
-// explored discs of 10,000 graph nodes, and the window's scroll by one cell.
+// explored discs of 10,000 graph nodes, the window's scroll by one cell, and one
+// LiDAR local map (40 x 40 m at 0.1 m, rotated) as evidence.
 // Counters: blocks that reached the ground, cells updated per frame.
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include "scoring_scenes.h"
+#include "wildos_core/grid/local_map.h"
 #include "wildos_core/planning/visual_cost_layer.h"
 
 using namespace wildos;
@@ -97,6 +99,27 @@ BENCHMARK(BM_RecenterOneCell)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
+
+// 400 x 400 cells of 0.1 m: a quarter unknown, 5 % obstacles, the rest free.
+void BM_IntegrateLocalMap(benchmark::State& state) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<float> t(400 * 400);
+  for (float& v : t) {
+    const double r = u(rng);
+    v = r < 0.25 ? -1.0f : (r < 0.3 ? 0.0f : 1.0f);
+  }
+  const LocalMap map(400, 400, 0.1, Pose2D{-14.0, -24.0, 0.4}, t, 0.5f);
+  VisualCostLayer layer;
+  layer.recenter(Eigen::Vector2d::Zero());
+  VisualFrameStats stats;
+  for (auto _ : state) {
+    stats = layer.integrate(map);
+    benchmark::DoNotOptimize(stats.cells_updated);
+  }
+  state.counters["cells_updated"] = static_cast<double>(stats.cells_updated);
+}
+BENCHMARK(BM_IntegrateLocalMap)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 
