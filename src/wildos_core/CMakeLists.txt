@@ -56,6 +56,10 @@ add_library(wildos_core
   src/util/stamp_order.cpp
   src/util/silence_watch.cpp
   src/util/compute_timer.cpp
+  src/util/reconfigure_changes.cpp
+  src/planning/planner_reconfigure.cpp
+  src/scoring/scoring_reconfigure.cpp
+  src/triangulation/triangulation_reconfigure.cpp
 )
 target_include_directories(wildos_core PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(wildos_core ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
@@ -107,7 +111,8 @@ if(CATKIN_ENABLE_TESTING)
                 triangulation_view robust_ray_intersection lidar_localisation goal_triangulator
                 reference_goal_triangulator estimate_confirmation estimate_gate
                 pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer
-                frontier_score_memory visual_cost_layer atomic_file cloud_layout log_throttle stamp_range stamp_order silence_watch)
+                frontier_score_memory visual_cost_layer atomic_file cloud_layout log_throttle stamp_range stamp_order silence_watch
+                reconfigure_changes planner_reconfigure scoring_reconfigure triangulation_reconfigure)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_include_directories(test_${name} PRIVATE test ${OpenCV_INCLUDE_DIRS})
     target_link_libraries(test_${name} wildos_core gtest_main ${OpenCV_LIBS})

@@ -199,3 +199,22 @@ TEST(EstimateConfirmation, RefusesBadParameters) {
   EXPECT_THROW(EstimateConfirmation{p}, std::invalid_argument);
   EXPECT_NO_THROW(EstimateConfirmation{});
 }
+
+// A live reconfiguration: the count so far and the rejected places survive new parameters.
+TEST(EstimateConfirmation, SetParamsKeepsTheCountAndRefusesBadValues) {
+  EstimateConfirmation c;
+  c.reject(Eigen::Vector3d(50.0, 0.0, 0.0));
+  c.update(kEstimate, sight(13.0, 0));
+  c.update(kEstimate, sight(13.0, 0));
+  ASSERT_EQ(c.misses(), 1u);
+  EstimateConfirmationParams p = c.params();
+  p.confirm_misses = 2;
+  c.setParams(p);
+  EXPECT_EQ(c.misses(), 1u);
+  EXPECT_TRUE(c.isRejected(Eigen::Vector3d(50.0, 0.0, 0.0)));
+  EXPECT_EQ(c.update(kEstimate, sight(13.0, 0)), ConfirmationResult::kRejected);  // the 2nd miss, tuned
+  p.confirm_range = 1.0;  // below confirm_min_range
+  EXPECT_THROW(c.setParams(p), std::invalid_argument);
+  EXPECT_EQ(c.params().confirm_misses, 2u);
+  EXPECT_EQ(c.params().confirm_range, 8.0);
+}

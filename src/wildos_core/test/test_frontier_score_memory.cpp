@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -230,4 +231,26 @@ TEST(FrontierScoreMemory, RunsAlgorithm8WithTheScorer) {
   eight.n_bins = 8;
   FrontierScoreMemory other(eight);
   EXPECT_THROW(scoreFrame(scorer, other, {f.view()}, frontiers, robot), std::invalid_argument);
+}
+
+// A live reconfiguration: scores are kept, defaults follow s_def, N_bins cannot change.
+TEST(FrontierScoreMemory, SetParamsKeepsScoresRescalesDefaultsAndRefusesNewBins) {
+  FrontierScoreMemory memory;  // s_def 0.3 as a Gaussian around the frontier heading
+  const FrontierNode unseen = node(1, 0, 5, {1.0, 0.0}), seen = node(2, 3, 0);
+  memory.update({unseen, seen}, {kInvalid, fresh(0.8f)}, Eigen::Vector3d::Zero());
+  const std::vector<float> before = memory.find(1)->scores;
+  FrontierScoreMemoryParams p = memory.params();
+  p.s_def = 0.15f;
+  memory.setParams(p);
+  for (size_t k = 0; k < before.size(); ++k) EXPECT_FLOAT_EQ(memory.find(1)->scores[k], before[k] / 2);
+  EXPECT_EQ(memory.find(2)->scores[0], 0.8f);
+  // A node new after the change gets the new default.
+  memory.update({unseen, seen, node(3, -4, 0)}, {kInvalid, kInvalid, kInvalid}, Eigen::Vector3d::Zero());
+  EXPECT_FLOAT_EQ(*std::max_element(memory.find(3)->scores.begin(), memory.find(3)->scores.end()), 0.15f);
+  p.n_bins = 8;
+  EXPECT_THROW(memory.setParams(p), std::invalid_argument);
+  p = memory.params();
+  p.s_def = -0.1f;
+  EXPECT_THROW(memory.setParams(p), std::invalid_argument);
+  EXPECT_FLOAT_EQ(memory.params().s_def, 0.15f);
 }

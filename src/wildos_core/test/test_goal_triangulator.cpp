@@ -335,3 +335,28 @@ TEST(GoalTriangulator, EstimatorNames) {
             TriangulationEstimator::kRobustRayIntersection);
   EXPECT_THROW(estimatorFromString("median"), std::invalid_argument);
 }
+
+TEST(GoalTriangulator, SetParamsRefusesWhatShapedTheStoredViewsAndKeepsThem) {
+  std::mt19937 rng(5);
+  const Scenario sc = makeScenario(ScenarioParams(), rng);
+  GoalTriangulator t;
+  feed(t, sc);
+  const Eigen::Vector3d before = *t.estimate();
+  GoalTriangulatorParams p = t.params();
+  p.N_p = 500;
+  EXPECT_THROW(t.setParams(p), std::invalid_argument);
+  p = t.params();
+  p.d_max = 50.0;
+  EXPECT_THROW(t.setParams(p), std::invalid_argument);
+  p = t.params();
+  p.outlier_angle = -1.0;
+  EXPECT_THROW(t.setParams(p), std::invalid_argument);
+  EXPECT_EQ(t.params().N_p, GoalTriangulatorParams().N_p);
+  EXPECT_EQ(t.numViews(), sc.views.size());
+  EXPECT_EQ(*t.estimate(), before);
+  p = t.params();
+  p.outlier_angle = 0.1;  // the estimate's own business: accepted, views kept
+  t.setParams(p);
+  EXPECT_EQ(t.params().outlier_angle, 0.1);
+  EXPECT_EQ(t.numViews(), sc.views.size());
+}

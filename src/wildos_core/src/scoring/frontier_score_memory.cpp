@@ -22,6 +22,19 @@ FrontierScoreMemory::FrontierScoreMemory(const FrontierScoreMemoryParams& params
     throw std::invalid_argument("FrontierScoreMemory: inherit_radius must be >= 0");
 }
 
+void FrontierScoreMemory::setParams(const FrontierScoreMemoryParams& params) {
+  FrontierScoreMemory check(params);  // the constructor's validation
+  if (params.n_bins != params_.n_bins)
+    throw std::invalid_argument("FrontierScoreMemory: N_bins cannot change while scores are kept");
+  if (params.s_def != params_.s_def && params_.s_def > 0.0f) {
+    const float scale = params.s_def / params_.s_def;
+    for (auto& kv : entries_)
+      if (kv.second.source == Source::kDefault)
+        for (float& s : kv.second.scores) s *= scale;
+  }
+  params_ = params;
+}
+
 bool FrontierScoreMemory::wantsScore(const FrontierNode& node, const Eigen::Vector3d& robot) const {
   const Entry* e = find(node.id);
   // In float, as D is stored: the same position must not count as closer.

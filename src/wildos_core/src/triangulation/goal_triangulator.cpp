@@ -1,6 +1,7 @@
 #include "wildos_core/triangulation/goal_triangulator.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace wildos {
 
@@ -21,6 +22,17 @@ GoalTriangulator::GoalTriangulator(const GoalTriangulatorParams& params)
 }
 
 void GoalTriangulator::reset() { *this = GoalTriangulator(params_); }
+
+void GoalTriangulator::setParams(const GoalTriangulatorParams& params) {
+  validate(params);
+  const GoalTriangulatorParams& p = params_;
+  if (params.N_p != p.N_p || params.d_min != p.d_min || params.d_max != p.d_max || params.epsilon != p.epsilon ||
+      params.max_views != p.max_views || params.seed != p.seed)
+    throw std::invalid_argument("GoalTriangulator: N_p, d_min, d_max, epsilon, max_views and seed shape the "
+                                "stored views; they change on a restart only");
+  params_ = params;
+  if (!rays_.empty()) updateEstimate();
+}
 
 bool GoalTriangulator::addView(const Eigen::Matrix3d& K, const Eigen::Isometry3d& T_world_optical,
                                const MaskPixels& mask, double stamp) {

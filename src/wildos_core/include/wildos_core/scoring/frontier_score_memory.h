@@ -89,6 +89,12 @@ class FrontierScoreMemory {
   std::vector<float> defaultScores(const Eigen::Vector2d& frontier_heading) const;
 
   const FrontierScoreMemoryParams& params() const { return params_; }
+  // New parameters from the next update on, the scores kept (a live reconfiguration).
+  // Default-scored nodes take the new s_def at once (their scores are s_def times the
+  // heading's weight); from s_def 0 they stay 0 until scored. Throws
+  // std::invalid_argument as the constructor does, or when N_bins changes; nothing
+  // changes then.
+  void setParams(const FrontierScoreMemoryParams& params);
 
  private:
   bool nearRemoved(const Eigen::Vector3d& position) const;

@@ -82,6 +82,12 @@ class EstimateConfirmation {
   size_t misses() const { return misses_; }
   const std::vector<Eigen::Vector3d>& rejected() const { return rejected_; }
   const EstimateConfirmationParams& params() const { return params_; }
+  // New parameters from the next update on; the count and the rejected places are kept.
+  // Throws std::invalid_argument as the constructor does (nothing changes then).
+  void setParams(const EstimateConfirmationParams& params) {
+    validate(params);
+    params_ = params;
+  }
 
  private:
   // Whether the camera views p in front of it, inside its image, from the band.

@@ -76,6 +76,11 @@ class GoalTriangulator {
                                             const MaskPixels& mask) const;
 
   const GoalTriangulatorParams& params() const { return params_; }
+  // New parameters, the views kept (a live reconfiguration): the estimate is made again
+  // with them at once. Throws std::invalid_argument (nothing changes) when they are
+  // invalid or change what the stored views were made with (N_p, d_min, d_max, epsilon,
+  // max_views, seed: a restart's business).
+  void setParams(const GoalTriangulatorParams& params);
 
  private:
   size_t slotOrder(size_t i) const { return (oldest_ + i) % rays_.size(); }
