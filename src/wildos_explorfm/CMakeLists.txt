@@ -9,7 +9,8 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib message_filters geometry_msgs sensor_msgs std_msgs tf2_ros wildos_msgs wildos_core)
+  roscpp nodelet pluginlib message_filters geometry_msgs sensor_msgs std_msgs tf2_ros wildos_msgs wildos_core
+  dynamic_reconfigure)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Torch REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -18,23 +19,28 @@ find_package(nlohmann_json REQUIRED)
 # evaluation); catkin requires this before catkin_package().
 catkin_python_setup()
 
+# Live tuning (rqt_reconfigure, dynparam): ExplorfmConfig.h
+generate_dynamic_reconfigure_options(cfg/Explorfm.cfg)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_explorfm_core
   CATKIN_DEPENDS roscpp nodelet message_filters geometry_msgs sensor_msgs std_msgs tf2_ros wildos_msgs wildos_core
+                 dynamic_reconfigure
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # ROS-free core. libtorch only in explorfm.cpp, its headers as SYSTEM (no warnings from them).
 add_library(wildos_explorfm_core src/explorfm.cpp src/minilm_encoder.cpp src/wordpiece_tokenizer.cpp src/model_info.cpp
-  src/text_encoder.cpp src/similarity.cpp src/trained_vocabulary.cpp)
+  src/text_encoder.cpp src/similarity.cpp src/trained_vocabulary.cpp src/explorfm_reconfigure.cpp)
 target_include_directories(wildos_explorfm_core SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
-target_link_libraries(wildos_explorfm_core ${TORCH_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
+target_link_libraries(wildos_explorfm_core ${TORCH_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json
+  ${wildos_core_LIBRARIES})
 
 add_library(wildos_explorfm_nodelet src/explorfm_nodelet.cpp src/image_conversion.cpp src/vision_visualisation.cpp)
 target_link_libraries(wildos_explorfm_nodelet wildos_explorfm_core ${catkin_LIBRARIES} ${OpenCV_LIBS})
-add_dependencies(wildos_explorfm_nodelet ${catkin_EXPORTED_TARGETS})
+add_dependencies(wildos_explorfm_nodelet ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 
 find_package(benchmark REQUIRED)
 add_executable(explorfm_benchmark bench/explorfm_benchmark.cpp)
@@ -142,6 +148,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_trained_vocabulary wildos_explorfm_core gtest_main)
   target_compile_definitions(test_trained_vocabulary PRIVATE SHIPPED_MODEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 
+  catkin_add_gtest(test_explorfm_reconfigure test/test_explorfm_reconfigure.cpp)
+  target_link_libraries(test_explorfm_reconfigure wildos_explorfm_core gtest_main)
+
   catkin_add_gtest(test_similarity test/test_similarity.cpp)
   target_link_libraries(test_similarity wildos_explorfm_core gtest_main)
 
@@ -158,4 +167,14 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(tests test_explorfm_nodelet)
   endif()
   add_rostest(test/explorfm_nodelet.test ARGS test_models:=${TEST_MODELS} DEPENDENCIES test_explorfm_nodelet)
+  # tau_sim tuned live (dynamic_reconfigure), on the tiny model.
+  catkin_add_executable_with_gtest(test_explorfm_reconfigure_node test/test_explorfm_reconfigure_node.cpp EXCLUDE_FROM_ALL)
+  target_link_libraries(test_explorfm_reconfigure_node ${catkin_LIBRARIES})
+  add_dependencies(test_explorfm_reconfigure_node explorfm_test_models wildos_explorfm_nodelet ${catkin_EXPORTED_TARGETS})
+  set_target_properties(test_explorfm_reconfigure_node PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  if(TARGET tests)
+    add_dependencies(tests test_explorfm_reconfigure_node)
+  endif()
+  add_rostest(test/reconfigure_explorfm.test ARGS test_models:=${TEST_MODELS} DEPENDENCIES test_explorfm_reconfigure_node)
 endif()

@@ -16,7 +16,8 @@
   <depend>std_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>wildos_msgs</depend>
-  <depend>wildos_core</depend>  <!-- LogThrottle -->
+  <depend>wildos_core</depend>  <!-- LogThrottle, ReconfigureChanges -->
+  <depend>dynamic_reconfigure</depend>
   <build_depend>nlohmann-json-dev</build_depend>
   <build_depend>wildos_sim</build_depend>  <!-- render_dataset only: the nodelet does not need the simulator -->
   <test_depend>rostest</test_depend>

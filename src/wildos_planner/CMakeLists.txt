@@ -9,14 +9,18 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs wildos_msgs wildos_core wildos_scoring)
+  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs wildos_msgs wildos_core wildos_scoring
+  dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
+
+# Live tuning (rqt_reconfigure, dynparam): PlannerConfig.h
+generate_dynamic_reconfigure_options(cfg/Planner.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_planner_interface
   CATKIN_DEPENDS roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs
-                 wildos_msgs wildos_core wildos_scoring
+                 wildos_msgs wildos_core wildos_scoring dynamic_reconfigure
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -32,7 +36,7 @@ add_dependencies(wildos_planner_plugins ${catkin_EXPORTED_TARGETS})
 
 add_library(wildos_planner_nodelet src/planner_nodelet.cpp)
 target_link_libraries(wildos_planner_nodelet wildos_planner_interface ${catkin_LIBRARIES})
-add_dependencies(wildos_planner_nodelet ${catkin_EXPORTED_TARGETS})
+add_dependencies(wildos_planner_nodelet ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 
 install(TARGETS wildos_planner_interface wildos_planner_plugins wildos_planner_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -17,6 +17,7 @@
   <depend>wildos_msgs</depend>
   <depend>wildos_core</depend>
   <depend>wildos_scoring</depend>
+  <depend>dynamic_reconfigure</depend>
   <test_depend>rostest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

@@ -9,14 +9,17 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib sensor_msgs std_msgs visualization_msgs wildos_msgs wildos_core)
+  roscpp nodelet pluginlib sensor_msgs std_msgs visualization_msgs wildos_msgs wildos_core dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+
+# Live tuning (rqt_reconfigure, dynparam): ScoringConfig.h
+generate_dynamic_reconfigure_options(cfg/Scoring.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_scoring_ros
-  CATKIN_DEPENDS roscpp nodelet sensor_msgs std_msgs visualization_msgs wildos_msgs wildos_core
+  CATKIN_DEPENDS roscpp nodelet sensor_msgs std_msgs visualization_msgs wildos_msgs wildos_core dynamic_reconfigure
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
@@ -28,6 +31,7 @@ add_dependencies(wildos_scoring_ros ${catkin_EXPORTED_TARGETS})
 
 add_library(wildos_scoring_nodelet src/scoring_nodelet.cpp)
 target_link_libraries(wildos_scoring_nodelet wildos_scoring_ros ${catkin_LIBRARIES})
+add_dependencies(wildos_scoring_nodelet ${PROJECT_NAME}_gencfg)
 
 install(TARGETS wildos_scoring_ros wildos_scoring_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -15,6 +15,7 @@
   <depend>visualization_msgs</depend>
   <depend>wildos_msgs</depend>
   <depend>wildos_core</depend>
+  <depend>dynamic_reconfigure</depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <export>

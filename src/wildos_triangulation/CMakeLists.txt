@@ -10,14 +10,17 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib geometry_msgs sensor_msgs std_msgs std_srvs visualization_msgs
-  tf2_ros tf2_eigen wildos_msgs wildos_core)
+  tf2_ros tf2_eigen wildos_msgs wildos_core dynamic_reconfigure)
 find_package(Eigen3 REQUIRED)
+
+# Live tuning (rqt_reconfigure, dynparam): TriangulationConfig.h
+generate_dynamic_reconfigure_options(cfg/Triangulation.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_triangulation_ros
   CATKIN_DEPENDS roscpp nodelet geometry_msgs sensor_msgs std_msgs std_srvs visualization_msgs
-                 tf2_ros wildos_msgs wildos_core
+                 tf2_ros wildos_msgs wildos_core dynamic_reconfigure
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -30,6 +33,7 @@ add_dependencies(wildos_triangulation_ros ${catkin_EXPORTED_TARGETS})
 
 add_library(wildos_triangulation_nodelet src/triangulation_nodelet.cpp)
 target_link_libraries(wildos_triangulation_nodelet wildos_triangulation_ros ${catkin_LIBRARIES})
+add_dependencies(wildos_triangulation_nodelet ${PROJECT_NAME}_gencfg)
 
 install(TARGETS wildos_triangulation_ros wildos_triangulation_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

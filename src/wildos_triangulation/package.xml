@@ -20,6 +20,7 @@
   <depend>tf2_eigen</depend>
   <depend>wildos_msgs</depend>
   <depend>wildos_core</depend>
+  <depend>dynamic_reconfigure</depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>wildos_planner</test_depend>

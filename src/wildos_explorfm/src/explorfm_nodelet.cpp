@@ -64,7 +64,8 @@ void ExploRFMNodelet::onInit() {
     return;
   }
   const ModelInfo& info = model_->info();
-  tau_sim_ = tau_sim >= 0.0 ? static_cast<float>(tau_sim) : info.tau_sim;  // < 0: the model's calibration
+  tuning_ = {rate_, input_width, input_height, tau_sim};
+  tau_sim_ = effectiveTauSim(tuning_, info.tau_sim);  // < 0: the model's calibration
   if (!encoder_path.empty()) {
     try {
       text_encoder_ = makeTextEncoder(encoder_type, encoder_path);
@@ -114,6 +115,49 @@ void ExploRFMNodelet::onInit() {
   if (!query.empty()) setQuery(query);
   // rate <= 0: every synchronised set, as it comes (no clock involved).
   if (rate_ > 0.0) timer_ = nh.createTimer(ros::Duration(1.0 / rate_), &ExploRFMNodelet::onTimer, this);
+  startReconfigure(pnh);
+}
+
+void ExploRFMNodelet::startReconfigure(ros::NodeHandle& pnh) {
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ExplorfmConfig>>(reconfigure_mutex_, pnh);
+  // The server starts from the rosparams and Explorfm.cfg's defaults for any missing: tell it
+  // the values in force first, so that its first callback changes nothing.
+  ExplorfmConfig config = ExplorfmConfig::__getDefault__();
+  config.rate = tuning_.rate;
+  config.input_width = tuning_.input_width;
+  config.input_height = tuning_.input_height;
+  config.tau_sim = tuning_.tau_sim;
+  reconfigure_->updateConfig(config);
+  reconfigure_->setCallback([this](auto& config, uint32_t level) { onReconfigure(config, level); });
+}
+
+void ExploRFMNodelet::onReconfigure(ExplorfmConfig& config, uint32_t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const ExploRFMTuning wanted{config.rate, config.input_width, config.input_height, config.tau_sim};
+  const wildos::ReconfigureChanges changed = changes(tuning_, wanted);
+  if (changed.empty()) return;
+  try {
+    validate(wanted, model_->info().stride);
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR("reconfigure refused (%s): %s; keeping the values in force", changed.str().c_str(), e.what());
+    config.rate = tuning_.rate;  // the server publishes (and rqt shows) what is left in config
+    config.input_width = tuning_.input_width;
+    config.input_height = tuning_.input_height;
+    config.tau_sim = tuning_.tau_sim;
+    return;
+  }
+  if (wanted.rate > 0.0 && timer_.isValid()) {
+    timer_.setPeriod(ros::Duration(1.0 / wanted.rate));
+    timer_.start();
+  } else if (wanted.rate > 0.0) {
+    timer_ = getNodeHandle().createTimer(ros::Duration(1.0 / wanted.rate), &ExploRFMNodelet::onTimer, this);
+  } else {
+    timer_.stop();  // every set, as it comes
+  }
+  rate_ = wanted.rate;
+  tau_sim_ = effectiveTauSim(wanted, model_->info().tau_sim);
+  tuning_ = wanted;  // the input size reaches the model in process()
+  NODELET_INFO("reconfigured: %s (from the next camera set; S_vis threshold %.3f)", changed.str().c_str(), tau_sim_);
 }
 
 // The model's trained names in the text encoder's space; a name the encoder cannot embed
@@ -201,13 +245,15 @@ void ExploRFMNodelet::onImage(size_t camera, const Image::ConstPtr& image) {
 
 void ExploRFMNodelet::onImages(const Image::ConstPtr& a, const Image::ConstPtr& b, const Image::ConstPtr& c) {
   std::vector<Image::ConstPtr> set{a, b, c};
-  if (rate_ <= 0.0) {
-    process(set);
-    return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);  // rate_ changes with a reconfiguration
+    if (rate_ > 0.0) {
+      latest_ = std::move(set);
+      fresh_ = true;
+      return;
+    }
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  latest_ = std::move(set);
-  fresh_ = true;
+  process(set);
 }
 
 void ExploRFMNodelet::onTimer(const ros::TimerEvent&) {
@@ -226,11 +272,14 @@ void ExploRFMNodelet::process(const std::vector<Image::ConstPtr>& images) {
   std::vector<sensor_msgs::CameraInfo::ConstPtr> infos;
   std::vector<float> q_goal;
   std::string query;
+  float tau_sim = 0.0f;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     infos = infos_;
     q_goal = q_goal_;
     query = query_;
+    tau_sim = tau_sim_;
+    if (model_->inputSize() != inputSize(tuning_)) model_->setInputSize(inputSize(tuning_));
   }
   std::vector<cv::Mat> rgb(images.size());
   auto msg = boost::make_shared<wildos_msgs::VisionMaps>();
@@ -297,7 +346,7 @@ void ExploRFMNodelet::process(const std::vector<Image::ConstPtr>& images) {
     cam.frontiers = toImageMsg(header, out[i].frontiers);
     cv::Mat mask;
     if (!q_goal.empty()) {
-      mask = similarityMask(out[i].text_feats, q_goal, tau_sim_, rgb[i].size());
+      mask = similarityMask(out[i].text_feats, q_goal, tau_sim, rgb[i].size());
       cam.object_mask = toImageMsg(header, mask);
     }
     if (overlay_pubs_[i].getNumSubscribers() > 0)

@@ -145,6 +145,7 @@ void PlannerNodelet::onInit() {
   }
   NODELET_INFO("planner '%s' in frame '%s'; blacklist after %.0f s without %.1f m of progress",
                planner_name_.c_str(), fixed_frame_.c_str(), progress_timeout_, progress_distance_);
+  startReconfigure(pnh);
 
   path_pub_ = nh.advertise<nav_msgs::Path>("global_path", 1, true);
   local_goal_pub_ = nh.advertise<geometry_msgs::PoseStamped>("local_goal", 1);
@@ -306,6 +307,74 @@ bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Respons
   trace_.reset();
   NODELET_INFO("planner reset: blacklist and given-up goals cleared, no search around g0");
   return true;
+}
+
+namespace {
+
+void toConfig(const wildos::PlannerTuning& t, PlannerConfig& c) {
+  c.alpha = t.alpha;
+  c.epsilon = t.epsilon;
+  c.commitment = t.commitment;
+  c.commitment_cost_ratio = t.commitment_cost_ratio;
+  c.d_local = t.d_local;
+  c.progress_timeout = t.progress_timeout;
+  c.blacklist_radius = t.blacklist_radius;
+}
+
+wildos::PlannerTuning fromConfig(const PlannerConfig& c) {
+  wildos::PlannerTuning t;
+  t.alpha = c.alpha;
+  t.epsilon = c.epsilon;
+  t.commitment = c.commitment;
+  t.commitment_cost_ratio = c.commitment_cost_ratio;
+  t.d_local = c.d_local;
+  t.progress_timeout = c.progress_timeout;
+  t.blacklist_radius = c.blacklist_radius;
+  return t;
+}
+
+}  // namespace
+
+void PlannerNodelet::startReconfigure(ros::NodeHandle& pnh) {
+  // The values in force: the plugin's (the launch's rosparams), else the rosparams as given.
+  if (const std::optional<wildos::PlannerTuning> t = planner_->tuning()) {
+    tuning_ = *t;
+  } else {
+    pnh.param("alpha", tuning_.alpha, tuning_.alpha);
+    pnh.param("epsilon", tuning_.epsilon, tuning_.epsilon);
+    pnh.param("commitment", tuning_.commitment, tuning_.commitment);
+    pnh.param("commitment_cost_ratio", tuning_.commitment_cost_ratio, tuning_.commitment_cost_ratio);
+    pnh.param("d_local", tuning_.d_local, tuning_.d_local);
+  }
+  tuning_.progress_timeout = progress_timeout_;
+  tuning_.blacklist_radius = blacklist_radius_;
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<PlannerConfig>>(reconfigure_mutex_, pnh);
+  // The server starts from the rosparams and Planner.cfg's defaults for any missing: tell it
+  // the values in force first, so that its first callback changes nothing.
+  PlannerConfig config = PlannerConfig::__getDefault__();
+  toConfig(tuning_, config);
+  reconfigure_->updateConfig(config);
+  reconfigure_->setCallback([this](auto& config, uint32_t level) { onReconfigure(config, level); });
+}
+
+void PlannerNodelet::onReconfigure(PlannerConfig& config, uint32_t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const wildos::PlannerTuning wanted = fromConfig(config);
+  const wildos::ReconfigureChanges changed = wildos::changes(tuning_, wanted);
+  if (changed.empty()) return;
+  try {
+    wildos::validateBlacklistTuning(wanted);
+    if (wildos::plannerFieldsDiffer(tuning_, wanted)) planner_->tune(wanted);  // validates, then applies
+  } catch (const std::exception& e) {
+    NODELET_ERROR("reconfigure refused (%s): %s; keeping the values in force", changed.str().c_str(), e.what());
+    // The server publishes (and rqt shows) what this callback leaves in config.
+    toConfig(tuning_, config);
+    return;
+  }
+  tuning_ = wanted;
+  progress_timeout_ = wanted.progress_timeout;
+  blacklist_radius_ = wanted.blacklist_radius;
+  NODELET_INFO("reconfigured: %s (from the next plan)", changed.str().c_str());
 }
 
 void PlannerNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {

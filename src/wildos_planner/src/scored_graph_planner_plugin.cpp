@@ -35,6 +35,16 @@ void ScoredGraphPlannerPlugin::configure(const wildos::ScoredGraphPlannerParams&
   planner_.emplace(params);
 }
 
+std::optional<wildos::PlannerTuning> ScoredGraphPlannerPlugin::tuning() const {
+  return wildos::plannerTuning(planner_ ? planner_->params() : wildos::ScoredGraphPlannerParams(), 0.0, 0.0);
+}
+
+void ScoredGraphPlannerPlugin::tune(const wildos::PlannerTuning& tuning) {
+  // Validated first (throws): a refused change leaves the running planner as it was. The
+  // new planner starts without a held frontier: the hold was judged with the old costs.
+  configure(wildos::tunedPlannerParams(planner_ ? planner_->params() : wildos::ScoredGraphPlannerParams(), tuning));
+}
+
 void ScoredGraphPlannerPlugin::setProblem(const PlanningProblem& problem) { problem_ = problem; }
 void ScoredGraphPlannerPlugin::setProblem(PlanningProblem&& problem) { problem_ = std::move(problem); }
 

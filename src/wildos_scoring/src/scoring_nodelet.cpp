@@ -74,6 +74,7 @@ void ScoringNodelet::onInit() {
   }
   NODELET_INFO("scoring: N_bins %d, d_score_max %.1f m, tau_trav %.2f, tau_front %.2f, s_def %.2f, "
                "MCIP downscale %.2f", p.n_bins, p.d_score_max, p.tau_trav, p.tau_front, m.s_def, p.downscale);
+  startReconfigure(pnh);
 
   scored_pub_ = nh.advertise<wildos_msgs::ScoredNavGraph>("scored_nav_graph", 1);
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("scoring/markers", 1);
@@ -84,6 +85,46 @@ void ScoringNodelet::onInit() {
   vision_sub_ = nh.subscribe("vision_maps", 1, &ScoringNodelet::onVisionMaps, this);
   status_sub_ = nh.subscribe("planner_status", 1, &ScoringNodelet::onPlannerStatus, this);
   graph_sub_ = nh.subscribe("nav_graph", 1, &ScoringNodelet::onGraph, this);
+}
+
+void ScoringNodelet::startReconfigure(ros::NodeHandle& pnh) {
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ScoringConfig>>(reconfigure_mutex_, pnh);
+  // The server starts from the rosparams and Scoring.cfg's defaults for any missing: tell it
+  // the values in force first, so that its first callback changes nothing.
+  const wildos::ScoringTuning t = wildos::scoringTuning(scoring_params_, memory_->params());
+  ScoringConfig config = ScoringConfig::__getDefault__();
+  config.tau_trav = t.tau_trav;
+  config.tau_front = t.tau_front;
+  config.d_score_max = t.d_score_max;
+  config.s_def = t.s_def;
+  reconfigure_->updateConfig(config);
+  reconfigure_->setCallback([this](auto& config, uint32_t level) { onReconfigure(config, level); });
+}
+
+void ScoringNodelet::onReconfigure(ScoringConfig& config, uint32_t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const wildos::ScoringTuning now = wildos::scoringTuning(scoring_params_, memory_->params());
+  wildos::ScoringTuning wanted;
+  wanted.tau_trav = config.tau_trav;
+  wanted.tau_front = config.tau_front;
+  wanted.d_score_max = config.d_score_max;
+  wanted.s_def = config.s_def;
+  const wildos::ReconfigureChanges changed = wildos::changes(now, wanted);
+  if (changed.empty()) return;
+  try {
+    const wildos::TunedScoringParams tuned = wildos::tunedScoringParams(scoring_params_, memory_->params(), wanted);
+    memory_->setParams(tuned.memory);  // the scores are kept
+    scoring_params_ = tuned.scoring;
+    scorer_.reset();  // made again with them for the next vision maps
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR("reconfigure refused (%s): %s; keeping the values in force", changed.str().c_str(), e.what());
+    config.tau_trav = now.tau_trav;  // the server publishes (and rqt shows) what is left in config
+    config.tau_front = now.tau_front;
+    config.d_score_max = now.d_score_max;
+    config.s_def = now.s_def;
+    return;
+  }
+  NODELET_INFO("reconfigured: %s (from the next graph)", changed.str().c_str());
 }
 
 void ScoringNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& maps) {

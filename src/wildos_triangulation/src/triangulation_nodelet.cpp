@@ -107,6 +107,7 @@ void TriangulationNodelet::onInit() {
     return;
   }
   lidar_ = LidarFixConsensus(lidar);
+  confirm_params_ = confirm;
   NODELET_INFO("triangulation: estimator %s, N_p %zu, d %.1f..%.1f m, a view per %.1f m, at most "
                "%zu views, %zu LiDAR points; a goal after %d inlier views or %zu agreeing LiDAR fixes",
                wildos::toString(p.estimator), p.N_p, p.d_min, p.d_max, p.min_view_distance,
@@ -142,6 +143,76 @@ void TriangulationNodelet::onInit() {
   vision_sub_ = nh.subscribe("vision_maps", 1, &TriangulationNodelet::onVisionMaps, this);
   given_up_sub_ = nh.subscribe("goal_given_up", 10, &TriangulationNodelet::onGoalGivenUp, this);
   prior_sub_ = nh.subscribe("prior_goal", 1, &TriangulationNodelet::onPriorGoal, this);
+  startReconfigure(pnh);
+}
+
+namespace {
+
+void toConfig(const wildos::TriangulationTuning& t, TriangulationConfig& c) {
+  c.estimator = t.estimator;
+  c.outlier_angle = t.outlier_angle;
+  c.min_inlier_views = t.min_inlier_views;
+  c.confirm_misses = t.confirm_misses;
+  c.confirm_min_range = t.confirm_min_range;
+  c.confirm_range = t.confirm_range;
+  c.reject_radius = t.reject_radius;
+  c.approach_progress = t.approach_progress;
+  c.confirm_lidar_goals = t.confirm_lidar_goals;
+}
+
+wildos::TriangulationTuning fromConfig(const TriangulationConfig& c) {
+  wildos::TriangulationTuning t;
+  t.estimator = c.estimator;
+  t.outlier_angle = c.outlier_angle;
+  t.min_inlier_views = c.min_inlier_views;
+  t.confirm_misses = c.confirm_misses;
+  t.confirm_min_range = c.confirm_min_range;
+  t.confirm_range = c.confirm_range;
+  t.reject_radius = c.reject_radius;
+  t.approach_progress = c.approach_progress;
+  t.confirm_lidar_goals = c.confirm_lidar_goals;
+  return t;
+}
+
+}  // namespace
+
+void TriangulationNodelet::startReconfigure(ros::NodeHandle& pnh) {
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<TriangulationConfig>>(reconfigure_mutex_, pnh);
+  // The server starts from the rosparams and Triangulation.cfg's defaults for any missing:
+  // tell it the values in force first, so that its first callback changes nothing.
+  TriangulationConfig config = TriangulationConfig::__getDefault__();
+  toConfig(wildos::triangulationTuning(triangulator_->params(), confirm_params_, min_inlier_views_,
+                                       confirm_lidar_goals_), config);
+  reconfigure_->updateConfig(config);
+  reconfigure_->setCallback([this](auto& config, uint32_t level) { onReconfigure(config, level); });
+}
+
+void TriangulationNodelet::onReconfigure(TriangulationConfig& config, uint32_t) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const wildos::TriangulationTuning now =
+      wildos::triangulationTuning(triangulator_->params(), confirm_params_, min_inlier_views_, confirm_lidar_goals_);
+  const wildos::TriangulationTuning wanted = fromConfig(config);
+  const wildos::ReconfigureChanges changed = wildos::changes(now, wanted);
+  if (changed.empty()) return;
+  try {
+    const wildos::TunedTriangulationParams tuned =
+        wildos::tunedTriangulationParams(triangulator_->params(), confirm_params_, wanted);
+    triangulator_->setParams(tuned.triangulator);  // re-estimates from the kept views
+    if (tuned.confirmation.confirm_misses == 0)
+      confirmation_.reset();
+    else if (confirmation_)
+      confirmation_->setParams(tuned.confirmation);  // the count and the rejected places are kept
+    else
+      confirmation_ = std::make_unique<wildos::EstimateConfirmation>(tuned.confirmation);
+    confirm_params_ = tuned.confirmation;
+  } catch (const std::invalid_argument& e) {
+    NODELET_ERROR("reconfigure refused (%s): %s; keeping the values in force", changed.str().c_str(), e.what());
+    toConfig(now, config);  // the server publishes (and rqt shows) what is left in config
+    return;
+  }
+  min_inlier_views_ = wanted.min_inlier_views;
+  confirm_lidar_goals_ = wanted.confirm_lidar_goals;
+  NODELET_INFO("reconfigured: %s (from the next vision maps)", changed.str().c_str());
 }
 
 void TriangulationNodelet::onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud) {

@@ -60,6 +60,10 @@ class ExploRFM {
   ExploRFM& operator=(const ExploRFM&) = delete;
 
   const ModelInfo& info() const { return info_; }
+  // The model input W x H from the next infer() (0 x 0: each image's own); a live
+  // reconfiguration (explorfm_reconfigure.h validates it).
+  void setInputSize(const cv::Size& size) { params_.input_size = size; }
+  cv::Size inputSize() const { return params_.input_size; }
   std::string deviceName() const;
 
   // Throws unless a text encoder of this space and dimension can be used with the model.

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/thread/recursive_mutex.hpp>
+#include <dynamic_reconfigure/server.h>
 #include <message_filters/pass_through.h>
 #include <message_filters/sync_policies/approximate_time.h>
 #include <message_filters/sync_policies/exact_time.h>
@@ -23,7 +25,9 @@
 
 #include "wildos_core/log_throttle.h"
 #include "wildos_core/util/silence_watch.h"
+#include "wildos_explorfm/ExplorfmConfig.h"
 #include "wildos_explorfm/explorfm.h"
+#include "wildos_explorfm/explorfm_reconfigure.h"
 #include "wildos_explorfm/text_encoder.h"
 #include "wildos_explorfm/trained_vocabulary.h"
 
@@ -50,6 +54,10 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   void setQuery(const std::string& query);
   TrainedVocabulary trainedVocabulary(const std::vector<std::string>& names) const;
   bool logDue(const std::string& fault);  // one line per kind of fault and period
+  // Live tuning: validated, applied from the next camera set, or refused with the values
+  // in force sent back (config is what the server publishes).
+  void startReconfigure(ros::NodeHandle& pnh);
+  void onReconfigure(ExplorfmConfig& config, uint32_t level);
 
   std::unique_ptr<ExploRFM> model_;
   std::unique_ptr<TextEncoder> text_encoder_;
@@ -59,6 +67,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   double rate_ = 1.4;
 
   std::mutex mutex_;  // guards the members below
+  ExploRFMTuning tuning_;  // rate, input size, tau_sim in force (tau_sim_ and rate_ follow it)
   std::vector<Image::ConstPtr> latest_;
   bool fresh_ = false;
   std::vector<sensor_msgs::CameraInfo::ConstPtr> infos_;
@@ -80,6 +89,10 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   ros::Publisher maps_pub_, time_pub_;
   ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per camera set
   std::vector<ros::Publisher> overlay_pubs_;
+
+  // dynamic_reconfigure (Explorfm.cfg): its own lock, taken before mutex_, never after.
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<ExplorfmConfig>> reconfigure_;
 };
 
 }  // namespace wildos_explorfm

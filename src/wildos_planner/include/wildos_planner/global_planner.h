@@ -10,12 +10,14 @@
 
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <ros/node_handle.h>
 
+#include "wildos_core/planning/planner_reconfigure.h"
 #include "wildos_core/planning/planning_graph.h"
 #include "wildos_core/planning/scored_graph_planner.h"
 
@@ -90,6 +92,16 @@ class GlobalPlanner {
   // The point d_local along the solution path (the robot's position without one).
   virtual Eigen::Vector2d localGoal() const = 0;
   virtual PlannerData plannerData() const = 0;
+
+  // Live tuning (dynamic_reconfigure's Planner.cfg). The planner's tunable fields now
+  // (alpha, epsilon, commitment, its cost ratio, d_local; the blacklisting is the
+  // nodelet's), or none for a planner without them.
+  virtual std::optional<wildos::PlannerTuning> tuning() const { return std::nullopt; }
+  // Applies them from the next solve(); throws std::invalid_argument with the reason, and
+  // changes nothing, when they are refused.
+  virtual void tune(const wildos::PlannerTuning&) {
+    throw std::invalid_argument("this planner plugin takes no live tuning of alpha, epsilon, commitment or d_local");
+  }
 
  protected:
   GlobalPlanner() = default;

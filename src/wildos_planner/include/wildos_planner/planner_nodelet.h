@@ -16,6 +16,8 @@
 #include <set>
 #include <string>
 
+#include <boost/thread/recursive_mutex.hpp>
+#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_loader.hpp>
@@ -30,6 +32,7 @@
 #include "wildos_core/planning/decision_trace.h"
 #include "wildos_core/planning/goal_supervisor.h"
 #include "wildos_core/planning/visual_cost_layer.h"
+#include "wildos_planner/PlannerConfig.h"
 #include "wildos_planner/global_planner.h"
 
 namespace wildos_planner {
@@ -56,6 +59,10 @@ class PlannerNodelet : public nodelet::Nodelet {
   // Why the triangulation's goal is the goal: the cause of a goal switch in the trace.
   void onGoalEstimateEvidence(const std_msgs::String::ConstPtr& evidence);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  // Live tuning: validated, applied from the next plan, or refused with the values in
+  // force sent back (config is what the server publishes).
+  void startReconfigure(ros::NodeHandle& pnh);
+  void onReconfigure(PlannerConfig& config, uint32_t level);
   void plan(const wildos_msgs::NavGraph& graph,
             const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins);
   // Takes the problem over (its graph goes to the planner, not copied).
@@ -100,6 +107,11 @@ class PlannerNodelet : public nodelet::Nodelet {
       visual_pub_;
   ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per graph planned on
   ros::ServiceServer reset_srv_;
+
+  // dynamic_reconfigure (Planner.cfg): its own lock, taken before mutex_, never after.
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<PlannerConfig>> reconfigure_;
+  wildos::PlannerTuning tuning_;  // the values in force (guarded by mutex_)
 };
 
 }  // namespace wildos_planner

@@ -19,6 +19,8 @@ class ScoredGraphPlannerPlugin : public GlobalPlanner {
   const std::vector<Eigen::Vector2d>& solutionPath() const override { return result_.path; }
   Eigen::Vector2d localGoal() const override { return result_.local_goal; }
   PlannerData plannerData() const override;
+  std::optional<wildos::PlannerTuning> tuning() const override;
+  void tune(const wildos::PlannerTuning& tuning) override;
 
   // For tests and tools that have no ROS parameters.
   void configure(const wildos::ScoredGraphPlannerParams& params);

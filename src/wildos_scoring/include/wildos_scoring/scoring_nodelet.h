@@ -11,6 +11,8 @@
 #include <optional>
 #include <set>
 
+#include <boost/thread/recursive_mutex.hpp>
+#include <dynamic_reconfigure/server.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <wildos_msgs/NavGraph.h>
@@ -20,7 +22,9 @@
 #include "wildos_core/log_throttle.h"
 #include "wildos_core/scoring/frontier_score_memory.h"
 #include "wildos_core/scoring/frontier_scorer.h"
+#include "wildos_core/scoring/scoring_reconfigure.h"
 #include "wildos_core/util/silence_watch.h"
+#include "wildos_scoring/ScoringConfig.h"
 #include "wildos_scoring/vision_stamp_gate.h"
 
 namespace wildos_scoring {
@@ -37,6 +41,10 @@ class ScoringNodelet : public nodelet::Nodelet {
   std::vector<wildos::NodeScore> scoreFrontiers(const wildos_msgs::NavGraph& graph,
                                                 const std::vector<wildos::FrontierNode>& frontiers,
                                                 const Eigen::Vector3d& robot);
+  // Live tuning: validated, applied from the next graph, or refused with the values in
+  // force sent back (config is what the server publishes).
+  void startReconfigure(ros::NodeHandle& pnh);
+  void onReconfigure(ScoringConfig& config, uint32_t level);
   void publishVisualisation(const wildos_msgs::NavGraph& graph,
                             const std::vector<wildos::FrontierNode>& frontiers);
 
@@ -59,6 +67,10 @@ class ScoringNodelet : public nodelet::Nodelet {
   ros::Publisher scored_pub_, marker_pub_, time_pub_;
   ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per graph scored
   std::vector<ros::Publisher> overlay_pubs_;
+
+  // dynamic_reconfigure (Scoring.cfg): its own lock, taken before mutex_, never after.
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<ScoringConfig>> reconfigure_;
 };
 
 }  // namespace wildos_scoring

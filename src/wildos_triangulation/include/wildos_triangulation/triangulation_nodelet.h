@@ -11,6 +11,8 @@
 #include <optional>
 #include <string>
 
+#include <boost/thread/recursive_mutex.hpp>
+#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <nodelet/nodelet.h>
@@ -24,6 +26,8 @@
 #include "wildos_core/triangulation/estimate_confirmation.h"
 #include "wildos_core/triangulation/estimate_gate.h"
 #include "wildos_core/triangulation/goal_triangulator.h"
+#include "wildos_core/triangulation/triangulation_reconfigure.h"
+#include "wildos_triangulation/TriangulationConfig.h"
 #include "wildos_triangulation/lidar_fix_consensus.h"
 #include "wildos_core/log_throttle.h"
 #include "wildos_triangulation/view_conversion.h"
@@ -41,6 +45,10 @@ class TriangulationNodelet : public nodelet::Nodelet {
   void onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& g0);
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& cloud);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  // Live tuning: validated, applied from the next vision maps (the views are kept), or
+  // refused with the values in force sent back (config is what the server publishes).
+  void startReconfigure(ros::NodeHandle& pnh);
+  void onReconfigure(TriangulationConfig& config, uint32_t level);
   void resetLocked(const std::string& why);
   // Adds the views; true when one was kept.
   bool triangulate(const std::vector<MaskedView>& views, double stamp);
@@ -85,6 +93,11 @@ class TriangulationNodelet : public nodelet::Nodelet {
       evidence_pub_, time_pub_;
   ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per vision maps handled
   ros::ServiceServer reset_srv_;
+
+  // dynamic_reconfigure (Triangulation.cfg): its own lock, taken before mutex_, never after.
+  wildos::EstimateConfirmationParams confirm_params_;  // in force, also while confirm_misses is 0
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<TriangulationConfig>> reconfigure_;
 };
 
 }  // namespace wildos_triangulation
