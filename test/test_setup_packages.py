@@ -32,6 +32,8 @@ ROS_KEYS = {
     "rviz": ["rviz"], "gtest": ["libgtest-dev"], "eigen": ["libeigen3-dev"], "opencv": ["libopencv-dev"],
     "ompl": ["libompl-dev"], "octomap": ["liboctomap-dev"], "yaml-cpp": ["libyaml-cpp-dev"],
     "nlohmann-json-dev": ["nlohmann-json3-dev"], "libpcl-all-dev": ["libpcl-dev"],
+    # The C++ server, and the .cfg generator (its Python) that runs at build time.
+    "dynamic_reconfigure": ["libdynamic-reconfigure-config-init-mutex-dev", "python3-dynamic-reconfigure"],
 }
 # CMake find_package names that are not catkin packages.
 CMAKE = {
@@ -45,6 +47,8 @@ PYTHON = {
     "rospy": ["python3-rospy"], "rosunit": ["python3-rosunit"], "roslaunch": ["python3-roslaunch"],
     "std_msgs": ["python3-std-msgs"], "nav_msgs": ["python3-nav-msgs"],
     "geometry_msgs": ["python3-geometry-msgs"], "sensor_msgs": ["python3-sensor-msgs"],
+    "dynamic_reconfigure": ["python3-dynamic-reconfigure"],
+    "rostest": ["python3-rostest"], "rosgraph_msgs": ["python3-rosgraph-msgs"],
     # The setup.py of each Python package (catkin_python_setup).
     "setuptools": ["python3-setuptools"], "catkin_pkg": ["python3-catkin-pkg"],
 }
