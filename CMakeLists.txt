@@ -42,6 +42,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sim_mission_fence.test DEPENDENCIES test_sim_mission)
   add_rostest(test/planner_mission_fence.test DEPENDENCIES test_sim_mission)
   add_rostest(test/prior_goal_no_search_mission.test DEPENDENCIES test_sim_mission)
+  # dynamic_reconfigure of the planner, triangulation and scoring while they plan (a Python test:
+  # rostest finds it in the devel space, the source test/ folder is a link it does not follow).
+  configure_file(test/test_reconfigure_planner.py
+                 ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/test_reconfigure_planner.py COPYONLY)
+  add_rostest(test/reconfigure_planner.test)
   add_rostest_gtest(test_prior_goal_search_mission test/prior_goal_search_mission.test
                     test/test_prior_goal_search_mission.cpp)
   target_link_libraries(test_prior_goal_search_mission ${catkin_LIBRARIES})
