@@ -51,11 +51,15 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_triangulation_bad_input test/triangulation_bad_input.test
                     test/test_triangulation_bad_input.cpp)
   target_link_libraries(test_triangulation_bad_input ${catkin_LIBRARIES})
+  # min_inlier_views tuned live (dynamic_reconfigure) decides the next goal.
+  add_rostest_gtest(test_reconfigure_triangulation test/reconfigure_triangulation.test
+                    test/test_reconfigure_triangulation.cpp)
+  target_link_libraries(test_reconfigure_triangulation ${catkin_LIBRARIES})
   # A short object search in the simulator: the goal switches from g0 to the estimate.
   add_rostest_gtest(test_triangulation_mission test/triangulation_mission.test
                     test/test_triangulation_mission.cpp)
   target_link_libraries(test_triangulation_mission ${catkin_LIBRARIES})
-  foreach(t test_triangulation_bad_input test_triangulation_mission)
+  foreach(t test_triangulation_bad_input test_triangulation_mission test_reconfigure_triangulation)
     add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   endforeach()
 endif()
