@@ -185,7 +185,7 @@ class ReconfigureWhileRunning(unittest.TestCase):
     def test_5_the_scoring_refuses_tau_trav_1(self):
         client = self.clients["scoring"]
         result = client.update_configuration({"tau_trav": 1.0})
-        self.assertAlmostEqual(result["tau_trav"], 0.9, places=6)
+        self.assertEqual(result["tau_trav"], 0.9)  # as the launch gave it, not the float the scorer holds
         self.assertTrue(self.wait_line("error", "tau_trav must be in [0, 1)"))
         result = client.update_configuration({"d_score_max": 12.0})
         self.assertEqual(result["d_score_max"], 12.0)

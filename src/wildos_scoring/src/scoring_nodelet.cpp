@@ -74,6 +74,7 @@ void ScoringNodelet::onInit() {
   }
   NODELET_INFO("scoring: N_bins %d, d_score_max %.1f m, tau_trav %.2f, tau_front %.2f, s_def %.2f, "
                "MCIP downscale %.2f", p.n_bins, p.d_score_max, p.tau_trav, p.tau_front, m.s_def, p.downscale);
+  tuning_ = {tau_trav, tau_front, p.d_score_max, s_def};
   startReconfigure(pnh);
 
   scored_pub_ = nh.advertise<wildos_msgs::ScoredNavGraph>("scored_nav_graph", 1);
@@ -91,19 +92,18 @@ void ScoringNodelet::startReconfigure(ros::NodeHandle& pnh) {
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<ScoringConfig>>(reconfigure_mutex_, pnh);
   // The server starts from the rosparams and Scoring.cfg's defaults for any missing: tell it
   // the values in force first, so that its first callback changes nothing.
-  const wildos::ScoringTuning t = wildos::scoringTuning(scoring_params_, memory_->params());
   ScoringConfig config = ScoringConfig::__getDefault__();
-  config.tau_trav = t.tau_trav;
-  config.tau_front = t.tau_front;
-  config.d_score_max = t.d_score_max;
-  config.s_def = t.s_def;
+  config.tau_trav = tuning_.tau_trav;
+  config.tau_front = tuning_.tau_front;
+  config.d_score_max = tuning_.d_score_max;
+  config.s_def = tuning_.s_def;
   reconfigure_->updateConfig(config);
   reconfigure_->setCallback([this](auto& config, uint32_t level) { onReconfigure(config, level); });
 }
 
 void ScoringNodelet::onReconfigure(ScoringConfig& config, uint32_t) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const wildos::ScoringTuning now = wildos::scoringTuning(scoring_params_, memory_->params());
+  const wildos::ScoringTuning now = tuning_;
   wildos::ScoringTuning wanted;
   wanted.tau_trav = config.tau_trav;
   wanted.tau_front = config.tau_front;
@@ -124,6 +124,7 @@ void ScoringNodelet::onReconfigure(ScoringConfig& config, uint32_t) {
     config.s_def = now.s_def;
     return;
   }
+  tuning_ = wanted;
   NODELET_INFO("reconfigured: %s (from the next graph)", changed.str().c_str());
 }
 

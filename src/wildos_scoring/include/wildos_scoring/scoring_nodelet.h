@@ -71,6 +71,7 @@ class ScoringNodelet : public nodelet::Nodelet {
   // dynamic_reconfigure (Scoring.cfg): its own lock, taken before mutex_, never after.
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<ScoringConfig>> reconfigure_;
+  wildos::ScoringTuning tuning_;  // in force, as given (doubles: the params hold floats)
 };
 
 }  // namespace wildos_scoring
