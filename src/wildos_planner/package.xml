@@ -20,6 +20,7 @@
   <depend>wildos_core</depend>
   <depend>wildos_navgraph</depend>
   <depend>wildos_scoring</depend>
+  <depend>dynamic_reconfigure</depend>
   <test_depend>rostest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
