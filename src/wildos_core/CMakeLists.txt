@@ -35,6 +35,7 @@ add_library(wildos_core
   src/planning/visual_cost_layer.cpp
   src/planning/scored_graph_planner.cpp
   src/planning/goal_supervisor.cpp
+  src/planning/search_supervisor.cpp
   src/planning/decision_trace.cpp
   src/lrn/lrn_heading_selector.cpp
   src/triangulation/triangulation_params.cpp
@@ -112,6 +113,9 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_${name} PRIVATE test ${OpenCV_INCLUDE_DIRS})
     target_link_libraries(test_${name} wildos_core gtest_main ${OpenCV_LIBS})
   endforeach()
+  # The FindObject action's core: "action" in the ctest name (./wildos test -R action).
+  catkin_add_gtest(test_action_search_supervisor test/test_search_supervisor.cpp)
+  target_link_libraries(test_action_search_supervisor wildos_core gtest_main)
   catkin_add_gtest(test_compute_timer test/test_compute_timer.cpp)
   target_link_libraries(test_compute_timer wildos_core gtest_main)
   # Runs the built tool on a generated example (views, mask PNGs, JSON).
