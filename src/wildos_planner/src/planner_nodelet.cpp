@@ -160,6 +160,7 @@ void PlannerNodelet::onInit() {
                  visual_layer_->params().r_min, visual_layer_->params().r_max, visual_layer_->cellSize());
   }
   reset_srv_ = pnh.advertiseService("reset", &PlannerNodelet::onReset, this);
+  hold_sub_ = pnh.subscribe("hold", 1, &PlannerNodelet::onHold, this);
   prior_sub_ = nh.subscribe("prior_goal", 1, &PlannerNodelet::onPriorGoal, this);
   estimate_sub_ = nh.subscribe("goal_estimate", 1, &PlannerNodelet::onGoalEstimate, this);
   // Latched by the triangulation; remapped beside goal_estimate (launch/wildos.launch).
@@ -308,6 +309,12 @@ bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Respons
   return true;
 }
 
+void PlannerNodelet::onHold(const std_msgs::Bool::ConstPtr& hold) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (hold->data != hold_) NODELET_INFO("%s", hold->data ? "holding: the robot's pose is the local goal" : "planning again");
+  hold_ = hold->data;
+}
+
 void PlannerNodelet::onGraph(const wildos_msgs::NavGraph::ConstPtr& graph) {
   const wildos::ComputeTimer timer;
   std::lock_guard<std::mutex> lock(mutex_);
@@ -348,6 +355,14 @@ void PlannerNodelet::plan(const wildos_msgs::NavGraph& graph,
   local_goal.pose.orientation.w = 1.0;
   local_goal.pose.position = point(robot);
 
+  if (hold_) {  // the stack owns no cmd_vel: any local planner holds on its own pose
+    status.status = "holding";
+    auto empty = boost::make_shared<nav_msgs::Path>();
+    empty->header = local_goal.header;
+    path_pub_.publish(empty);
+    publish(std::move(status), local_goal);
+    return;
+  }
   const wildos::SupervisedGoal goal = goals_->goal();
   if (goal.kind == wildos::GoalKind::kNone) {
     NODELET_WARN_THROTTLE(kThrottle, "no goal yet (neither a goal estimate nor g0 on prior_goal)");

@@ -20,6 +20,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Empty.h>
 #include <wildos_msgs/NavGraph.h>
@@ -56,6 +57,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   // Why the triangulation's goal is the goal: the cause of a goal switch in the trace.
   void onGoalEstimateEvidence(const std_msgs::String::ConstPtr& evidence);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  // ~hold true (the FindObject server, on cancel): plan nothing, the local goal is the
+  // robot's own pose and the path empty, status "holding", until ~hold false.
+  void onHold(const std_msgs::Bool::ConstPtr& hold);
   void plan(const wildos_msgs::NavGraph& graph,
             const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins);
   // Takes the problem over (its graph goes to the planner, not copied).
@@ -100,6 +104,8 @@ class PlannerNodelet : public nodelet::Nodelet {
       visual_pub_;
   ros::Publisher compute_time_pub_;  // wildos_msgs/ComputeTime per graph planned on
   ros::ServiceServer reset_srv_;
+  ros::Subscriber hold_sub_;  // PlannerStatus.status "holding" while hold_
+  bool hold_ = false;
 };
 
 }  // namespace wildos_planner
