@@ -3,6 +3,7 @@
      the global planner (its local goal goes to the robot's local planner).
      The query is a std_msgs/String on 'query', e.g.
        rostopic pub -l /query std_msgs/String "data: 'orange flag'"
+     or a goal of the FindObject action on 'find_object' (feedback, outcome, cancel)
      Point local_map_topic at the robot's traversability OccupancyGrid
      (0 safe ... 100 lethal, -1 unknown), e.g. from elevation mapping. -->
 <launch>
@@ -41,6 +42,8 @@
   <arg name="planner_params" default="{}"  doc="YAML overriding the planner config, e.g. '{commitment: true}'"/>
   <arg name="decision_log" default=""       doc="file the planner appends one JSON line per planning decision to (empty: none)"/>
   <arg name="visual_snapshot" default=""    doc="PGM file the planner writes its visual cost layer to every 5 s (empty: none)"/>
+  <arg name="find_object" default="true"    doc="the FindObject action server on 'find_object' (with a planner); the 'query' topic works either way"/>
+  <arg name="find_object_config" default="{}" doc="YAML of its parameters, e.g. '{reach_distance: 2.0, stuck_timeout: 90}'"/>
   <arg name="rviz" default="false"/>
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
@@ -114,6 +117,19 @@
     <remap from="goal_estimate" to="$(arg goal_estimate_topic)"/>
     <remap from="goal_estimate/source" to="$(arg goal_estimate_topic)/source"/>
     <remap from="goal_estimate/evidence" to="$(arg goal_estimate_topic)/evidence"/>
+  </node>
+
+  <!-- The FindObject action: publishes query and prior_goal, follows planner_status, holds the
+       planner on cancel (planner/hold). -->
+  <node if="$(eval find_object and planner != 'none')" pkg="nodelet" type="nodelet" name="find_object_server"
+        output="screen" respawn="$(arg respawn)"
+        args="load wildos_planner/FindObjectServer $(arg manager) $(arg loader_args)">
+    <rosparam subst_value="true">$(arg find_object_config)</rosparam>
+    <param name="fixed_frame" value="$(arg fixed_frame)"/>
+    <param name="robot_frame" value="$(arg robot_frame)"/>
+    <remap from="goal_estimate" to="$(arg goal_estimate_topic)"/>
+    <remap from="goal_estimate/source" to="$(arg goal_estimate_topic)/source"/>
+    <remap from="goal_estimate/spread" to="$(arg goal_estimate_topic)/spread"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wildos)/rviz/wildos.rviz"/>

@@ -9,14 +9,15 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs wildos_msgs wildos_core wildos_scoring)
+  roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs wildos_msgs wildos_core wildos_scoring
+  actionlib actionlib_msgs tf2_ros tf2_eigen)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wildos_planner_interface
   CATKIN_DEPENDS roscpp nodelet pluginlib geometry_msgs nav_msgs std_msgs std_srvs visualization_msgs
-                 wildos_msgs wildos_core wildos_scoring
+                 wildos_msgs wildos_core wildos_scoring actionlib actionlib_msgs tf2_ros tf2_eigen
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -34,7 +35,12 @@ add_library(wildos_planner_nodelet src/planner_nodelet.cpp)
 target_link_libraries(wildos_planner_nodelet wildos_planner_interface ${catkin_LIBRARIES})
 add_dependencies(wildos_planner_nodelet ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS wildos_planner_interface wildos_planner_plugins wildos_planner_nodelet
+# The FindObject action server (its own nodelet, in the planner's manager).
+add_library(wildos_find_object_server src/find_object_server.cpp)
+target_link_libraries(wildos_find_object_server ${catkin_LIBRARIES})
+add_dependencies(wildos_find_object_server ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS wildos_planner_interface wildos_planner_plugins wildos_planner_nodelet wildos_find_object_server
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES planner_plugins.xml nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
