@@ -64,6 +64,12 @@ if(CATKIN_ENABLE_TESTING)
   add_library(wildos_zero_copy_probe EXCLUDE_FROM_ALL test/zero_copy_probe.cpp)
   target_link_libraries(wildos_zero_copy_probe ${catkin_LIBRARIES})
   add_dependencies(tests wildos_zero_copy_probe)
+  # The FindObject action on the short object search: reached; preempted by a second goal, cancelled.
+  find_package(actionlib REQUIRED)
+  add_rostest_gtest(test_action_find_object test/action_reached.test test/test_action_find_object.cpp)
+  target_include_directories(test_action_find_object PRIVATE ${actionlib_INCLUDE_DIRS})
+  target_link_libraries(test_action_find_object ${catkin_LIBRARIES} ${actionlib_LIBRARIES})
+  add_rostest(test/action_preempt_cancel.test DEPENDENCIES test_action_find_object)
   add_rostest_gtest(test_stack_object_search test/stack_object_search.test test/test_stack_object_search.cpp)
   target_link_libraries(test_stack_object_search ${catkin_LIBRARIES})
   # Fault injection in closed loop: the manager killed and respawned; the graph folder
@@ -92,6 +98,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t test_navgraph_pipeline test_navgraph_bad_input test_navgraph_persistence test_sim_mission
             test_planner_bad_input
             test_scored_mission test_stack_object_search test_false_estimate_mission wildos_zero_copy_probe
+            test_action_find_object
             test_fault_manager_respawn test_fault_graph_folder test_stack_fuzz)
     add_dependencies(${t} ${catkin_EXPORTED_TARGETS})
   endforeach()

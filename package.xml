@@ -28,6 +28,7 @@
   <exec_depend>wildos_octomap</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>actionlib</test_depend>
   <export>
     <!-- The zero-copy probe of test/stack_object_search.test (its library is built with the tests). -->
     <nodelet plugin="${prefix}/test/zero_copy_probe_plugins.xml"/>
