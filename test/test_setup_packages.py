@@ -32,6 +32,8 @@ ROS_KEYS = {
     "rviz": ["rviz"], "gtest": ["libgtest-dev"], "eigen": ["libeigen3-dev"], "opencv": ["libopencv-dev"],
     "ompl": ["libompl-dev"], "octomap": ["liboctomap-dev"], "yaml-cpp": ["libyaml-cpp-dev"],
     "nlohmann-json-dev": ["nlohmann-json3-dev"], "libpcl-all-dev": ["libpcl-dev"],
+    # The FindObject action: wildos_msgs generates it from actionlib_msgs' .msg files (ros-*).
+    "actionlib": ["libactionlib-dev"], "actionlib_msgs": ["libactionlib-msgs-dev", "ros-actionlib-msgs"],
 }
 # CMake find_package names that are not catkin packages.
 CMAKE = {
@@ -47,6 +49,7 @@ PYTHON = {
     "geometry_msgs": ["python3-geometry-msgs"], "sensor_msgs": ["python3-sensor-msgs"],
     # The setup.py of each Python package (catkin_python_setup).
     "setuptools": ["python3-setuptools"], "catkin_pkg": ["python3-catkin-pkg"],
+    "actionlib": ["python3-actionlib"], "actionlib_msgs": ["python3-actionlib-msgs"],
 }
 # Python modules of the training venv (./wildos's TRAIN_PYPI, from PyPI) or installed by hand for a
 # one-off tool (make_wordpiece_reference.py says so): no Debian package.
@@ -61,7 +64,9 @@ SCRIPT = {
     "libopenblas0-pthread": "libtorch's BLAS at run time (the reference BLAS is ~30x slower)",
 }
 # The command-line tools the README tells a user to run against a running stack.
-README_TOOLS = {"python3-rostopic": "rostopic pub /query", "python3-rosservice": "rosservice call save_graph"}
+README_TOOLS = {"python3-rostopic": "rostopic pub /query", "python3-rosservice": "rosservice call save_graph",
+                "python3-actionlib": "actionlib.SimpleActionClient (the FindObject client example)",
+                "python3-actionlib-tools": "axclient.py /find_object"}
 
 
 def read(path):
