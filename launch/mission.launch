@@ -13,6 +13,7 @@
   <arg name="seed" default="0"     doc="the simulator's seeds (local planner, oracle noise, procedural worlds, g0 for a query)"/>
   <arg name="query" default=""     doc="the object to find, named as in the world (empty: the world's goal object); g0 moves with it"/>
   <arg name="publish_query" default="true" doc="false: someone else publishes the query on 'query' (a test, an operator)"/>
+  <arg name="via_action" default="false" doc="true: a client sends the mission's goal object and g0 as a FindObject goal (the simulator publishes no query)"/>
   <arg name="out_dir" default="" doc="where results.json and mission.png go (empty: nowhere)"/>
   <arg name="lockstep" default="true" doc="false: real time"/>
   <arg name="realtime_factor" default="1.0"/>
@@ -75,7 +76,7 @@
     <param name="planner" value="$(arg planner)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="goal_object" type="str" value="$(arg query)"/>
-    <param name="publish_query" value="$(arg publish_query)"/>
+    <param name="publish_query" value="$(eval publish_query and not via_action)"/>
     <param name="out_dir" value="$(arg out_dir)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="realtime_factor" value="$(arg realtime_factor)"/>
@@ -90,6 +91,13 @@
     <param name="stuck_timeout" value="$(arg stuck_timeout)"/>
     <param name="collision_guard" value="$(arg collision_guard)"/>
     <param name="fault" type="str" value="$(arg fault)"/>
+  </node>
+
+  <node if="$(arg via_action)" pkg="wildos_sim" type="find_object_mission.py" name="find_object_mission" output="screen">
+    <param name="out_dir" value="$(arg out_dir)"/>
+    <!-- From the object's centre: nearer than the robot's body allows, so the simulator's success
+         (d_reach from the surface) ends the mission before the action would hold the robot. -->
+    <param name="reach_distance" value="1.0"/>
   </node>
 
   <node if="$(eval planner == 'straight_to_goal')" pkg="wildos_sim" type="straight_to_goal_node"

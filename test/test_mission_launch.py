@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """mission.launch as roslaunch reads it (no master, no nodes): ExploRFM starts only for the
-planners that read its vision maps, the simulator is told which vision ran, and a world given
-as a file path is taken as a path. Plain unittest; under ctest it writes JUnit XML through
+planners that read its vision maps, the simulator is told which vision ran, a world given
+as a file path is taken as a path, and the FindObject server and via_action client start when they should. Plain unittest; under ctest it writes JUnit XML through
 rosunit (--gtest_output=xml:FILE)."""
 import os
 import sys
@@ -41,6 +41,17 @@ class MissionLaunchTest(unittest.TestCase):
         nodes, sim = load("planner:=scored_graph", "vision:=oracle", "oracle_vision:=mild")
         self.assertNotIn("explorfm", nodes)
         self.assertEqual((sim["vision"], sim["oracle_vision"]), ("oracle", "mild"))
+
+    def test_the_find_object_server_runs_with_a_planner_and_via_action_sends_the_goal(self):
+        nodes, sim = load()
+        self.assertIn("find_object_server", nodes)  # on by default, beside the planner
+        self.assertNotIn("find_object_mission", nodes)
+        self.assertTrue(sim["publish_query"])
+        nodes, sim = load("via_action:=true")
+        self.assertIn("find_object_mission", nodes)
+        self.assertFalse(sim["publish_query"])  # the query comes only through the action
+        nodes, _ = load("planner:=straight_to_goal")
+        self.assertNotIn("find_object_server", nodes)  # no planner to hold
 
     def test_a_world_file_is_a_path_with_either_yaml_ending(self):
         for world in ("/tmp/w/my_world.yml", "/tmp/w/my_world.yaml", "/tmp/w/no_ending"):

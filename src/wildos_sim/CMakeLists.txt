@@ -88,7 +88,7 @@ install(TARGETS wildos_sim_core sim_node straight_to_goal_node guard_stress
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/mission_batch.py scripts/forgotten_goals.py scripts/soak_recorder.py scripts/soak_report.py
+catkin_install_python(PROGRAMS scripts/mission_batch.py scripts/forgotten_goals.py scripts/find_object_mission.py scripts/soak_recorder.py scripts/soak_report.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

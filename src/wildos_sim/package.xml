@@ -21,6 +21,7 @@
   <depend>ompl</depend>
   <depend>yaml-cpp</depend>
   <build_depend>nlohmann-json-dev</build_depend>
+  <exec_depend>actionlib</exec_depend>  <!-- scripts/find_object_mission.py -->
   <exec_depend>rospy</exec_depend>  <!-- scripts/soak_recorder.py -->
   <test_depend>gtest</test_depend>
 </package>

@@ -201,6 +201,12 @@ class SimNode {
       query_pub_.publish(query);
       query_ = query.data;
     }
+    // The mission's goal object by name, for a client that sends it as a FindObject goal
+    // (mission.launch via_action:=true).
+    goal_object_pub_ = nh_.advertise<std_msgs::String>("sim/goal_object", 1, true);
+    std_msgs::String object;
+    object.data = sim_->world().mission.goal_object;
+    goal_object_pub_.publish(object);
     // The triangulation's estimates and the planner's goal, for results.json.
     estimate_sub_ = nh_.subscribe("goal_estimate", 10, &SimNode::onGoalEstimate, this);
     status_sub_ = nh_.subscribe("planner_status", 10, &SimNode::onPlannerStatus, this);
@@ -306,7 +312,7 @@ class SimNode {
   ros::Subscriber vision_sub_, query_sub_, estimate_sub_, status_sub_;
   // The latest camera images and infos, offered again while the vision maps are awaited.
   std::vector<std::pair<sensor_msgs::ImageConstPtr, sensor_msgs::CameraInfoConstPtr>> last_camera_set_;
-  ros::Publisher query_pub_;
+  ros::Publisher query_pub_, goal_object_pub_;
   std::string query_;  // the latest query heard (or published)
   std::unique_ptr<GoalEstimateTrack> track_;
   std::vector<Vec2> pending_estimates_;
