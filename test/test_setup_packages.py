@@ -34,6 +34,8 @@ ROS_KEYS = {
     "nlohmann-json-dev": ["nlohmann-json3-dev"], "libpcl-all-dev": ["libpcl-dev"],
     # The C++ server, and the .cfg generator (its Python) that runs at build time.
     "dynamic_reconfigure": ["libdynamic-reconfigure-config-init-mutex-dev", "python3-dynamic-reconfigure"],
+    # The FindObject action: wildos_msgs generates it from actionlib_msgs' .msg files (ros-*).
+    "actionlib": ["libactionlib-dev"], "actionlib_msgs": ["libactionlib-msgs-dev", "ros-actionlib-msgs"],
 }
 # CMake find_package names that are not catkin packages.
 CMAKE = {
@@ -51,6 +53,7 @@ PYTHON = {
     "rostest": ["python3-rostest"], "rosgraph_msgs": ["python3-rosgraph-msgs"],
     # The setup.py of each Python package (catkin_python_setup).
     "setuptools": ["python3-setuptools"], "catkin_pkg": ["python3-catkin-pkg"],
+    "actionlib": ["python3-actionlib"], "actionlib_msgs": ["python3-actionlib-msgs"],
 }
 # Python modules of the training venv (./wildos's TRAIN_PYPI, from PyPI) or installed by hand for a
 # one-off tool (make_wordpiece_reference.py says so): no Debian package.
@@ -65,7 +68,9 @@ SCRIPT = {
     "libopenblas0-pthread": "libtorch's BLAS at run time (the reference BLAS is ~30x slower)",
 }
 # The command-line tools the README tells a user to run against a running stack.
-README_TOOLS = {"python3-rostopic": "rostopic pub /query", "python3-rosservice": "rosservice call save_graph"}
+README_TOOLS = {"python3-rostopic": "rostopic pub /query", "python3-rosservice": "rosservice call save_graph",
+                "python3-actionlib": "actionlib.SimpleActionClient (the FindObject client example)",
+                "python3-actionlib-tools": "axclient.py /find_object"}
 
 
 def read(path):

@@ -23,6 +23,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
+#include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Empty.h>
 #include <tf2/exceptions.h>
@@ -69,6 +70,9 @@ class PlannerNodelet : public nodelet::Nodelet {
   // force sent back (config is what the server publishes).
   void startReconfigure(ros::NodeHandle& pnh);
   void onReconfigure(PlannerConfig& config, uint32_t level);
+  // ~hold true (the FindObject server, on cancel): plan nothing, the local goal is the
+  // robot's own pose and the path empty, status "holding", until ~hold false.
+  void onHold(const std_msgs::Bool::ConstPtr& hold);
   void plan(const wildos_msgs::NavGraph& graph,
             const std::vector<wildos_msgs::FrontierNodeScores>& scores, int n_bins);
   // Takes the problem over (its graph goes to the planner, not copied).
@@ -122,6 +126,8 @@ class PlannerNodelet : public nodelet::Nodelet {
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<PlannerConfig>> reconfigure_;
   wildos::PlannerTuning tuning_;  // the values in force (guarded by mutex_)
+  ros::Subscriber hold_sub_;  // PlannerStatus.status "holding" while hold_
+  bool hold_ = false;
 };
 
 }  // namespace wildos_planner
