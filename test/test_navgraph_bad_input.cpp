@@ -97,8 +97,11 @@ class NavGraphBadInput : public ::testing::Test {
       spin(0.4);
     }
     spin(0.5);
+    // The navigation graph's line: the planner's visual layer refuses the same map with
+    // its own ("visual layer: ...").
     int matching = 0;
-    for (const auto& e : errors_) matching += e.find(needle) != std::string::npos;
+    for (const auto& e : errors_)
+      matching += e.find(needle) != std::string::npos && e.rfind("visual layer:", 0) != 0;
     EXPECT_EQ(matching, 1) << "expected one throttled error containing '" << needle << "'";
     EXPECT_EQ(graphs_, graphs_before) << "a bad map changed the graph";
     EXPECT_EQ(graph_->nodes.size(), nodes_before);

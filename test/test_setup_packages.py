@@ -27,7 +27,7 @@ ROS_KEYS = {
     "std_srvs": ["libstd-srvs-dev"], "message_filters": ["libmessage-filters-dev"],
     "message_generation": ["ros-message-generation"], "message_runtime": ["ros-message-runtime"],
     "nodelet": ["libnodelet-dev", "libnodeletlib-dev"], "pluginlib": ["pluginlib-dev"],
-    "tf2_ros": ["libtf2-ros-dev"], "tf2_eigen": ["libtf2-eigen-dev"], "tf2_msgs": ["libtf2-msgs-dev"],
+    "tf2": ["libtf2-dev"], "tf2_ros": ["libtf2-ros-dev"], "tf2_eigen": ["libtf2-eigen-dev"], "tf2_msgs": ["libtf2-msgs-dev"],
     "rostest": ["librostest-dev", "python3-rostest"], "pcl_conversions": ["libpcl-conversions-dev"],
     "rviz": ["rviz"], "gtest": ["libgtest-dev"], "eigen": ["libeigen3-dev"], "opencv": ["libopencv-dev"],
     "ompl": ["libompl-dev"], "octomap": ["liboctomap-dev"], "yaml-cpp": ["libyaml-cpp-dev"],

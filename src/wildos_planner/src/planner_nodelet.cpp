@@ -261,6 +261,12 @@ void PlannerNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg) 
 }
 
 void PlannerNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  // roscpp throws from inside tf2 on a stamp past 2038 (wildos_core/util/stamp_range.h).
+  if (!wildos::stampUsable(msg->header.stamp.sec)) {
+    NODELET_ERROR_THROTTLE(kThrottle, "visual layer: local map stamped %u s, beyond what ROS durations "
+                           "hold; skipping it", msg->header.stamp.sec);
+    return;
+  }
   wildos::LocalMap map;
   try {
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
@@ -283,7 +289,11 @@ void PlannerNodelet::onLocalMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   }
   if (map.width() == 0 || map.height() == 0) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  visual_layer_->integrate(map);
+  try {
+    visual_layer_->integrate(map);
+  } catch (const std::invalid_argument& e) {  // a map far outside what the window can centre on
+    NODELET_ERROR_THROTTLE(kThrottle, "visual layer refused this local map (%s); skipping it", e.what());
+  }
 }
 
 void PlannerNodelet::publishVisualLayer(const std_msgs::Header& header) {
