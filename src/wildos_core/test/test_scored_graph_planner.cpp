@@ -830,14 +830,12 @@ TEST(ScoredGraphPlanner, CommitmentPassesToANeighbourWhenTheHeldFrontierGetsDear
 TEST(ScoredGraphPlanner, CommitmentHoldsTheHeldNodeAgainstANeighbourOnTheRobotsOtherSide) {
   // Two frontier nodes 9 m apart (one frontier, within the radius), the robot between
   // them: A 7 m west, B 2 m east, the goal far north. A is held; B becomes a little
-  // cheaper. Taking B turns the robot round; A is kept until the robot is within
-  // release_distance of it (the start of fence_gate: 5 reversals in 1.4 s, both nodes
-  // within d_local).
+  // cheaper. Taking B turns the robot round; A is kept until it is within d_local.
   ScoredGraphPlannerParams params;
   params.commitment.enabled = true;
   params.commitment.radius = 10.0;
   params.commitment.cost_ratio = 1.2;
-  params.commitment.release_distance = 2.0;
+  params.d_local = 5.0;
   auto graph = [](float s_a, float s_b, double a_x) {
     PlanningGraph g;
     g.addNode(0, {0.5, 0.5}, 0.0f, false);
@@ -864,14 +862,10 @@ TEST(ScoredGraphPlanner, CommitmentHoldsTheHeldNodeAgainstANeighbourOnTheRobotsO
   EXPECT_LT(held.local_goal.x(), robot.x());
   // B much better: the commitment lets go.
   EXPECT_EQ(planner.plan(graph(0.5f, 0.95f, -6.5), robot, goal).chosen_frontier, NodeId(2));
-  // A 4 m away holds too (within d_local: the local goal would still turn round) ...
-  ScoredGraphPlanner mid(params);
-  ASSERT_EQ(mid.plan(graph(0.9f, 0.5f, -3.5), robot, goal).chosen_frontier, NodeId(1));
-  EXPECT_EQ(mid.plan(graph(0.5f, 0.52f, -3.5), robot, goal).chosen_frontier, NodeId(1));
-  // ... but with the robot 1.5 m from A, it is there: the best neighbour carries on.
+  // A within d_local of the robot: its best neighbour carries the frontier on.
   ScoredGraphPlanner near(params);
-  ASSERT_EQ(near.plan(graph(0.9f, 0.5f, -1.0), robot, goal).chosen_frontier, NodeId(1));
-  EXPECT_EQ(near.plan(graph(0.5f, 0.52f, -1.0), robot, goal).chosen_frontier, NodeId(2));
+  ASSERT_EQ(near.plan(graph(0.9f, 0.5f, -3.5), robot, goal).chosen_frontier, NodeId(1));
+  EXPECT_EQ(near.plan(graph(0.5f, 0.52f, -3.5), robot, goal).chosen_frontier, NodeId(2));
 }
 
 TEST(ScoredGraphPlanner, GraceKeepsTheLastPathUntilTheNextFrontierAppears) {

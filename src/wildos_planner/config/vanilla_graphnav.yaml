@@ -15,7 +15,6 @@ commitment: true        # hold the chosen frontier against oscillation (measured
 commitment_cost_ratio: 1.2
 commitment_radius: 10.0 # [m] a frontier this near the held one inherits its commitment (authors' hold: 10 m)
 commitment_grace_plans: 8   # plans (~1.6 s at 5 Hz) on the last path while the next frontier near the held one appears
-commitment_release_distance: 2.0  # [m] the held node this near the robot: it is there, and its best neighbour carries on
 # Blacklisting (PlannerNodelet)
 progress_timeout: 20.0  # [s] without progress_distance of robot motion
 progress_distance: 1.0  # [m]

@@ -28,7 +28,6 @@ void ScoredGraphPlannerPlugin::initialize(const std::string&, const ros::NodeHan
   nh.param("commitment_cost_ratio", p.commitment.cost_ratio, p.commitment.cost_ratio);
   nh.param("commitment_radius", p.commitment.radius, p.commitment.radius);
   nh.param("commitment_grace_plans", p.commitment.grace_plans, p.commitment.grace_plans);
-  nh.param("commitment_release_distance", p.commitment.release_distance, p.commitment.release_distance);
   configure(p);
 }
 

@@ -101,8 +101,6 @@ ScoredGraphPlanner::ScoredGraphPlanner(const ScoredGraphPlannerParams& params)
   require(params.commitment.radius >= 0.0 && std::isfinite(params.commitment.radius),
           "commitment radius must be >= 0");
   require(params.commitment.grace_plans >= 0, "commitment grace_plans must be >= 0");
-  require(params.commitment.release_distance >= 0.0 && std::isfinite(params.commitment.release_distance),
-          "commitment release_distance must be >= 0");
   require(params.runner_up_separation >= 0.0, "runner_up_separation must be >= 0");
   require(params.bin_lookahead >= 0.0 && std::isfinite(params.bin_lookahead), "bin_lookahead must be >= 0");
   require(params.score_horizon > 0.0, "score_horizon must be > 0");  // +inf allowed
@@ -322,11 +320,11 @@ std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph
   if (radius > 0.0) {
     // The best choice carries on the held frontier. Two of its nodes on either side of
     // the robot traded places plan after plan (a reversal each time), so the held node
-    // itself is kept while it is still a frontier that costs little more, until the
-    // robot is there (release_distance); then the best neighbour carries on.
+    // itself is kept while it is still a frontier that costs little more and lies
+    // beyond the local goal; within reach, the best neighbour carries on.
     if ((graph.node(exit).position - commitment_.heldPosition()).norm() <= radius) {
       if (!h || !graph.node(*h).is_frontier || exact_exit_[*h] || !std::isfinite(exit_cost_[*h]) ||
-          (graph.node(*h).position - robot).norm() <= commitment_.params().release_distance)
+          (graph.node(*h).position - robot).norm() <= params_.d_local)
         return std::nullopt;
       const double best = dist_[exit] + exit_cost_[exit];
       if (resumeUntil(graph, *h, commitment_.keepBound(best) - exit_cost_[*h]) &&

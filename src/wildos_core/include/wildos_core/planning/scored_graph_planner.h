@@ -31,13 +31,9 @@ struct CommitmentParams {
   // map or the visual layer changed under it. Without it the commitment
   // let go each time the robot explored what it drove to, and the next choice lay
   // behind it as often as ahead. The authors' hold uses 10 m. 0: the held node only.
-  // While the held node is still a frontier, it keeps the commitment itself against
-  // its neighbours (within cost_ratio) until the robot is within release_distance of it.
+  // While the held node is still a frontier farther than d_local from the robot, it
+  // keeps the commitment itself against its neighbours (within cost_ratio).
   double radius = 0.0;
-  // [m] The robot this near the held node: it is there, and the best neighbour carries
-  // the frontier on (a held node that stays a frontier, a pocket the robot cannot see
-  // into, would otherwise keep it standing until the node is blacklisted).
-  double release_distance = 2.0;
   // Plans for which the last plan's path is kept when the commitment lets go (not for a
   // blacklisted frontier): a switch must win this many plans in a row. The graph adds
   // the next frontier ahead a few graphs after the robot explored the held one, and a
