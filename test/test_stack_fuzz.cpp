@@ -313,7 +313,12 @@ TEST_F(StackFuzz, TheManagerOutlivesEveryInputAndEachStageStillAnswersCorrectly)
     }
 
   // Scoring and planner: a valid g0, vision maps and a graph give scores in [0, 1] for the
-  // frontier node, and the planner a finite local goal near the graph.
+  // frontier node, and the planner a finite local goal near the graph. The planner is reset
+  // first: the fuzz made no progress toward its graphs' frontiers for 20 s, and the blacklist
+  // that rightly came of it may cover the line graph's frontier.
+  ASSERT_TRUE(ros::service::waitForService("planner/reset", ros::Duration(10.0)));
+  std_srvs::Empty planner_reset;
+  ASSERT_TRUE(ros::service::call("planner/reset", planner_reset));
   for (int k = 0; k < 3; ++k) {
     prior_pub_.publish(pose(60.0, 0.0, ros::Time::now()));
     spinFor(0.2);

@@ -70,16 +70,19 @@ void FindObjectServer::onInit() {
   query_pub_ = nh.advertise<std_msgs::String>("query", 1, true);
   prior_pub_ = nh.advertise<geometry_msgs::PoseStamped>("prior_goal", 1, true);
   hold_pub_ = nh.advertise<std_msgs::Bool>(hold_topic, 1, true);
+  // Every callback uses the server: it exists before the first subscription, and the
+  // callbacks that come while this runs (the latched planner_status, on another of the
+  // manager's threads) wait for it. The fuzzer caught a status read from an empty server.
+  std::lock_guard<std::mutex> lock(mutex_);
+  server_.emplace(nh, "find_object", false);
+  server_->registerGoalCallback([this] { onGoal(); });
+  server_->registerPreemptCallback([this] { onPreempt(); });
+  server_->start();
   status_sub_ = nh.subscribe("planner_status", 10, &FindObjectServer::onPlannerStatus, this);
   decision_sub_ = nh.subscribe("planning_decision", 10, &FindObjectServer::onDecision, this);
   estimate_sub_ = nh.subscribe("goal_estimate", 1, &FindObjectServer::onEstimate, this);
   source_sub_ = nh.subscribe("goal_estimate/source", 1, &FindObjectServer::onEstimateSource, this);
   spread_sub_ = nh.subscribe("goal_estimate/spread", 1, &FindObjectServer::onEstimateSpread, this);
-
-  server_.emplace(nh, "find_object", false);
-  server_->registerGoalCallback([this] { onGoal(); });
-  server_->registerPreemptCallback([this] { onPreempt(); });
-  server_->start();
   timer_ = nh.createSteadyTimer(ros::WallDuration(1.0 / feedback_rate), &FindObjectServer::onTimer, this);
   NODELET_INFO("FindObject action on '%s' (reach %.1f m, stuck after %.0f s without %.1f m), feedback at %.1f Hz",
                nh.resolveName("find_object").c_str(), p.reach_distance, p.stuck_timeout, p.stuck_distance,
