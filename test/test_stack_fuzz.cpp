@@ -143,6 +143,16 @@ class StackFuzz : public ::testing::Test {
     pid_ = nodePid(manager_);
     ASSERT_GT(pid_, 0) << "no pid for " << manager_ << " from its XML-RPC getPid";
     ASSERT_TRUE(processAlive(pid_));
+    // The stack as a robot starts it: valid local maps until the graph answers. The graph
+    // keeps the first map's resolution (~expected_resolution unset), so a fuzzed first map
+    // at 0.05 m would make it refuse every valid 0.1 m map after the fuzz.
+    ASSERT_TRUE(spinUntil(
+        [&] {
+          map_pub_.publish(localMap(scene_, 0.0, ros::Time::now()));
+          return !graphs_.empty();
+        },
+        30.0, 0.2))
+        << "the navigation graph stage never answered a valid local map";
   }
 
   // map -> odom -> base_link -> the three optical frames (left, front, right), static.
