@@ -367,8 +367,18 @@ TEST_F(StackFuzz, TheManagerOutlivesEveryInputAndEachStageStillAnswersCorrectly)
       },
       10.0))
       << "the planner did not answer the scored graph";
-  ASSERT_FALSE(local_goals_.empty()) << "the planner published no local goal";
-  const geometry_msgs::PoseStamped& local_goal = *local_goals_.back();
+  // The local goal of that very cycle (stamped with its graph): answers to fuzzed graphs
+  // still queued may come after it.
+  geometry_msgs::PoseStamped::ConstPtr answer;
+  ASSERT_TRUE(spinUntil(
+      [&] {
+        for (const auto& g : local_goals_)
+          if (g->header.stamp == graph_stamp) return (answer = g), true;
+        return false;
+      },
+      5.0))
+      << "the planner published no local goal for the scored graph";
+  const geometry_msgs::PoseStamped& local_goal = *answer;
   EXPECT_EQ(local_goal.header.frame_id, "map");
   ASSERT_TRUE(finite(local_goal.pose.position));
   EXPECT_GT(local_goal.pose.position.x, -3.0);  // on the line graph (0..15 m) or its frontier
