@@ -47,6 +47,10 @@ if(CATKIN_ENABLE_TESTING)
   configure_file(test/test_reconfigure_planner.py
                  ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/test_reconfigure_planner.py COPYONLY)
   add_rostest(test/reconfigure_planner.test)
+  # The stack over two managers (two processes): ExploRFM in the second, the search succeeds.
+  configure_file(test/test_two_managers.py
+                 ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}/test_two_managers.py COPYONLY)
+  add_rostest(test/two_managers_mission.test)
   add_rostest_gtest(test_prior_goal_search_mission test/prior_goal_search_mission.test
                     test/test_prior_goal_search_mission.cpp)
   target_link_libraries(test_prior_goal_search_mission ${catkin_LIBRARIES})

@@ -32,6 +32,7 @@
   <arg name="exit_when_done" default="true" doc="false: the simulator stays up after the mission (tests)"/>
   <arg name="respawn" default="false" doc="true: the manager respawns when it dies and the stages are loaded into it again (bonded loaders; false: --no-bond, a dead manager ends the mission)"/>
   <arg name="manager_prefix" default="" doc="launch-prefix of the nodelet manager"/>
+  <arg name="vision_manager" default="wildos_manager" doc="the manager ExploRFM loads into (another name: a second manager process, as on a GPU companion computer)"/>
   <arg name="graph_file" default="" doc="the navigation graph's file: autosaved every 30 s and at shutdown (empty: none), read at start with load_graph"/>
   <arg name="load_graph" default="false"/>
   <arg name="fault" default="none" doc="faults the simulator injects, in mission seconds, ';'-separated: camera_silent:camera_front:at=40:for=30 | tf_missing:at=40:for=5 | clock_back:at=40:by=20 | malformed:at=40:for=5"/>
@@ -47,6 +48,7 @@
     <arg name="loader_args" value="$(eval '' if arg('respawn') else '--no-bond')"/>
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="manager_prefix" value="$(arg manager_prefix)"/>
+    <arg name="vision_manager" value="$(arg vision_manager)"/>
     <arg name="graph_file" value="$(arg graph_file)"/>
     <arg name="load_graph" value="$(arg load_graph)"/>
     <arg name="rviz" value="$(arg rviz)"/>

@@ -12,6 +12,13 @@
   <arg name="loader_args" default=""       doc="extra nodelet loader arguments, e.g. --no-bond"/>
   <arg name="respawn" default="false"      doc="true: a manager that dies is started again and every stage is loaded into it again (bonded loaders that respawn: keep --no-bond out of loader_args); with graph_file and load_graph the graph goes on from its last autosave"/>
   <arg name="manager_prefix" default=""    doc="launch-prefix of the manager (a debugger, a test's wrapper)"/>
+  <!-- Two machines: the vision stage in a second manager, e.g. on a GPU companion computer. -->
+  <arg name="vision_manager" default="$(arg manager)" doc="the manager ExploRFM loads into; another name starts a second manager (on vision_machine_address if set)"/>
+  <arg name="scoring_with_vision" default="false" doc="true: scoring loads into vision_manager too (vision_maps then stays on that machine; nav_graph and scored_nav_graph cross instead)"/>
+  <arg name="vision_machine_address" default="" doc="host of the second manager (empty: this one); needs vision_env_loader"/>
+  <arg name="vision_env_loader" default="" doc="on that host, a script that sources the workspace and runs its arguments (roslaunch machine env-loader)"/>
+  <arg name="vision_machine_user" default="$(optenv USER root)"/>
+  <arg name="scoring_manager" value="$(eval vision_manager if scoring_with_vision else manager)"/>
   <arg name="local_map_topic" default="local_map"/>
   <arg name="nav_graph_topic" default="nav_graph"/>
   <arg name="fixed_frame" default="map"     doc="REP 105: map, or odom on a robot without global localisation"/>
@@ -52,6 +59,21 @@
     <param name="num_worker_threads" value="4"/>
   </node>
 
+  <!-- The second manager: only when vision_manager names one. -->
+  <machine if="$(eval vision_machine_address != '')" name="wildos_vision_machine" address="$(arg vision_machine_address)"
+           env-loader="$(arg vision_env_loader)" user="$(arg vision_machine_user)" default="never"/>
+  <group if="$(eval start_manager and vision_manager != manager)">
+    <node if="$(eval vision_machine_address == '')" pkg="nodelet" type="nodelet" name="$(arg vision_manager)"
+          args="manager" output="screen" required="$(eval not arg('respawn'))" respawn="$(arg respawn)">
+      <param name="num_worker_threads" value="2"/>
+    </node>
+    <node unless="$(eval vision_machine_address == '')" machine="wildos_vision_machine" pkg="nodelet" type="nodelet"
+          name="$(arg vision_manager)" args="manager" output="screen" required="$(eval not arg('respawn'))"
+          respawn="$(arg respawn)">
+      <param name="num_worker_threads" value="2"/>
+    </node>
+  </group>
+
   <node pkg="nodelet" type="nodelet" name="navgraph" output="screen" respawn="$(arg respawn)"
         args="load wildos_navgraph/NavGraphNodelet $(arg manager) $(arg loader_args)">
     <rosparam command="load" file="$(arg navgraph_config)"/>
@@ -67,7 +89,7 @@
   <!-- Stage 2: ExploRFM, T_vis / F_vis / S_vis for each camera. -->
   <node if="$(arg explorfm)" pkg="nodelet" type="nodelet" name="explorfm" output="screen"
         respawn="$(arg respawn)"
-        args="load wildos_explorfm/ExploRFMNodelet $(arg manager) $(arg loader_args)">
+        args="load wildos_explorfm/ExploRFMNodelet $(arg vision_manager) $(arg loader_args)">
     <rosparam command="load" file="$(find wildos_explorfm)/config/explorfm.yaml"/>
     <rosparam subst_value="true">cameras: $(arg cameras)</rosparam>
     <param name="model_path" value="$(arg explorfm_model)"/>
@@ -85,7 +107,7 @@
   <!-- Stage 4: frontier scoring, for the planners that plan on the scored graph. -->
   <node if="$(eval planner == 'scored_graph')" pkg="nodelet" type="nodelet" name="scoring" output="screen"
         respawn="$(arg respawn)"
-        args="load wildos_scoring/ScoringNodelet $(arg manager) $(arg loader_args)">
+        args="load wildos_scoring/ScoringNodelet $(arg scoring_manager) $(arg loader_args)">
     <rosparam command="load" file="$(arg scoring_config)"/>
     <remap from="nav_graph" to="$(arg nav_graph_topic)"/>
     <remap from="vision_maps" to="$(arg vision_maps_topic)"/>

@@ -81,6 +81,31 @@ class MissionLaunchTest(unittest.TestCase):
         self.assertEqual(params["/navgraph/graph_file"].value, "/data/g.txt")
         self.assertTrue(params["/navgraph/load_graph"].value)
 
+    def test_the_vision_stage_loads_into_a_second_manager_on_another_machine(self):
+        def stack(*argv):
+            cfg = roslaunch.config.load_config_default([(LAUNCH, ["vision:=explorfm"] + list(argv))], None,
+                                                       verbose=False)
+            return {n.name: n for n in cfg.nodes if n.package == "nodelet"}, cfg.machines
+        nodes, _ = stack()
+        self.assertIn(" wildos_manager ", nodes["explorfm"].args)
+        self.assertNotIn("wildos_vision", nodes)
+        nodes, _ = stack("vision_manager:=wildos_vision")
+        self.assertEqual(nodes["wildos_vision"].args, "manager")
+        self.assertIn(" wildos_vision ", nodes["explorfm"].args)
+        for stage in ("navgraph", "scoring", "triangulation", "planner"):
+            self.assertIn(" wildos_manager ", nodes[stage].args, stage)
+        wildos = os.path.join(os.path.dirname(LAUNCH), "wildos.launch")
+        cfg = roslaunch.config.load_config_default(
+            [(wildos, ["vision_manager:=gpu_manager", "scoring_with_vision:=true",
+                       "vision_machine_address:=192.0.2.10", "vision_env_loader:=/opt/wildos/env.sh"])], None,
+            verbose=False)
+        nodes = {n.name: n for n in cfg.nodes}
+        self.assertEqual(nodes["gpu_manager"].machine_name, "wildos_vision_machine")
+        self.assertEqual(cfg.machines["wildos_vision_machine"].address, "192.0.2.10")
+        self.assertEqual(cfg.machines["wildos_vision_machine"].env_loader, "/opt/wildos/env.sh")
+        self.assertIn(" gpu_manager ", nodes["scoring"].args)
+        self.assertIsNone(nodes["planner"].machine_name)
+
 
 if __name__ == "__main__":
     if any(a.startswith("--gtest_output=xml:") for a in sys.argv):

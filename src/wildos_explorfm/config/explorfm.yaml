@@ -9,6 +9,7 @@ check_ranges: true          # refuse outputs outside [0, 1] (publish nothing rat
 cameras: [camera_left, camera_front, camera_right]   # namespaces of image_raw + camera_info
 slop: 0.1                   # [s] ApproximateTime: max spread of stamps in one synchronised set; 0: ExactTime
 queue_size: 3
+max_stamp_ahead: 60.0       # [s] refuse images stamped further ahead of the clock (one would hold the synchroniser back for good)
 rate: 1.4                   # [Hz] inference rate (paper: 1.4 Hz); <= 0: every synchronised set
 fixed_frame: map            # frame of the camera poses in VisionMaps
 tau_sim: -1.0               # tau_sim: S_vis = cos(F_lang, q_goal) > tau_sim; < 0: the model's calibration (paper 0.09)

@@ -43,6 +43,7 @@ void ExploRFMNodelet::onInit() {
   pnh.param("slop", slop, slop);
   pnh.param("queue_size", queue_size, queue_size);
   pnh.param("rate", rate_, rate_);
+  pnh.param("max_stamp_ahead", max_stamp_ahead_, max_stamp_ahead_);
   pnh.param("fixed_frame", fixed_frame_, std::string("map"));
   pnh.param("tau_sim", tau_sim, tau_sim);
   pnh.param("tau_front", tau_front, tau_front);
@@ -238,6 +239,16 @@ void ExploRFMNodelet::onImage(size_t camera, const Image::ConstPtr& image) {
     if (logDue("stamp"))
       NODELET_ERROR("camera %zu (%s): image stamp %u s is past 2038, where ROS durations overflow; skipping it",
                     camera, image->header.frame_id.c_str(), image->header.stamp.sec);
+    return;
+  }
+  // One image from the far future would hold the synchroniser's sets back for good: it
+  // waits for the other cameras to pass that stamp (the fuzzer's stack stopped answering).
+  const double now = ros::Time::now().toSec();
+  if (wildos::stampFarAhead(image->header.stamp.toSec(), now, max_stamp_ahead_)) {
+    if (logDue("stamp ahead"))
+      NODELET_ERROR("camera %zu (%s): image stamped %.0f s ahead of the clock (~max_stamp_ahead %.0f s); "
+                    "skipping it", camera, image->header.frame_id.c_str(), image->header.stamp.toSec() - now,
+                    max_stamp_ahead_);
     return;
   }
   image_inputs_[camera]->add(image);

@@ -59,9 +59,12 @@ struct Rig {
     return sub.getNumPublishers() > 0;
   }
   // Left red, front green, right blue (the tiny model: green = safe, blue = frontier).
-  void publish(const ros::Time& stamp, const std::string& encoding = "rgb8", uint32_t info_width = kW) {
+  // only: one camera's image (and info), not the set.
+  void publish(const ros::Time& stamp, const std::string& encoding = "rgb8", uint32_t info_width = kW,
+               int only = -1) {
     const std::vector<std::vector<uint8_t>> colours{{255, 0, 0}, {0, 255, 0}, {0, 0, 255}};
     for (size_t i = 0; i < kCameras.size(); ++i) {
+      if (only >= 0 && i != static_cast<size_t>(only)) continue;
       sensor_msgs::Image img;
       img.header.stamp = stamp;
       img.header.frame_id = kCameras[i] + "_optical";
@@ -171,6 +174,66 @@ TEST(ExploRFMNodelet, GivesNoMapsForABadEncodingOrSizeAndKeepsRunning) {
   }
   EXPECT_TRUE(maps) << "no vision maps after the bad images: did the nodelet die?";
   EXPECT_TRUE(rig.bad_maps.empty()) << "the nodelet with a corrupt model published";
+}
+
+TEST(ExploRFMNodelet, ASetFromTheFarFutureDoesNotHoldTheNextSetsBack) {
+  // One camera set stamped a year ahead (before 2038): the synchroniser waited for the other
+  // cameras to pass that stamp and the stack gave no vision maps again (the fuzzer's finding).
+  Rig rig;
+  ASSERT_TRUE(rig.connected());
+  rig.waitForLine("", 1.0);
+  wildos_msgs::VisionMaps::ConstPtr first;
+  for (int k = 0; k < 20 && !first; ++k) {
+    const ros::Time stamp = ros::Time::now();
+    rig.publish(stamp);
+    first = rig.waitFor(stamp, 1.0);
+  }
+  ASSERT_TRUE(first);
+  // The front camera's image a year ahead, the other two now.
+  const ros::Time now = ros::Time::now(), ahead = now + ros::Duration(3.15e7);
+  rig.publish(ahead, "rgb8", kW, 1);
+  rig.publish(now, "rgb8", kW, 0);
+  rig.publish(now, "rgb8", kW, 2);
+  EXPECT_FALSE(rig.waitFor(ahead, 1.0));
+  EXPECT_TRUE(rig.waitForLine("ahead of the clock", 5.0)) << "the set from the future never reached it";
+  size_t answered = 0;
+  for (int k = 0; k < 5; ++k) {
+    const ros::Time stamp = ros::Time::now();
+    rig.publish(stamp);
+    answered += rig.waitFor(stamp, 1.0) != nullptr;
+  }
+  EXPECT_GE(answered, 3u) << "valid sets after one from the future were not answered";
+}
+
+TEST(ExploRFMNodelet, StampsOutOfOrderOnOneCameraDoNotHoldTheNextSetsBack) {
+  // The fuzzer's interleaving: one camera's images stamped backwards, ahead, zero, while the
+  // others come in order; afterwards valid sets must be answered again.
+  Rig rig;
+  ASSERT_TRUE(rig.connected());
+  wildos_msgs::VisionMaps::ConstPtr first;
+  for (int k = 0; k < 20 && !first; ++k) {
+    const ros::Time stamp = ros::Time::now();
+    rig.publish(stamp);
+    first = rig.waitFor(stamp, 1.0);
+  }
+  ASSERT_TRUE(first);
+  for (int k = 0; k < 30; ++k) {
+    const ros::Time now = ros::Time::now();
+    const double offsets[] = {-3.0, 30.0, -0.5, 0.05, -100.0, 2.0};
+    for (int c = 0; c < 3; ++c) {
+      const double off = c == k % 3 ? offsets[k % 6] : 0.0;
+      rig.publish(k % 7 == 0 && c == 0 ? ros::Time(0, 1) : now + ros::Duration(off), "rgb8", kW, c);
+    }
+    ros::WallDuration(0.03).sleep();
+  }
+  ros::WallDuration(1.0).sleep();
+  size_t answered = 0;
+  for (int k = 0; k < 8; ++k) {
+    const ros::Time stamp = ros::Time::now();
+    rig.publish(stamp);
+    answered += rig.waitFor(stamp, 1.0) != nullptr;
+  }
+  EXPECT_GE(answered, 4u) << "valid sets after stamps out of order were not answered";
 }
 
 TEST(ExploRFMNodelet, OutlivesModelsLibtorchFailsOnAndSaysSoOnce) {

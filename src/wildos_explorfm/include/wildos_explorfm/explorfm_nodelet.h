@@ -66,6 +66,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
   float tau_sim_ = 0.09f, tau_front_ = 0.6f;
   double rate_ = 1.4;
 
+  double max_stamp_ahead_ = 60.0;  // [s] images stamped farther ahead of the clock are refused
   std::mutex mutex_;  // guards the members below
   ExploRFMTuning tuning_;  // rate, input size, tau_sim in force (tau_sim_ and rate_ follow it)
   std::vector<Image::ConstPtr> latest_;
