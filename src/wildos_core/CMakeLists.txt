@@ -61,6 +61,8 @@ add_library(wildos_core
   src/planning/planner_reconfigure.cpp
   src/scoring/scoring_reconfigure.cpp
   src/triangulation/triangulation_reconfigure.cpp
+  src/memory/visual_memory.cpp
+  src/memory/retrospective_query.cpp
 )
 target_include_directories(wildos_core PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(wildos_core ${OpenCV_LIBS} nlohmann_json::nlohmann_json)
@@ -113,7 +115,8 @@ if(CATKIN_ENABLE_TESTING)
                 reference_goal_triangulator estimate_confirmation estimate_gate
                 pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer
                 frontier_score_memory visual_cost_layer atomic_file cloud_layout log_throttle stamp_range stamp_order silence_watch
-                reconfigure_changes planner_reconfigure scoring_reconfigure triangulation_reconfigure)
+                reconfigure_changes planner_reconfigure scoring_reconfigure triangulation_reconfigure
+                visual_memory retrospective_query)
     catkin_add_gtest(test_${name} test/test_${name}.cpp)
     target_include_directories(test_${name} PRIVATE test ${OpenCV_INCLUDE_DIRS})
     target_link_libraries(test_${name} wildos_core gtest_main ${OpenCV_LIBS})
