@@ -38,13 +38,20 @@ target_include_directories(wildos_explorfm_core SYSTEM PRIVATE ${TORCH_INCLUDE_D
 target_link_libraries(wildos_explorfm_core ${TORCH_LIBRARIES} ${OpenCV_LIBS} nlohmann_json::nlohmann_json
   ${wildos_core_LIBRARIES})
 
-add_library(wildos_explorfm_nodelet src/explorfm_nodelet.cpp src/image_conversion.cpp src/vision_visualisation.cpp)
+add_library(wildos_explorfm_nodelet src/explorfm_nodelet.cpp src/image_conversion.cpp src/vision_visualisation.cpp
+  src/memory_feed.cpp)
 target_link_libraries(wildos_explorfm_nodelet wildos_explorfm_core ${catkin_LIBRARIES} ${OpenCV_LIBS})
 add_dependencies(wildos_explorfm_nodelet ${catkin_EXPORTED_TARGETS} ${PROJECT_NAME}_gencfg)
 
 find_package(benchmark REQUIRED)
 add_executable(explorfm_benchmark bench/explorfm_benchmark.cpp)
 target_link_libraries(explorfm_benchmark wildos_explorfm_core benchmark::benchmark)
+
+# Offline retrospective query on a saved graph's visual memory (./wildos memory).
+add_executable(memory_query tools/memory_query.cpp)
+target_link_libraries(memory_query wildos_explorfm_core nlohmann_json::nlohmann_json)
+target_compile_definitions(memory_query PRIVATE
+  DEFAULT_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/models/explorfm_lite_table.json")
 
 # Training data from the simulator's procedural worlds (only the tool links wildos_sim).
 find_package(wildos_sim REQUIRED)
@@ -55,7 +62,7 @@ if(TARGET wildos_sim_core)  # one catkin_make workspace: build the simulator fir
   add_dependencies(render_dataset wildos_sim_core)
 endif()
 
-install(TARGETS wildos_explorfm_core wildos_explorfm_nodelet render_dataset explorfm_benchmark
+install(TARGETS wildos_explorfm_core wildos_explorfm_nodelet render_dataset explorfm_benchmark memory_query
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -177,4 +184,17 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(tests test_explorfm_reconfigure_node)
   endif()
   add_rostest(test/reconfigure_explorfm.test ARGS test_models:=${TEST_MODELS} DEPENDENCIES test_explorfm_reconfigure_node)
+  # The visual memory answers a second query without driving (with the triangulation nodelet).
+  catkin_add_executable_with_gtest(test_visual_memory_retrospective test/test_visual_memory_retrospective.cpp
+                                   EXCLUDE_FROM_ALL)
+  target_link_libraries(test_visual_memory_retrospective ${catkin_LIBRARIES})
+  add_dependencies(test_visual_memory_retrospective explorfm_test_models wildos_explorfm_nodelet
+                   ${catkin_EXPORTED_TARGETS})
+  set_target_properties(test_visual_memory_retrospective PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+  if(TARGET tests)
+    add_dependencies(tests test_visual_memory_retrospective)
+  endif()
+  add_rostest(test/visual_memory_retrospective.test ARGS test_models:=${TEST_MODELS}
+              DEPENDENCIES test_visual_memory_retrospective)
 endif()

@@ -22,6 +22,7 @@
   <build_depend>wildos_sim</build_depend>  <!-- render_dataset only: the nodelet does not need the simulator -->
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>wildos_triangulation</test_depend>  <!-- test/visual_memory_retrospective.test -->
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

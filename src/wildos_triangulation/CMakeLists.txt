@@ -31,7 +31,7 @@ add_library(wildos_triangulation_ros src/view_conversion.cpp src/cloud_conversio
 target_link_libraries(wildos_triangulation_ros ${catkin_LIBRARIES})
 add_dependencies(wildos_triangulation_ros ${catkin_EXPORTED_TARGETS})
 
-add_library(wildos_triangulation_nodelet src/triangulation_nodelet.cpp)
+add_library(wildos_triangulation_nodelet src/triangulation_nodelet.cpp src/triangulation_memory.cpp)
 target_link_libraries(wildos_triangulation_nodelet wildos_triangulation_ros ${catkin_LIBRARIES})
 add_dependencies(wildos_triangulation_nodelet ${PROJECT_NAME}_gencfg)
 

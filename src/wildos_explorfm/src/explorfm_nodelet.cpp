@@ -21,6 +21,21 @@ namespace {
 constexpr double kThrottle = 5.0;  // [s] one line per kind of bad input per period
 constexpr size_t kCameras = 3;     // the synchroniser's arity (paper: left, front, right)
 
+Eigen::Matrix3d cameraMatrix(const sensor_msgs::CameraInfo& info) {
+  Eigen::Matrix3d K;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) K(r, c) = info.K[static_cast<size_t>(3 * r + c)];
+  return K;
+}
+
+Eigen::Isometry3d poseOf(const geometry_msgs::Pose& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const Eigen::Quaterniond q(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z);
+  T.linear() = q.norm() > 0.0 ? q.normalized().toRotationMatrix() : Eigen::Matrix3d::Constant(NAN);  // refused later
+  T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return T;
+}
+
 }  // namespace
 
 ExploRFMNodelet::~ExploRFMNodelet() = default;
@@ -111,6 +126,7 @@ void ExploRFMNodelet::onInit() {
     sync_->getPolicy()->setMaxIntervalDuration(ros::Duration(slop));
     sync_->registerCallback(&ExploRFMNodelet::onImages, this);
   }
+  memory_ = std::make_unique<MemoryFeed>(nh, pnh, fixed_frame_);
   query_sub_ = nh.subscribe("query", 1, &ExploRFMNodelet::onQuery, this);
   if (!query.empty()) setQuery(query);
   // rate <= 0: every synchronised set, as it comes (no clock involved).
@@ -227,6 +243,7 @@ void ExploRFMNodelet::setQuery(const std::string& query) {
                    query.c_str(), r.name.c_str(), r.cosine, r.second_cosine);
     else
       NODELET_INFO("query '%s' embedded (D = %zu)", query.c_str(), q_goal_.size());
+    if (memory_) memory_->answer(query, q_goal_, tau_sim_, ros::Time::now());  // before the search goes on
   } catch (const std::exception& e) {
     NODELET_ERROR("query '%s' cannot be embedded: %s; no object masks", query.c_str(), e.what());
   }
@@ -342,6 +359,9 @@ void ExploRFMNodelet::process(const std::vector<Image::ConstPtr>& images) {
   for (size_t i = 0; i < images.size(); ++i) {
     auto& cam = msg->cameras[i];
     const std_msgs::Header& header = cam.camera_info.header;
+    if (memory_) memory_->add(header.stamp.toSec(), out[i].text_feats, cameraMatrix(cam.camera_info),
+                              static_cast<int>(cam.camera_info.width), static_cast<int>(cam.camera_info.height),
+                              poseOf(cam.camera_pose));
     cam.traversability = toImageMsg(header, out[i].traversability);
     cam.frontiers = toImageMsg(header, out[i].frontiers);
     cv::Mat mask;

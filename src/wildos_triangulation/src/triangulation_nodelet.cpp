@@ -143,6 +143,7 @@ void TriangulationNodelet::onInit() {
   vision_sub_ = nh.subscribe("vision_maps", 1, &TriangulationNodelet::onVisionMaps, this);
   given_up_sub_ = nh.subscribe("goal_given_up", 10, &TriangulationNodelet::onGoalGivenUp, this);
   prior_sub_ = nh.subscribe("prior_goal", 1, &TriangulationNodelet::onPriorGoal, this);
+  memory_sub_ = nh.subscribe("memory/views", 1, &TriangulationNodelet::onMemoryViews, this);
   startReconfigure(pnh);
 }
 
@@ -252,6 +253,7 @@ void TriangulationNodelet::resetLocked(const std::string& why) {
   triangulator_->reset();
   lidar_.clear();
   source_.clear();
+  from_memory_ = false;
   published_goal_.reset();
   published_evidence_.reset();
   if (confirmation_) confirmation_->restart();  // rejected places stay rejected
@@ -295,6 +297,7 @@ void TriangulationNodelet::onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr&
     std::optional<Eigen::Vector3d> fix;
     if (!views.empty()) {
       const bool kept = triangulate(views, msg->header.stamp.toSec());
+      if (kept) from_memory_ = false;  // seen live again
       fix = localiseWithLidar(views, msg->header.stamp);
       if (kept || fix) publish(msg->header);
     }
@@ -439,7 +442,7 @@ void TriangulationNodelet::publish(const std_msgs::Header& stamp_header) {
              triangulator_->estimate() && triangulator_->spread()) {
     goal = triangulator_->estimate();
     covariance = *triangulator_->spread();
-    source = "triangulation";
+    source = from_memory_ ? "memory" : "triangulation";
   }
   if (!goal || !goal->allFinite() || !covariance.allFinite()) return;
   if (confirmation_ && confirmation_->isRejected(*goal)) {  // the wrong thing again: the planner keeps g0

@@ -28,6 +28,7 @@
 #include "wildos_explorfm/ExplorfmConfig.h"
 #include "wildos_explorfm/explorfm.h"
 #include "wildos_explorfm/explorfm_reconfigure.h"
+#include "wildos_explorfm/memory_feed.h"
 #include "wildos_explorfm/text_encoder.h"
 #include "wildos_explorfm/trained_vocabulary.h"
 
@@ -61,6 +62,7 @@ class ExploRFMNodelet : public nodelet::Nodelet {
 
   std::unique_ptr<ExploRFM> model_;
   std::unique_ptr<TextEncoder> text_encoder_;
+  std::unique_ptr<MemoryFeed> memory_;  // the visual memory: fed every set, asked on a new query
   TrainedVocabulary vocabulary_;  // empty: queries used as given
   std::string fixed_frame_;
   float tau_sim_ = 0.09f, tau_front_ = 0.6f;

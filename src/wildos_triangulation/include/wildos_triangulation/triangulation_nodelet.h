@@ -21,6 +21,7 @@
 #include <std_srvs/Empty.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+#include <wildos_msgs/MemoryViews.h>
 #include <wildos_msgs/VisionMaps.h>
 
 #include "wildos_core/triangulation/estimate_confirmation.h"
@@ -40,6 +41,8 @@ class TriangulationNodelet : public nodelet::Nodelet {
 
  private:
   void onVisionMaps(const wildos_msgs::VisionMaps::ConstPtr& msg);
+  // The visual memory's rays for a query, taken as views (triangulation_memory.cpp).
+  void onMemoryViews(const wildos_msgs::MemoryViews::ConstPtr& msg);
   // The planner gave a goal up: no goal near it is published again (for this query).
   void onGoalGivenUp(const geometry_msgs::PointStamped::ConstPtr& place);
   void onPriorGoal(const geometry_msgs::PoseStamped::ConstPtr& g0);
@@ -81,13 +84,14 @@ class TriangulationNodelet : public nodelet::Nodelet {
   std::optional<std::string> query_;           // of the last vision maps
   sensor_msgs::PointCloud2::ConstPtr cloud_;   // the latest, transformed when needed
   std::string source_;                         // what the published goal came from
+  bool from_memory_ = false;                   // the views so far came from the visual memory
   std::optional<Eigen::Vector3d> published_goal_;  // the last one, until a reset
   std::optional<wildos::EstimateEvidence> published_evidence_;
   wildos::LogThrottle throttle_{5.0};          // ~log_period; per kind of refused input
 
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Subscriber vision_sub_, cloud_sub_, given_up_sub_, prior_sub_;
+  ros::Subscriber vision_sub_, cloud_sub_, given_up_sub_, prior_sub_, memory_sub_;
   std::optional<Eigen::Vector2d> prior_goal_;  // g0, a goal the first estimate must beat
   ros::Publisher pose_pub_, point_pub_, spread_pub_, particles_pub_, marker_pub_, source_pub_,
       evidence_pub_, time_pub_;
