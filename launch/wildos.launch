@@ -79,6 +79,8 @@
     <param name="input_width" value="$(arg explorfm_input_width)"/>
     <param name="input_height" value="$(arg explorfm_input_height)"/>
     <param name="fixed_frame" value="$(arg fixed_frame)"/>
+    <!-- The visual memory is saved beside the graph (GRAPH_FILE.vmem); none without a graph file. -->
+    <param name="memory/file" value="$(eval arg('graph_file') + '.vmem' if arg('graph_file') else '')"/>
     <remap from="vision_maps" to="$(arg vision_maps_topic)"/>
   </node>
 

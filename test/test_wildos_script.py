@@ -171,7 +171,8 @@ class WildosScriptTest(unittest.TestCase):
             "triangulation": "rosrun wildos_core triangulation_benchmark",
             "scoring": "rosrun wildos_core scoring_benchmark", "sim": "rosrun wildos_sim sim_benchmark",
             "octomap": "rosrun wildos_octomap octomap_benchmark",
-            "explorfm": f"env EXPLORFM_MODEL={model} rosrun wildos_explorfm explorfm_benchmark"}
+            "explorfm": f"env EXPLORFM_MODEL={model} rosrun wildos_explorfm explorfm_benchmark",
+            "memory": "rosrun wildos_core visual_memory_benchmark"}
         stubs = f'OUT="{out_dir}"; ensure_built() {{ :; }}; in_workspace() {{ echo "$*"; }}; '
         for name, command in expected.items():
             want = f"{command} {json_args.format(out=out_dir, name=name)} --benchmark_filter=x"
@@ -185,7 +186,7 @@ class WildosScriptTest(unittest.TestCase):
         code, out, err = sourced(stubs + "(cmd_bench nosuch)")
         self.assertEqual(code, 2)
         self.assertIn("unknown benchmark 'nosuch' (known: navgraph, planner, scoring, triangulation, sim, "
-                      "octomap, explorfm)", err)
+                      "octomap, explorfm, memory)", err)
 
     def test_help_lists_every_environment_variable_read(self):
         # What the script reads ($VAR / ${VAR...} not assigned in it), and what the tools it runs read.

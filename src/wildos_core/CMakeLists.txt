@@ -97,8 +97,10 @@ if(benchmark_FOUND)
   add_executable(visual_cost_layer_benchmark bench/visual_cost_layer_benchmark.cpp)
   target_include_directories(visual_cost_layer_benchmark PRIVATE ${OpenCV_INCLUDE_DIRS} test)
   target_link_libraries(visual_cost_layer_benchmark wildos_core ${OpenCV_LIBS} benchmark::benchmark)
+  add_executable(visual_memory_benchmark bench/visual_memory_benchmark.cpp)
+  target_link_libraries(visual_memory_benchmark wildos_core benchmark::benchmark)
   install(TARGETS navgraph_benchmark planner_benchmark triangulation_benchmark scoring_benchmark
-                  visual_cost_layer_benchmark
+                  visual_cost_layer_benchmark visual_memory_benchmark
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
