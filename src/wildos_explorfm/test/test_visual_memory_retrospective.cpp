@@ -3,6 +3,7 @@
 // then it stands still, no camera image comes any more, and the query "red" gets a goal
 // estimate at once, from the memory (source "memory"), at the object, through the
 // triangulation nodelet (the one publisher of goal_estimate).
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -66,7 +67,8 @@ struct Rig {
   bool connected() const {
     for (const auto& p : images)
       if (p.getNumSubscribers() == 0) return false;
-    return maps_sub.getNumPublishers() > 0 && query.getNumSubscribers() > 0 && graph.getNumSubscribers() > 0;
+    return maps_sub.getNumPublishers() > 0 && memory_sub.getNumPublishers() > 0 && goal_sub.getNumPublishers() > 0 &&
+           source_sub.getNumPublishers() > 0 && query.getNumSubscribers() > 0 && graph.getNumSubscribers() > 0;
   }
   void spinFor(double seconds) {
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
@@ -175,8 +177,9 @@ TEST(VisualMemoryRetrospective, AnswersASecondQueryFromMemoryWithoutDriving) {
   EXPECT_EQ(rig.maps.size(), maps_before) << "no vision maps: the answer comes from memory alone";
   ASSERT_EQ(rig.memory.size(), 2u);  // the empty answer to "blue", then "red"'s
   EXPECT_TRUE(rig.memory[0]->origins.empty());
-  EXPECT_EQ(rig.memory[1]->query, "red");
-  EXPECT_GE(rig.memory[1]->origins.size(), 3u);
+  const wildos_msgs::MemoryViews red = *rig.memory[1];
+  EXPECT_EQ(red.query, "red");
+  EXPECT_GE(red.origins.size(), 3u);
   ASSERT_FALSE(rig.goals.empty()) << "no goal estimate from the memory";
   ASSERT_FALSE(rig.sources.empty());
   EXPECT_EQ(rig.sources.back(), "memory");
@@ -184,15 +187,33 @@ TEST(VisualMemoryRetrospective, AnswersASecondQueryFromMemoryWithoutDriving) {
   EXPECT_NEAR(p.x, kObject.x(), 0.5);
   EXPECT_NEAR(p.y, kObject.y(), 0.5);
   EXPECT_NEAR(p.z, kObject.z(), 0.5);
-  const auto& c = rig.memory[1]->candidate;  // the memory's own estimate: the same
+  const auto& c = red.candidate;  // the memory's own estimate: the same
   EXPECT_NEAR(c.x, p.x, 0.05);
   EXPECT_NEAR(c.y, p.y, 0.05);
+
+  // Malformed memory views (for the same query: no reset) are refused with a line; the goal stays.
+  ros::Publisher bad = rig.nh.advertise<wildos_msgs::MemoryViews>("memory/views", 3);
+  for (int k = 0; k < 100 && bad.getNumSubscribers() < 2; ++k) rig.spinFor(0.05);  // us and the triangulation
+  wildos_msgs::MemoryViews sizes = red;
+  sizes.stamps.pop_back();  // one stamp short
+  bad.publish(sizes);
+  wildos_msgs::MemoryViews nan = red;
+  for (auto& d : nan.directions) d.x = std::numeric_limits<double>::quiet_NaN();
+  bad.publish(nan);
+  wildos_msgs::MemoryViews frame = red;
+  frame.header.frame_id = "odom";
+  bad.publish(frame);
+  const size_t goals_before = rig.goals.size(), sources_before = rig.sources.size();
+  rig.spinFor(1.0);
+  EXPECT_EQ(rig.goals.size(), goals_before);
+  EXPECT_EQ(rig.sources.size(), sources_before);
 
   // A query nothing in memory matches: an empty answer, and the goal is dropped at once.
   rig.say("blue");
   rig.spinFor(1.0);
-  ASSERT_EQ(rig.memory.size(), 3u);
-  EXPECT_TRUE(rig.memory[2]->origins.empty());
+  ASSERT_FALSE(rig.memory.empty());
+  EXPECT_EQ(rig.memory.back()->query, "blue");
+  EXPECT_TRUE(rig.memory.back()->origins.empty());
   ASSERT_FALSE(rig.sources.empty());
   EXPECT_EQ(rig.sources.back(), "none");
 }
