@@ -184,6 +184,12 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(tests test_explorfm_reconfigure_node)
   endif()
   add_rostest(test/reconfigure_explorfm.test ARGS test_models:=${TEST_MODELS} DEPENDENCIES test_explorfm_reconfigure_node)
+  # The memory_query tool run as a program (./wildos memory).
+  catkin_add_gtest(test_visual_memory_tool test/test_visual_memory_tool.cpp)
+  target_link_libraries(test_visual_memory_tool wildos_explorfm_core nlohmann_json::nlohmann_json gtest_main)
+  target_compile_definitions(test_visual_memory_tool PRIVATE MEMORY_QUERY_TOOL="$<TARGET_FILE:memory_query>"
+    SHIPPED_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/models/explorfm_lite_table.json")
+  add_dependencies(test_visual_memory_tool memory_query)
   # The visual memory answers a second query without driving (with the triangulation nodelet).
   catkin_add_executable_with_gtest(test_visual_memory_retrospective test/test_visual_memory_retrospective.cpp
                                    EXCLUDE_FROM_ALL)
