@@ -862,10 +862,59 @@ TEST(ScoredGraphPlanner, CommitmentHoldsTheHeldNodeAgainstANeighbourOnTheRobotsO
   EXPECT_LT(held.local_goal.x(), robot.x());
   // B much better: the commitment lets go.
   EXPECT_EQ(planner.plan(graph(0.5f, 0.95f, -6.5), robot, goal).chosen_frontier, NodeId(2));
-  // A within d_local of the robot: its best neighbour carries the frontier on.
-  ScoredGraphPlanner near(params);
-  ASSERT_EQ(near.plan(graph(0.9f, 0.5f, -3.5), robot, goal).chosen_frontier, NodeId(1));
-  EXPECT_EQ(near.plan(graph(0.5f, 0.52f, -3.5), robot, goal).chosen_frontier, NodeId(2));
+}
+
+TEST(ScoredGraphPlanner, WithinDLocalTheHeldNodeHoldsAgainstANeighbourBehindTheRobotOnly) {
+  // A start among a few nodes, all within d_local: A 4 m west is held, B 2 m east becomes
+  // a little cheaper. Taking B turns the robot round (fence_gate traded A and B five times
+  // in 1.4 s), so A holds; a neighbour C beyond A, on the robot's side of it, carries the
+  // frontier on; at A itself (within d_reach) the hold ends.
+  ScoredGraphPlannerParams params;
+  params.commitment.enabled = true;
+  params.commitment.radius = 10.0;
+  params.commitment.cost_ratio = 1.2;
+  params.d_local = 5.0;
+  params.d_reach = 0.5;
+  auto graph = [](float s_a, float s_b, std::optional<float> s_c) {
+    PlanningGraph g;
+    g.addNode(0, {0.5, 0.5}, 0.0f, false);
+    g.addNode(1, {-3.5, 0.5}, 0.0f, true, at(-3.5, 1.5));
+    g.addNode(2, {2.5, 0.5}, 0.0f, true, at(2.5, 1.5));
+    g.addEdge(0, 1, 4.0f);
+    g.addEdge(0, 2, 2.0f);
+    g.setScores(1, std::vector<float>(16, s_a), 1.0f);
+    g.setScores(2, std::vector<float>(16, s_b), 1.0f);
+    if (s_c) {
+      g.addNode(3, {-4.5, 2.5}, 0.0f, true, at(-4.5, 3.5));
+      g.addEdge(1, 3, 2.3f);
+      g.setScores(3, std::vector<float>(16, *s_c), 1.0f);
+    }
+    return g;
+  };
+  const Eigen::Vector2d robot(0.5, 0.5), goal(0.5, 60.5);
+  const PlanningGraph close_call = graph(0.5f, 0.52f, std::nullopt);
+  ScoredGraphPlanner free_planner;
+  ASSERT_EQ(free_planner.plan(close_call, robot, goal).chosen_frontier, NodeId(2));
+
+  ScoredGraphPlanner planner(params);
+  ASSERT_EQ(planner.plan(graph(0.9f, 0.5f, std::nullopt), robot, goal).chosen_frontier, NodeId(1));
+  for (int k = 0; k < 3; ++k) {
+    const PlanResult held = planner.plan(close_call, robot, goal);
+    EXPECT_EQ(held.chosen_frontier, NodeId(1)) << k;
+    EXPECT_TRUE(held.held_by_commitment);
+    EXPECT_LT(held.local_goal.x(), robot.x());
+  }
+  // C, beyond A on the same side, costs less than A: it carries the frontier on.
+  const PlanningGraph ahead = graph(0.5f, 0.52f, 0.9f);
+  ASSERT_EQ(free_planner.plan(ahead, robot, goal).chosen_frontier, NodeId(3));
+  EXPECT_EQ(planner.plan(ahead, robot, goal).chosen_frontier, NodeId(3));
+
+  // The robot at A: the hold ends and B is taken.
+  ScoredGraphPlanner arrived(params);
+  const Eigen::Vector2d at_a(-3.3, 0.5);
+  ASSERT_EQ(free_planner.plan(close_call, at_a, goal).chosen_frontier, NodeId(2));
+  ASSERT_EQ(arrived.plan(graph(0.9f, 0.5f, std::nullopt), at_a, goal).chosen_frontier, NodeId(1));
+  EXPECT_EQ(arrived.plan(close_call, at_a, goal).chosen_frontier, NodeId(2));
 }
 
 TEST(ScoredGraphPlanner, GraceKeepsTheLastPathUntilTheNextFrontierAppears) {

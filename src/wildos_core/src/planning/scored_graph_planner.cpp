@@ -320,11 +320,16 @@ std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph
   if (radius > 0.0) {
     // The best choice carries on the held frontier. Two of its nodes on either side of
     // the robot traded places plan after plan (a reversal each time), so the held node
-    // itself is kept while it is still a frontier that costs little more and lies
-    // beyond the local goal; within reach, the best neighbour carries on.
+    // itself is kept while it is still a frontier that costs little more. Within the
+    // local goal's reach the best neighbour carries on, unless it lies on the robot's
+    // other side: at a start among a few nodes all within d_local, two of them traded
+    // places five times in 1.4 s.
     if ((graph.node(exit).position - commitment_.heldPosition()).norm() <= radius) {
-      if (!h || !graph.node(*h).is_frontier || exact_exit_[*h] || !std::isfinite(exit_cost_[*h]) ||
-          (graph.node(*h).position - robot).norm() <= params_.d_local)
+      if (!h || !graph.node(*h).is_frontier || exact_exit_[*h] || !std::isfinite(exit_cost_[*h]))
+        return std::nullopt;
+      const Eigen::Vector2d to_held = graph.node(*h).position - robot;
+      const bool behind = to_held.dot(graph.node(exit).position - robot) < 0.0;
+      if (to_held.norm() <= params_.d_reach || (to_held.norm() <= params_.d_local && !behind))
         return std::nullopt;
       const double best = dist_[exit] + exit_cost_[exit];
       if (resumeUntil(graph, *h, commitment_.keepBound(best) - exit_cost_[*h]) &&
