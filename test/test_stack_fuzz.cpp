@@ -143,6 +143,16 @@ class StackFuzz : public ::testing::Test {
     pid_ = nodePid(manager_);
     ASSERT_GT(pid_, 0) << "no pid for " << manager_ << " from its XML-RPC getPid";
     ASSERT_TRUE(processAlive(pid_));
+    // The stack as a robot starts it: valid local maps until the graph answers. The graph
+    // keeps the first map's resolution (~expected_resolution unset), so a fuzzed first map
+    // at 0.05 m would make it refuse every valid 0.1 m map after the fuzz.
+    ASSERT_TRUE(spinUntil(
+        [&] {
+          map_pub_.publish(localMap(scene_, 0.0, ros::Time::now()));
+          return !graphs_.empty();
+        },
+        30.0, 0.2))
+        << "the navigation graph stage never answered a valid local map";
   }
 
   // map -> odom -> base_link -> the three optical frames (left, front, right), static.
@@ -313,7 +323,12 @@ TEST_F(StackFuzz, TheManagerOutlivesEveryInputAndEachStageStillAnswersCorrectly)
     }
 
   // Scoring and planner: a valid g0, vision maps and a graph give scores in [0, 1] for the
-  // frontier node, and the planner a finite local goal near the graph.
+  // frontier node, and the planner a finite local goal near the graph. The planner is reset
+  // first: the fuzz made no progress toward its graphs' frontiers for 20 s, and the blacklist
+  // that rightly came of it may cover the line graph's frontier.
+  ASSERT_TRUE(ros::service::waitForService("planner/reset", ros::Duration(10.0)));
+  std_srvs::Empty planner_reset;
+  ASSERT_TRUE(ros::service::call("planner/reset", planner_reset));
   for (int k = 0; k < 3; ++k) {
     prior_pub_.publish(pose(60.0, 0.0, ros::Time::now()));
     spinFor(0.2);
