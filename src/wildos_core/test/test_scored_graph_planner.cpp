@@ -917,6 +917,53 @@ TEST(ScoredGraphPlanner, WithinDLocalTheHeldNodeHoldsAgainstANeighbourBehindTheR
   EXPECT_EQ(arrived.plan(close_call, at_a, goal).chosen_frontier, NodeId(2));
 }
 
+TEST(ScoredGraphPlanner, ANeighbourBehindTheRobotDoesNotCarryTheExploredHeldFrontierOn) {
+  // A, 10 m north, is held; the robot reaches it and A is explored. B, 7 m back south and
+  // within the commitment radius of A, costs a little more than C far east (within the
+  // ratio). B used to take A's commitment over and turn the robot round; now the grace
+  // keeps the last path north, and then C, the best, is taken.
+  ScoredGraphPlannerParams params;
+  params.commitment.enabled = true;
+  params.commitment.radius = 10.0;
+  params.commitment.cost_ratio = 1.2;
+  params.commitment.grace_plans = 2;
+  auto graph = [](bool a_frontier, float s_c) {
+    PlanningGraph g;
+    g.addNode(0, {0.5, 0.5}, 0.0f, false);
+    g.addNode(1, {0.5, 10.5}, 0.0f, a_frontier, a_frontier ? at(0.5, 11.5) : std::vector<Eigen::Vector2f>{});
+    g.addNode(2, {0.5, 2.5}, 0.0f, true, at(-0.5, 2.5));
+    g.addNode(3, {20.5, 10.5}, 0.0f, true, at(21.5, 10.5));
+    g.addEdge(0, 1, 10.0f);
+    g.addEdge(0, 2, 2.0f);
+    g.addEdge(1, 2, 8.0f);
+    g.addEdge(1, 3, 20.0f);
+    if (a_frontier) g.setScores(1, std::vector<float>(16, 0.9f), 1.0f);
+    g.setScores(2, std::vector<float>(16, 0.9f), 1.0f);
+    g.setScores(3, std::vector<float>(16, s_c), 1.0f);
+    return g;
+  };
+  const Eigen::Vector2d goal(0.5, 60.5), at_a(0.5, 9.5);
+  // C's score such that, without a commitment, C is best and B within the ratio of it.
+  ScoredGraphPlanner free_planner;
+  std::optional<float> s_c;
+  for (float s = 0.99f; s > 0.3f && !s_c; s -= 0.01f) {
+    const PlanResult r = free_planner.plan(graph(false, s), at_a, goal);
+    if (r.chosen_frontier == NodeId(3) && r.runner_up && r.runner_up->id == NodeId(2) &&
+        r.runner_up->cost <= 1.15 * r.cost)
+      s_c = s;
+  }
+  ASSERT_TRUE(s_c) << "no score of C makes it best with B within the ratio";
+  ScoredGraphPlanner planner(params);
+  ASSERT_EQ(planner.plan(graph(true, *s_c), Eigen::Vector2d(0.5, 0.5), goal).chosen_frontier, NodeId(1));
+  const PlanningGraph explored = graph(false, *s_c);
+  for (int k = 0; k < 2; ++k) {
+    const PlanResult r = planner.plan(explored, at_a, goal);
+    EXPECT_NE(r.chosen_frontier, NodeId(2)) << k;
+    EXPECT_GE(r.local_goal.y(), at_a.y()) << k;  // not turned round
+  }
+  EXPECT_EQ(planner.plan(explored, at_a, goal).chosen_frontier, NodeId(3));  // grace over
+}
+
 TEST(ScoredGraphPlanner, GraceKeepsTheLastPathUntilTheNextFrontierAppears) {
   // A is explored and no frontier has appeared near it yet: without grace the planner
   // turns round to B at once; with grace it keeps on A's path for grace_plans plans.

@@ -343,12 +343,23 @@ std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph
   }
   if (h && graph.node(*h).is_frontier) nearby_.push_back(*h);
   const double best = dist_[exit] + exit_cost_[exit];
+  // Where the last plan was taking the robot. A neighbour behind the robot does not carry
+  // the held frontier on: when the held node is explored under the robot, the way on lies
+  // ahead (its next node is often not added yet; the grace keeps the last path until it
+  // is), and the one behind turns it round (fence_gate: a node 8 m back took over).
+  Eigen::Vector2d heading = Eigen::Vector2d::Zero();
+  if (last_.path.size() >= 2) {
+    std::vector<Eigen::Vector2d> way = last_.path;
+    way.front() = robot;
+    heading = carrotAlongPath(way, params_.d_local) - robot;
+  }
   std::optional<NodeIndex> kept;
   double kept_cost = kInf;
   for (NodeIndex c : nearby_) {
-    // Still a frontier, not blacklisted, with a finite d~; searched on only as far as
-    // it could still be kept.
+    // Still a frontier, not blacklisted, with a finite d~, not behind; searched on only
+    // as far as it could still be kept.
     if (exact_exit_[c] || !std::isfinite(exit_cost_[c]) ||
+        (c != h && (graph.node(c).position - robot).dot(heading) < 0.0) ||
         !resumeUntil(graph, c, commitment_.keepBound(best) - exit_cost_[c]))
       continue;
     if (dist_[c] + exit_cost_[c] < kept_cost) {
