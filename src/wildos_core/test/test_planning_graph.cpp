@@ -294,3 +294,57 @@ TEST(PlanningGraph, AddEdgesRefusesABadEdgeAndThenAddsNone) {
   EXPECT_EQ(g.numEdges(), 2u);
   EXPECT_EQ(g.edges(1).size(), 2u);
 }
+
+TEST(PlanningGraph, NodesInABoxMatchABruteForceSearch) {
+  const PlanningGraph g = randomGraph(31, 300, 50.0);
+  std::mt19937 rng(32);
+  std::uniform_real_distribution<double> coord(-60.0, 60.0), size(0.0, 40.0);
+  for (int q = 0; q < 200; ++q) {
+    const Eigen::Vector2d lo(coord(rng), coord(rng));
+    const Eigen::Vector2d hi = lo + Eigen::Vector2d(size(rng), size(rng));
+    std::vector<NodeIndex> found;
+    g.nodesInBox(lo, hi, found);
+    std::set<NodeIndex> expected;
+    for (NodeIndex i = 0; i < g.numNodes(); ++i) {
+      const Eigen::Vector2d& p = g.node(i).position;
+      if (p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y()) expected.insert(i);
+    }
+    EXPECT_EQ(std::set<NodeIndex>(found.begin(), found.end()), expected);
+    EXPECT_EQ(found.size(), expected.size());
+  }
+}
+
+// The extents the coarse grid lays itself over, kept as nodes are added: the same as a
+// walk over every node (the grid's own loop before), NaN frontier points left out.
+TEST(PlanningGraph, ExtentsMatchAWalkOverEveryNode) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> coord(-80.0, 80.0), radius(0.0, 8.0);
+  std::uniform_real_distribution<float> offset(-9.0f, 9.0f);
+  PlanningGraph g;
+  EXPECT_FALSE(g.extentLo().allFinite());
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector2d p(coord(rng), coord(rng));
+    std::vector<Eigen::Vector2f> points;
+    for (int k = 0; k < i % 4; ++k) points.push_back(p.cast<float>() + Eigen::Vector2f(offset(rng), offset(rng)));
+    if (i % 17 == 0) points.push_back(Eigen::Vector2f(std::nanf(""), 1.0f));
+    g.addNode(NodeId(i), p, static_cast<float>(radius(rng)), !points.empty(), points);
+  }
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  double max_r = 0.0, reach = 0.0;
+  for (NodeIndex i = 0; i < g.numNodes(); ++i) {
+    const PlanningNode& v = g.node(i);
+    lo = lo.cwiseMin(v.position - Eigen::Vector2d::Constant(v.explored_radius));
+    hi = hi.cwiseMax(v.position + Eigen::Vector2d::Constant(v.explored_radius));
+    max_r = std::max(max_r, double(v.explored_radius));
+    for (const Eigen::Vector2f& p : v.frontier_points) {
+      if (!p.allFinite()) continue;
+      lo = lo.cwiseMin(p.cast<double>());
+      hi = hi.cwiseMax(p.cast<double>());
+      reach = std::max(reach, (p.cast<double>() - v.position).norm());
+    }
+  }
+  EXPECT_EQ(g.extentLo(), lo);
+  EXPECT_EQ(g.extentHi(), hi);
+  EXPECT_EQ(g.maxExploredRadius(), max_r);
+  EXPECT_EQ(g.maxFrontierReach(), reach);
+}

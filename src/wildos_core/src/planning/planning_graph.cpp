@@ -79,6 +79,16 @@ NodeIndex PlanningGraph::addNode(NodeId id, const Eigen::Vector2d& position, flo
   node.explored_radius = explored_radius;
   node.is_frontier = is_frontier;
   node.frontier_points = std::move(frontier_points);
+  // The same box CoarseGrid::build spanned by walking every node.
+  extent_lo_ = extent_lo_.cwiseMin(position - Eigen::Vector2d::Constant(explored_radius));
+  extent_hi_ = extent_hi_.cwiseMax(position + Eigen::Vector2d::Constant(explored_radius));
+  max_explored_radius_ = std::max(max_explored_radius_, double(explored_radius));
+  for (const Eigen::Vector2f& p : node.frontier_points) {
+    if (!p.allFinite()) continue;
+    extent_lo_ = extent_lo_.cwiseMin(p.cast<double>());
+    extent_hi_ = extent_hi_.cwiseMax(p.cast<double>());
+    max_frontier_reach_ = std::max(max_frontier_reach_, (p.cast<double>() - position).norm());
+  }
   nodes_.push_back(std::move(node));
   adjacency_.emplace_back();
   score_slot_.push_back(-1);
@@ -245,6 +255,17 @@ void PlanningGraph::nodesWithin(const Eigen::Vector2d& p, double radius,
   const double r2 = radius * radius;
   for (uint32_t i : candidates)
     if ((nodes_[i].position - p).squaredNorm() <= r2) out.push_back(i);
+}
+
+void PlanningGraph::nodesInBox(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                               std::vector<NodeIndex>& out) const {
+  if (!lo.allFinite() || !hi.allFinite()) return;
+  std::vector<uint32_t> candidates;
+  spatial_index_.queryBox(lo, hi, candidates);
+  for (uint32_t i : candidates) {
+    const Eigen::Vector2d& p = nodes_[i].position;
+    if (p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y()) out.push_back(i);
+  }
 }
 
 }  // namespace wildos

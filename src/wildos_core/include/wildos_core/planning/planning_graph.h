@@ -108,6 +108,18 @@ class PlanningGraph {
   std::optional<NodeIndex> nearestNode(const Eigen::Vector2d& p) const;
   // Appends the nodes within `radius` of p.
   void nodesWithin(const Eigen::Vector2d& p, double radius, std::vector<NodeIndex>& out) const;
+  // Appends the nodes whose position lies in the box [lo, hi]. Cost: the index buckets
+  // the box covers (or the buckets themselves when fewer), not the graph.
+  void nodesInBox(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, std::vector<NodeIndex>& out) const;
+
+  // Kept up to date by addNode, so that a plan need not walk every node for them:
+  // the box of every node's explored disc and every finite frontier point (+inf/-inf
+  // when empty), the largest explored radius, and the largest distance of a finite
+  // frontier point from its node.
+  const Eigen::Vector2d& extentLo() const { return extent_lo_; }
+  const Eigen::Vector2d& extentHi() const { return extent_hi_; }
+  double maxExploredRadius() const { return max_explored_radius_; }
+  double maxFrontierReach() const { return max_frontier_reach_; }
 
  private:
   static constexpr NodeIndex kNoIndex = std::numeric_limits<NodeIndex>::max();
@@ -127,6 +139,10 @@ class PlanningGraph {
   std::unordered_map<NodeId, NodeIndex> sparse_index_;
   size_t num_edges_ = 0;
   SpatialIndex spatial_index_;
+  Eigen::Vector2d extent_lo_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d extent_hi_ = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
+  double max_explored_radius_ = 0.0;
+  double max_frontier_reach_ = 0.0;
   // Scores live in one flat array, n_bins_ per scored node, so that the many
   // unscored nodes cost 4 bytes each and lookups stay contiguous.
   std::vector<int32_t> score_slot_;  // per node: slot or -1 (unscored)
