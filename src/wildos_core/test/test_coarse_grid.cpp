@@ -707,3 +707,60 @@ TEST(CoarseGrid, ThePlannerForwardsItsVisualLayerToTheGrid) {
   planner.setVisualCostLayer(nullptr);
   EXPECT_EQ(planner.coarseGrid().visualCostLayer(), nullptr);
 }
+
+// A window round the goal: every distance and d~ up to its exact radius is the whole
+// grid's, bit for bit, with the route point; a larger one is larger on the whole grid too.
+TEST(CoarseGrid, AWindowRoundTheGoalGivesTheWholeGridsDistancesWithinItsRadius) {
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int compared = 0, beyond = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const PlanningGraph g = randomLayout(rng, 120, 60.0, 7.0);
+    const Eigen::Vector2d goal(unit(rng) * 200 - 100, unit(rng) * 200 - 100);  // inside or outside
+    const double radius = 5.0 + unit(rng) * 80.0;
+    CoarseGrid full, window;
+    full.build(g);
+    full.computeDistances(goal);
+    window.buildWindow(g, goal, radius);
+    window.computeDistances(goal);
+    ASSERT_EQ(window.width(), full.width());
+    ASSERT_EQ(window.height(), full.height());
+    ASSERT_EQ(window.origin(), full.origin());
+    if (std::isinf(window.exactRadius())) {
+      EXPECT_EQ(window.windowCells(), size_t(full.width()) * full.height());
+    } else {
+      EXPECT_EQ(window.exactRadius(), radius);
+      EXPECT_LT(window.windowCells(), size_t(full.width()) * full.height());
+    }
+    const double exact = window.exactRadius();
+    for (int iy = 0; iy < full.height(); ++iy)
+      for (int ix = 0; ix < full.width(); ++ix) {
+        const float d = full.distance(ix, iy), w = window.distance(ix, iy);
+        if (d <= exact) {
+          ASSERT_EQ(w, d) << ix << "," << iy;
+          ASSERT_EQ(window.explored(ix, iy), full.explored(ix, iy));
+        }
+        if (w <= exact) {
+          ASSERT_EQ(w, d);
+        }
+        ASSERT_GE(w, d);
+      }
+    for (NodeIndex i : g.frontierIndices()) {
+      const CoarseGrid::Way a = full.way(g.node(i).frontier_points, 10.0);
+      const CoarseGrid::Way b = window.way(g.node(i).frontier_points, 10.0);
+      if (a.distance <= exact) {
+        ++compared;
+        EXPECT_EQ(b.distance, a.distance);
+        ASSERT_EQ(b.route_point.has_value(), a.route_point.has_value());
+        if (a.route_point) {
+          EXPECT_EQ(*b.route_point, *a.route_point);
+        }
+      } else {
+        ++beyond;
+        EXPECT_GT(b.distance, exact);
+      }
+    }
+  }
+  EXPECT_GT(compared, 200);
+  EXPECT_GT(beyond, 200);
+}

@@ -41,27 +41,10 @@ Eigen::Vector2d CoarseGrid::cellCenter(int ix, int iy) const {
   return origin_ + params_.cell_size * Eigen::Vector2d(ix + 0.5, iy + 0.5);
 }
 
-void CoarseGrid::build(const PlanningGraph& graph) {
-  has_distances_ = false;
-  if (graph.numNodes() == 0) {
-    width_ = height_ = 0;
-    stride_ = 2;
-    blocked_.assign(4, kGuard);
-    dist_.assign(4, kInf);
-    return;
-  }
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector2d hi = -lo;
-  for (NodeIndex i = 0; i < graph.numNodes(); ++i) {
-    const PlanningNode& v = graph.node(i);
-    lo = lo.cwiseMin(v.position - Eigen::Vector2d::Constant(v.explored_radius));
-    hi = hi.cwiseMax(v.position + Eigen::Vector2d::Constant(v.explored_radius));
-    for (const Eigen::Vector2f& p : v.frontier_points) {
-      if (!p.allFinite()) continue;
-      lo = lo.cwiseMin(p.cast<double>());
-      hi = hi.cwiseMax(p.cast<double>());
-    }
-  }
+void CoarseGrid::layOut(const PlanningGraph& graph) {
+  // The graph keeps the box of its explored discs and frontier points as nodes are added
+  // (the loop over every node this was is test_planning_graph's reference).
+  Eigen::Vector2d lo = graph.extentLo(), hi = graph.extentHi();
   // A wall the cameras saw beyond the graph's extent must be inside the grid to
   // be walked round.
   Eigen::Vector2d visual_lo, visual_hi;
@@ -78,10 +61,67 @@ void CoarseGrid::build(const PlanningGraph& graph) {
                             std::to_string(h * cs) + " m, more than max_cells allows");
   width_ = static_cast<int>(w);
   height_ = static_cast<int>(h);
-  stride_ = width_ + 2;
-  rasteriseExplored(graph);
+}
+
+void CoarseGrid::fill(const PlanningGraph& graph, const std::vector<NodeIndex>* nodes) {
+  stride_ = ww_ + 2;
+  rasteriseExplored(graph, nodes);
   if (visual_layer_) markVisuallyBlocked();
   dist_.assign(blocked_.size(), kInf);
+}
+
+void CoarseGrid::build(const PlanningGraph& graph) {
+  has_distances_ = false;
+  exact_radius_ = std::numeric_limits<double>::infinity();
+  if (graph.numNodes() == 0) {
+    width_ = height_ = ww_ = wh_ = wx0_ = wy0_ = 0;
+    stride_ = 2;
+    blocked_.assign(4, kGuard);
+    dist_.assign(4, kInf);
+    return;
+  }
+  layOut(graph);
+  wx0_ = wy0_ = 0;
+  ww_ = width_;
+  wh_ = height_;
+  fill(graph, nullptr);
+}
+
+void CoarseGrid::buildWindow(const PlanningGraph& graph, const Eigen::Vector2d& goal, double radius) {
+  if (!goal.allFinite()) throw std::invalid_argument("CoarseGrid: goal is not finite");
+  if (!(radius >= 0.0)) throw std::invalid_argument("CoarseGrid: window radius must be >= 0");
+  if (graph.numNodes() == 0 || std::isinf(radius)) return build(graph);
+  has_distances_ = false;
+  layOut(graph);
+  const double cs = params_.cell_size;
+  // A grid path's float sum can fall a little short of the straight line: a margin of
+  // two cells and 0.1 % keeps every cell a path within `radius` passes through.
+  const double half = std::max(radius, cs) * 1.001 + 2.0 * cs;
+  const Eigen::Vector2d g = (goal - origin_) / cs - Eigen::Vector2d::Constant(0.5);
+  const double x0 = std::max(0.0, std::ceil(g.x() - half / cs));
+  const double y0 = std::max(0.0, std::ceil(g.y() - half / cs));
+  const double x1 = std::min(double(width_ - 1), std::floor(g.x() + half / cs));
+  const double y1 = std::min(double(height_ - 1), std::floor(g.y() + half / cs));
+  if (x0 == 0.0 && y0 == 0.0 && x1 == width_ - 1 && y1 == height_ - 1) return build(graph);
+  exact_radius_ = radius;
+  if (!(x0 <= x1 && y0 <= y1)) {  // nothing of the grid within reach: every distance is > radius
+    wx0_ = wy0_ = ww_ = wh_ = 0;
+    stride_ = 2;
+    blocked_.assign(4, kGuard);
+    dist_.assign(4, kInf);
+    return;
+  }
+  wx0_ = static_cast<int>(x0);
+  wy0_ = static_cast<int>(y0);
+  ww_ = static_cast<int>(x1) - wx0_ + 1;
+  wh_ = static_cast<int>(y1) - wy0_ + 1;
+  // Only the discs that reach the window.
+  const double reach = graph.maxExploredRadius() + cs;
+  window_nodes_.clear();
+  graph.nodesInBox(origin_ + cs * Eigen::Vector2d(wx0_, wy0_) - Eigen::Vector2d::Constant(reach),
+                   origin_ + cs * Eigen::Vector2d(wx0_ + ww_, wy0_ + wh_) + Eigen::Vector2d::Constant(reach),
+                   window_nodes_);
+  fill(graph, &window_nodes_);
 }
 
 void CoarseGrid::markVisuallyBlocked() {
@@ -92,14 +132,15 @@ void CoarseGrid::markVisuallyBlocked() {
   const Eigen::Vector2d lo = (layer.windowOrigin() - origin_) / cs;
   const double window = layer.windowCells() * layer.cellSize() / cs;
   const Eigen::Vector2d hi = lo + Eigen::Vector2d::Constant(window);
-  const int x0 = static_cast<int>(std::max(0.0, std::floor(lo.x())));
-  const int y0 = static_cast<int>(std::max(0.0, std::floor(lo.y())));
-  const int x1 = static_cast<int>(std::min(double(width_), std::ceil(hi.x())));
-  const int y1 = static_cast<int>(std::min(double(height_), std::ceil(hi.y())));
+  const int x0 = static_cast<int>(std::max(double(wx0_), std::floor(lo.x())));
+  const int y0 = static_cast<int>(std::max(double(wy0_), std::floor(lo.y())));
+  const int x1 = static_cast<int>(std::min(double(wx0_ + ww_), std::ceil(hi.x())));
+  const int y1 = static_cast<int>(std::min(double(wy0_ + wh_), std::ceil(hi.y())));
   for (int iy = y0; iy < y1; ++iy) {
-    uint8_t* row = blocked_.data() + padded(0, iy);
-    for (int ix = x0; ix < x1; ++ix)
-      if (row[ix] == kFree && layer.blocked(cellCenter(ix, iy))) row[ix] = kVisual;
+    for (int ix = x0; ix < x1; ++ix) {
+      uint8_t& cell = blocked_[padded(ix, iy)];
+      if (cell == kFree && layer.blocked(cellCenter(ix, iy))) cell = kVisual;
+    }
   }
 }
 
@@ -109,10 +150,10 @@ void CoarseGrid::openVisualGoalRegion(const Eigen::Vector2d& goal) {
   visual_opened_.clear();
   const double cs = params_.cell_size, r = params_.visual_goal_clearance;
   const Eigen::Vector2d g = (goal - origin_) / cs;
-  const int x0 = static_cast<int>(std::max(0.0, std::floor(g.x() - r / cs)));
-  const int y0 = static_cast<int>(std::max(0.0, std::floor(g.y() - r / cs)));
-  const int x1 = static_cast<int>(std::min(double(width_ - 1), std::floor(g.x() + r / cs)));
-  const int y1 = static_cast<int>(std::min(double(height_ - 1), std::floor(g.y() + r / cs)));
+  const int x0 = static_cast<int>(std::max(double(wx0_), std::floor(g.x() - r / cs)));
+  const int y0 = static_cast<int>(std::max(double(wy0_), std::floor(g.y() - r / cs)));
+  const int x1 = static_cast<int>(std::min(double(wx0_ + ww_ - 1), std::floor(g.x() + r / cs)));
+  const int y1 = static_cast<int>(std::min(double(wy0_ + wh_ - 1), std::floor(g.y() + r / cs)));
   for (int iy = y0; iy <= y1; ++iy)
     for (int ix = x0; ix <= x1; ++ix) {
       const size_t c = padded(ix, iy);
@@ -122,41 +163,46 @@ void CoarseGrid::openVisualGoalRegion(const Eigen::Vector2d& goal) {
     }
 }
 
-void CoarseGrid::rasteriseExplored(const PlanningGraph& graph) {
+void CoarseGrid::rasteriseExplored(const PlanningGraph& graph, const std::vector<NodeIndex>* nodes) {
   // Each disc adds +1 at the first and -1 past the last cell of its span in every
   // row it covers; a running sum along the row then counts the discs over each
   // cell. Cost: the rows the discs cover plus the cells, not the discs' area.
-  const int row = width_ + 1;
-  span_counts_.assign(size_t(row) * size_t(height_), 0);
+  // Only the window's rows and columns (the whole grid after build()).
+  const int row = ww_ + 1;
+  span_counts_.assign(size_t(row) * size_t(wh_), 0);
   const double cs = params_.cell_size;
-  for (NodeIndex i = 0; i < graph.numNodes(); ++i) {
-    const PlanningNode& v = graph.node(i);
+  const auto disc = [&](const PlanningNode& v) {
     const double r = v.explored_radius;
-    if (r <= 0.0) continue;
+    if (r <= 0.0) return;
     // Cell centres are at origin + (k + 0.5) cs; a centre c lies in the disc when
     // |c - p| <= r.
     const double gx = (v.position.x() - origin_.x()) / cs - 0.5;
     const double gy = (v.position.y() - origin_.y()) / cs - 0.5;
     const double rc = r / cs;
-    const int y0 = std::max(0, static_cast<int>(std::ceil(gy - rc)));
-    const int y1 = std::min(height_ - 1, static_cast<int>(std::floor(gy + rc)));
+    const int y0 = std::max(wy0_, static_cast<int>(std::ceil(gy - rc)));
+    const int y1 = std::min(wy0_ + wh_ - 1, static_cast<int>(std::floor(gy + rc)));
     for (int iy = y0; iy <= y1; ++iy) {
       const double dy = iy - gy;
       const double half = std::sqrt(std::max(0.0, rc * rc - dy * dy));
-      const int x0 = std::max(0, static_cast<int>(std::ceil(gx - half)));
-      const int x1 = std::min(width_ - 1, static_cast<int>(std::floor(gx + half)));
+      const int x0 = std::max(wx0_, static_cast<int>(std::ceil(gx - half)));
+      const int x1 = std::min(wx0_ + ww_ - 1, static_cast<int>(std::floor(gx + half)));
       if (x0 > x1) continue;
-      int32_t* counts = span_counts_.data() + size_t(iy) * size_t(row);
-      ++counts[x0];
-      --counts[x1 + 1];
+      int32_t* counts = span_counts_.data() + size_t(iy - wy0_) * size_t(row);
+      ++counts[x0 - wx0_];
+      --counts[x1 - wx0_ + 1];
     }
+  };
+  if (nodes) {
+    for (NodeIndex i : *nodes) disc(graph.node(i));
+  } else {
+    for (NodeIndex i = 0; i < graph.numNodes(); ++i) disc(graph.node(i));
   }
-  blocked_.assign(size_t(stride_) * size_t(height_ + 2), kGuard);
-  for (int iy = 0; iy < height_; ++iy) {
+  blocked_.assign(size_t(stride_) * size_t(wh_ + 2), kGuard);
+  for (int iy = 0; iy < wh_; ++iy) {
     const int32_t* counts = span_counts_.data() + size_t(iy) * size_t(row);
-    uint8_t* out = blocked_.data() + padded(0, iy);
+    uint8_t* out = blocked_.data() + padded(wx0_, wy0_ + iy);
     int32_t running = 0;
-    for (int ix = 0; ix < width_; ++ix) {
+    for (int ix = 0; ix < ww_; ++ix) {
       running += counts[ix];
       out[ix] = running > 0 ? kExplored : kFree;
     }
@@ -177,10 +223,11 @@ void CoarseGrid::computeDistances(const Eigen::Vector2d& goal) {
   has_distances_ = true;
   std::fill(dist_.begin(), dist_.end(), kInf);
   seeds_.clear();
-  if (width_ == 0 || height_ == 0) return;
+  if (width_ == 0 || height_ == 0 || ww_ == 0 || wh_ == 0) return;
 
   int gx, gy;
   if (worldToCell(goal, gx, gy)) {
+    if (!inWindow(gx, gy)) return;  // (a window is laid round the goal: never)
     const size_t cell = padded(gx, gy);
     if (blocked_[cell] == kExplored) openGoalRegion(cell);
     if (visual_layer_) openVisualGoalRegion(goal);
@@ -192,14 +239,16 @@ void CoarseGrid::computeDistances(const Eigen::Vector2d& goal) {
       const size_t c = padded(ix, iy);
       if (blocked_[c] == kFree) seed(c, (cellCenter(ix, iy) - goal).norm());
     };
-    if (goal.x() < origin_.x())
-      for (int iy = 0; iy < height_; ++iy) seedBorder(0, iy);
-    if (goal.x() >= x_end)
-      for (int iy = 0; iy < height_; ++iy) seedBorder(width_ - 1, iy);
-    if (goal.y() < origin_.y())
-      for (int ix = 0; ix < width_; ++ix) seedBorder(ix, 0);
-    if (goal.y() >= y_end)
-      for (int ix = 0; ix < width_; ++ix) seedBorder(ix, height_ - 1);
+    // The border cells inside the window (all of them after build()).
+    const int wy1 = wy0_ + wh_, wx1 = wx0_ + ww_;
+    if (goal.x() < origin_.x() && wx0_ == 0)
+      for (int iy = wy0_; iy < wy1; ++iy) seedBorder(0, iy);
+    if (goal.x() >= x_end && wx1 == width_)
+      for (int iy = wy0_; iy < wy1; ++iy) seedBorder(width_ - 1, iy);
+    if (goal.y() < origin_.y() && wy0_ == 0)
+      for (int ix = wx0_; ix < wx1; ++ix) seedBorder(ix, 0);
+    if (goal.y() >= y_end && wy1 == height_)
+      for (int ix = wx0_; ix < wx1; ++ix) seedBorder(ix, height_ - 1);
   }
   if (!seeds_.empty()) {
     std::sort(seeds_.begin(), seeds_.end(), [](const Seed& a, const Seed& b) { return a.d < b.d; });
@@ -305,7 +354,7 @@ double CoarseGrid::pointDistance(const Eigen::Vector2d& p, double best, size_t* 
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       const int nx = ix + dx, ny = iy + dy;
-      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+      if (!inWindow(nx, ny)) continue;  // (the window lies inside the grid)
       const double d_cell = dist_[padded(nx, ny)];
       if (d_cell >= std::min(d_min, best)) continue;  // the hop only adds to it
       const double d = d_cell + (p - cellCenter(nx, ny)).norm();
@@ -369,7 +418,7 @@ CoarseGrid::Way CoarseGrid::way(const std::vector<Eigen::Vector2f>& points, doub
 Eigen::Vector2d CoarseGrid::walk(size_t cell, double lookahead) const {
   const auto centre = [&](size_t c) {
     const int s = stride_;
-    return cellCenter(static_cast<int>(c % s) - 1, static_cast<int>(c / s) - 1);
+    return cellCenter(static_cast<int>(c % s) - 1 + wx0_, static_cast<int>(c / s) - 1 + wy0_);
   };
   // Downhill through the 8 neighbours; the guard ring is never downhill (+inf).
   const long s = stride_;

@@ -56,6 +56,18 @@ class CoarseGrid {
   // Forgets earlier distances.
   // Throws std::length_error when the grid would exceed max_cells.
   void build(const PlanningGraph& graph);
+  // The same grid (origin, width, height: the lattice build() lays), but only its cells
+  // whose centres lie within `radius` (Chebyshev) of `goal` are rasterised and searched:
+  // a distance or d~ up to exactRadius() is then exactly build()'s (every grid path that
+  // short stays within the window), and a larger one only says that build()'s is larger
+  // too. Why: a plan needs d~ only of the frontiers that can still win, and a full grid
+  // costs the length of the whole graph (docs/BENCHMARKS.md). A window that covers the
+  // grid is build() itself (exactRadius() +inf). Throws as build() does.
+  void buildWindow(const PlanningGraph& graph, const Eigen::Vector2d& goal, double radius);
+  // +inf after build(); after buildWindow, distances <= this are exact.
+  double exactRadius() const { return exact_radius_; }
+  // Cells rasterised and searched (the window's, or the whole grid's).
+  size_t windowCells() const { return size_t(ww_) * size_t(wh_); }
 
   // One Dijkstra from the goal (8-connected, steps of 1 and sqrt(2) cells, no
   // corner cutting past an explored cell). A goal inside the grid seeds its own
@@ -101,18 +113,27 @@ class CoarseGrid {
   const Eigen::Vector2d& origin() const { return origin_; }  // lower corner of cell (0, 0)
   bool worldToCell(const Eigen::Vector2d& p, int& ix, int& iy) const;
   Eigen::Vector2d cellCenter(int ix, int iy) const;
-  bool explored(int ix, int iy) const { return blocked_[padded(ix, iy)] == 1; }
+  // Cells outside the window read as unexplored and unreached.
+  bool explored(int ix, int iy) const { return inWindow(ix, iy) && blocked_[padded(ix, iy)] == 1; }
   // Unexplored but blocked by the visual layer.
-  bool visuallyBlocked(int ix, int iy) const { return blocked_[padded(ix, iy)] == 3; }
+  bool visuallyBlocked(int ix, int iy) const { return inWindow(ix, iy) && blocked_[padded(ix, iy)] == 3; }
   // Grid-path distance from the cell centre to the goal; +inf when unreachable.
-  float distance(int ix, int iy) const { return dist_[padded(ix, iy)]; }
+  float distance(int ix, int iy) const {
+    return inWindow(ix, iy) ? dist_[padded(ix, iy)] : std::numeric_limits<float>::infinity();
+  }
   bool hasDistances() const { return has_distances_; }
   const Eigen::Vector2d& goal() const { return goal_; }
 
  private:
   // The arrays carry a one-cell blocked guard ring so that the search needs no
   // bounds checks: cell (ix, iy) is at (iy + 1) * stride + ix + 1.
-  size_t padded(int ix, int iy) const { return size_t(iy + 1) * size_t(stride_) + size_t(ix + 1); }
+  // With a window, (ix, iy) are still the grid's cells: the arrays cover the window.
+  size_t padded(int ix, int iy) const {
+    return size_t(iy - wy0_ + 1) * size_t(stride_) + size_t(ix - wx0_ + 1);
+  }
+  bool inWindow(int ix, int iy) const { return ix >= wx0_ && iy >= wy0_ && ix < wx0_ + ww_ && iy < wy0_ + wh_; }
+  void layOut(const PlanningGraph& graph);
+  void fill(const PlanningGraph& graph, const std::vector<NodeIndex>* nodes);
   // d~ of one point (+inf when it cannot beat `best`); `cell`, when given, gets the
   // padded index of the cell its way starts in.
   double pointDistance(const Eigen::Vector2d& p, double best, size_t* cell = nullptr) const;
@@ -120,7 +141,7 @@ class CoarseGrid {
   double bestCell(const std::vector<Eigen::Vector2f>& points, size_t& cell) const;
   // The steepest-descent walk of routePoint from `cell`.
   Eigen::Vector2d walk(size_t cell, double lookahead) const;
-  void rasteriseExplored(const PlanningGraph& graph);
+  void rasteriseExplored(const PlanningGraph& graph, const std::vector<NodeIndex>* nodes);
   void markVisuallyBlocked();
   void openVisualGoalRegion(const Eigen::Vector2d& goal);
   void seed(size_t cell, double d);
@@ -134,6 +155,9 @@ class CoarseGrid {
   CoarseGridParams params_;
   double margin_;  // effective margin: at least one cell
   int width_ = 0, height_ = 0, stride_ = 2;
+  int wx0_ = 0, wy0_ = 0, ww_ = 0, wh_ = 0;  // the window, in grid cells
+  double exact_radius_ = std::numeric_limits<double>::infinity();
+  std::vector<NodeIndex> window_nodes_;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
   bool has_distances_ = false;
