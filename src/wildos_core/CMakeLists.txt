@@ -108,7 +108,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   foreach(name local_map signed_distance_field spatial_index nav_graph nav_graph_io synthetic_scene rolling_map
-                planning_graph coarse_grid scored_graph_planner goal_supervisor decision_trace lrn_heading_selector
+                planning_graph coarse_grid scored_graph_planner scored_graph_planner_lazy goal_supervisor decision_trace lrn_heading_selector
                 triangulation_view robust_ray_intersection lidar_localisation goal_triangulator
                 reference_goal_triangulator estimate_confirmation estimate_gate
                 pinhole_camera min_cost_image_path frontier_scorer reference_frontier_scorer

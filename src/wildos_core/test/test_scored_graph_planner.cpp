@@ -504,6 +504,7 @@ TEST(ScoredGraphPlanner, ItsFrontierEdgesAreExactlyTheGridsSafeDistanceAndRouteO
     params.score_horizon = 10.0;
     params.distance_weight = 2.0;
     params.start_radius = 2.0;
+    params.exhaustive = true;  // an edge for every frontier (test_scored_graph_planner_lazy: the lazy ones)
     // Ahead beyond the strip, beside it, or inside it.
     const Eigen::Vector2d goal = trial % 4 == 0 ? Eigen::Vector2d(length * unit(rng), 40.0 * unit(rng) - 20.0)
                                                 : Eigen::Vector2d(length + 300.0 * unit(rng), 200.0 * unit(rng) - 100.0);

@@ -11,6 +11,9 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr NodeIndex kNoParent = std::numeric_limits<NodeIndex>::max();
+// [m] The first window round the goal reaches this far beyond the robot: the frontiers
+// near the robot, which win almost every plan, get their d~ from it.
+constexpr double kInitialSlack = 30.0;
 
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("ScoredGraphPlanner: ") + what);
@@ -107,6 +110,10 @@ ScoredGraphPlanner::ScoredGraphPlanner(const ScoredGraphPlannerParams& params)
   require(params.distance_weight > 0.0 && std::isfinite(params.distance_weight),
           "distance_weight must be > 0");
   require(params.start_radius >= 0.0 && std::isfinite(params.start_radius), "start_radius must be >= 0");
+  require(params.report_radius >= 0.0 && std::isfinite(params.report_radius), "report_radius must be >= 0");
+  // The least z of any score in [0, 1] (z falls as s grows). The lazy exits bound a
+  // frontier's cost from below by z_lb d~_lb, which needs the exit cost to grow with d~.
+  z_lb_ = params.constant_z ? *params.constant_z : z(1.0);
 }
 
 void ScoredGraphPlanner::setBlacklist(const std::vector<NodeId>& ids) {
@@ -136,19 +143,7 @@ double ScoredGraphPlanner::scoreOf(const PlanningGraph& graph, NodeIndex index, 
 
 void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::Vector2d& goal,
                                       GoalMode mode, PlanResult& result) {
-  const size_t n = graph.numNodes();
-  exit_cost_.assign(n, kInf);
-  exact_exit_.assign(n, 0);
-  edge_of_.assign(n, -1);
-  near_goal_.clear();
-  if (mode == GoalMode::kReach) graph.nodesWithin(goal, params_.goal_radius, near_goal_);
-  for (NodeIndex i : near_goal_) {
-    const PlanningNode& v = graph.node(i);
-    const double d = (v.position - goal).norm();
-    if (isBlacklisted(v.id) || d > v.explored_radius + params_.goal_join_clearance) continue;
-    exit_cost_[i] = d;
-    exact_exit_[i] = 1;
-  }
+  addExactExits(graph, goal, mode);
   const std::vector<NodeIndex>& frontiers = graph.frontierIndices();
   if (frontiers.empty()) return;
   // One search from the goal gives d~ of every frontier (DESIGN principle 6).
@@ -168,7 +163,7 @@ void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::V
       result.visual_layer_ignored = true;
     }
   }
-  result.frontier_edges.reserve(frontiers.size());
+  edges_.reserve(frontiers.size());
   for (NodeIndex i : frontiers) {
     const PlanningNode& v = graph.node(i);
     FrontierEdge e;
@@ -192,8 +187,9 @@ void ScoredGraphPlanner::addExitEdges(const PlanningGraph& graph, const Eigen::V
     e.cost = e.blacklisted ? kInf : exitCost(e.z, e.safe_distance);
     // A frontier node that joins the goal directly keeps that exact exit.
     if (!exact_exit_[i]) exit_cost_[i] = e.cost;
-    edge_of_[i] = static_cast<int32_t>(result.frontier_edges.size());
-    result.frontier_edges.push_back(e);
+    edge_of_[i] = static_cast<int32_t>(edges_.size());
+    edges_.push_back(e);
+    edge_nodes_.push_back(i);
   }
 }
 
@@ -241,6 +237,7 @@ void ScoredGraphPlanner::settle(const PlanningGraph& graph, NodeIndex u, double 
   for (const PlanningEdge& e : graph.edges(u)) {
     const double nd = d + e.cost;
     if (nd < dist_[e.to]) {
+      if (dist_[e.to] == kInf) touch(e.to);  // first reached: the next plan resets it
       dist_[e.to] = nd;
       parent_[e.to] = u;
       push(nd, e.to);
@@ -251,20 +248,28 @@ void ScoredGraphPlanner::settle(const PlanningGraph& graph, NodeIndex u, double 
 std::optional<NodeIndex> ScoredGraphPlanner::search(const PlanningGraph& graph, const Eigen::Vector2d& robot,
                                                     NodeIndex start) {
   const NodeIndex goal_node = static_cast<NodeIndex>(graph.numNodes());
-  dist_.assign(graph.numNodes(), kInf);
-  parent_.assign(graph.numNodes(), kNoParent);
-  settled_.assign(graph.numNodes(), 0);
+  if (!lazy_) {
+    dist_.assign(graph.numNodes(), kInf);
+    parent_.assign(graph.numNodes(), kNoParent);
+    settled_.assign(graph.numNodes(), 0);
+  } else {
+    for (NodeIndex i : touched_) {  // a search again after the window grew
+      dist_[i] = kInf;
+      parent_[i] = kNoParent;
+      settled_[i] = 0;
+    }
+  }
   queue_.clear();
   // Every path to the auxiliary goal ends with an auxiliary edge, so a node at
   // distance d cannot lead to the goal for less than d + min_exit: the goal entry
   // is queued at its cost minus min_exit, and once popped no node left can beat it.
   // This keeps the search near the robot when the exits cost far more than the
   // way to them (z d~, with z from about 1 up to 139), and is exact.
-  double min_exit = kInf;
-  for (double c : exit_cost_) min_exit = std::min(min_exit, c);
+  const double min_exit = min_exit_;
   if (std::isinf(min_exit)) return std::nullopt;
   double best = kInf;
   std::optional<NodeIndex> exit;
+  touch(start);
   dist_[start] = 0.0;
   push(0.0, start);
   // With a start radius every node that near starts the search at its distance from the
@@ -277,6 +282,7 @@ std::optional<NodeIndex> ScoredGraphPlanner::search(const PlanningGraph& graph, 
     for (NodeIndex v : nearby_) {
       const double d = std::max(0.0, (graph.node(v).position - robot).norm() - base);
       if (d < dist_[v]) {
+        touch(v);
         dist_[v] = d;
         push(d, v);
       }
@@ -286,7 +292,7 @@ std::optional<NodeIndex> ScoredGraphPlanner::search(const PlanningGraph& graph, 
     const QueueEntry e = pop();
     if (e.node == goal_node) return exit;
     if (settled_[e.node]) continue;  // lazy deletion of superseded entries
-    const double through = e.d + exit_cost_[e.node];
+    const double through = e.d + exitOf(graph, e.node);
     if (through < best) {
       best = through;
       exit = e.node;
@@ -366,8 +372,9 @@ FrontierChoice ScoredGraphPlanner::choiceOf(const PlanningGraph& graph, const Pl
   c.position = graph.node(exit).position;
   c.path_cost = dist_[exit];
   c.cost = dist_[exit] + exit_cost_[exit];
+  (void)result;
   if (edge_of_[exit] >= 0) {
-    const FrontierEdge& e = result.frontier_edges[static_cast<size_t>(edge_of_[exit])];
+    const FrontierEdge& e = edges_[static_cast<size_t>(edge_of_[exit])];
     c.bin = e.bin;
     c.score = e.score;
     c.z = e.z;
@@ -446,14 +453,15 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
   }
   result.start_node = graph.node(*start).id;
 
-  addExitEdges(graph, goal, mode, result);
-  std::optional<NodeIndex> exit = search(graph, robot, *start);
+  std::optional<NodeIndex> exit = chooseExit(graph, robot, goal, mode, *start, result);
   if (!exit) {
     const bool exhausted = graph.numFrontierNodes() == 0 && near_goal_.empty();
     result.status = exhausted ? PlanStatus::kExhausted : PlanStatus::kNoSolution;
     commitment_.record(std::nullopt);
+    finishEdges(graph, result);
     return result;
   }
+  resolveForCommitment(graph, *exit);
   held_let_go_ = false;
   if (const std::optional<NodeIndex> held = heldExit(graph, robot, *exit)) {
     exit = held;
@@ -470,6 +478,7 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
     result.chosen = last_.chosen;
     result.cost = last_.cost;
     result.held_by_commitment = true;
+    finishEdges(graph, result);
     return result;
   }
 
@@ -483,7 +492,11 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
   }
   commitment_.record(result.chosen_frontier, graph.node(*exit).position);
   finishPath(graph, robot, goal, *exit, result);
-  findRunnerUp(graph, *exit, result);
+  if (lazy_)
+    findRunnerUpLazy(graph, *exit, result);
+  else
+    findRunnerUp(graph, *exit, result);
+  finishEdges(graph, result);
   grace_left_ = params_.commitment.grace_plans;
   last_.node_path = result.node_path;
   last_.path = result.path;
@@ -491,6 +504,294 @@ PlanResult ScoredGraphPlanner::plan(const PlanningGraph& graph, const Eigen::Vec
   last_.chosen = result.chosen;
   last_.cost = result.cost;
   return result;
+}
+
+// ---- Lazy exits (params.exhaustive false) ----------------------------------------------
+// Algorithm 9 needs d~ only of the frontiers that can still win. d~ of a frontier is at
+// least the straight line from its nearest point to the goal, and a grid window of radius
+// R round the goal gives every d~ <= R exactly (CoarseGrid::buildWindow). A frontier the
+// window does not resolve has d~ > R, so it costs more than z_lb R (unresolved_bound_):
+// the search runs with that bound for it, and a frontier outside the window that would
+// win on its bound grows the window (doubling the slack beyond |robot - goal|) and
+// searches again. The chosen frontier, path and costs are then those of the exhaustive
+// plan (test_scored_graph_planner_lazy), while a plan's work is the window's, not the
+// graph's: on a long drive the graph left behind lies outside it.
+
+void ScoredGraphPlanner::resetScratch(size_t n) {
+  if (scratch_dirty_ || !lazy_) {
+    dist_.assign(n, kInf);
+    parent_.assign(n, kNoParent);
+    settled_.assign(n, 0);
+    exit_cost_.assign(n, kInf);
+    exact_exit_.assign(n, 0);
+    edge_of_.assign(n, -1);
+    resolved_.assign(n, 0);
+    touched_mark_.assign(n, 0);
+    touched_.clear();
+    scratch_dirty_ = !lazy_;
+  } else {
+    for (NodeIndex i : touched_) {
+      dist_[i] = kInf;
+      parent_[i] = kNoParent;
+      settled_[i] = 0;
+      exit_cost_[i] = kInf;
+      exact_exit_[i] = 0;
+      edge_of_[i] = -1;
+      resolved_[i] = 0;
+      touched_mark_[i] = 0;
+    }
+    touched_.clear();
+    if (dist_.size() < n) {
+      dist_.resize(n, kInf);
+      parent_.resize(n, kNoParent);
+      settled_.resize(n, 0);
+      exit_cost_.resize(n, kInf);
+      exact_exit_.resize(n, 0);
+      edge_of_.resize(n, -1);
+      resolved_.resize(n, 0);
+      touched_mark_.resize(n, 0);
+    }
+  }
+  edges_.clear();
+  edge_nodes_.clear();
+}
+
+void ScoredGraphPlanner::addExactExits(const PlanningGraph& graph, const Eigen::Vector2d& goal, GoalMode mode) {
+  near_goal_.clear();
+  if (mode == GoalMode::kReach) graph.nodesWithin(goal, params_.goal_radius, near_goal_);
+  for (NodeIndex i : near_goal_) {
+    const PlanningNode& v = graph.node(i);
+    const double d = (v.position - goal).norm();
+    if (isBlacklisted(v.id) || d > v.explored_radius + params_.goal_join_clearance) continue;
+    touch(i);
+    exit_cost_[i] = d;
+    exact_exit_[i] = 1;
+    resolved_[i] = 1;
+  }
+}
+
+std::optional<NodeIndex> ScoredGraphPlanner::chooseExit(const PlanningGraph& graph, const Eigen::Vector2d& robot,
+                                                        const Eigen::Vector2d& goal, GoalMode mode,
+                                                        NodeIndex start, PlanResult& result) {
+  const auto exhaustive = [&] {
+    lazy_ = false;
+    resetScratch(graph.numNodes());
+    addExitEdges(graph, goal, mode, result);
+    min_exit_ = kInf;
+    for (double c : exit_cost_) min_exit_ = std::min(min_exit_, c);
+    return search(graph, robot, start);
+  };
+  // The bound needs an exit cost that grows with d~ (w + z - 1 > 0: always so for the
+  // shipped and the paper's parameters).
+  if (params_.exhaustive || !(params_.distance_weight - 1.0 + z_lb_ > 0.0) || !std::isfinite(z_lb_))
+    return exhaustive();
+  lazy_ = true;
+  resetScratch(graph.numNodes());
+  robot_ = robot;
+  goal_ = goal;
+  resolved_frontiers_ = 0;
+  any_finite_ = false;
+  addExactExits(graph, goal, mode);
+  if (graph.frontierIndices().empty()) {  // no grid, as addExitEdges
+    unresolved_bound_ = kInf;
+    min_exit_ = kInf;
+    for (NodeIndex i : near_goal_) min_exit_ = std::min(min_exit_, exit_cost_[i]);
+    return search(graph, robot, start);
+  }
+  window_slack_ = kInitialSlack;
+  openWindow(graph);
+  // Whether the visual layer leaves any frontier a way is known once one has a finite d~;
+  // when none has on the whole grid, the exhaustive plan falls back to geometry.
+  if (grid_.visualCostLayer()) {
+    while (!any_finite_ && growWindow(graph)) {
+    }
+    if (!any_finite_) return exhaustive();
+  }
+  for (;;) {
+    const std::optional<NodeIndex> exit = search(graph, robot, start);
+    if (!exit || resolved_[*exit]) return exit;
+    // A frontier outside the window won on its bound: its d~ is needed.
+    growWindow(graph);  // (a window over the whole grid resolves every frontier)
+  }
+}
+
+void ScoredGraphPlanner::openWindow(const PlanningGraph& graph) {
+  grid_.buildWindow(graph, goal_, (robot_ - goal_).norm() + window_slack_);
+  grid_.computeDistances(goal_);
+  const double exact = grid_.exactRadius();
+  unresolved_bound_ = std::isinf(exact) ? kInf : exitCost(z_lb_, exact);
+  window_nodes_.clear();
+  if (std::isinf(exact)) {
+    window_nodes_ = graph.frontierIndices();
+  } else {
+    // A frontier with a point within `exact` of the goal has its node this near.
+    const Eigen::Vector2d reach = Eigen::Vector2d::Constant(exact + graph.maxFrontierReach() + 1.0);
+    graph.nodesInBox(goal_ - reach, goal_ + reach, window_nodes_);
+  }
+  min_exit_ = kInf;
+  for (NodeIndex i : near_goal_)
+    if (exact_exit_[i]) min_exit_ = std::min(min_exit_, exit_cost_[i]);
+  for (NodeIndex i : window_nodes_) {
+    if (!graph.node(i).is_frontier) continue;
+    if (edge_of_[i] < 0) evaluateFrontier(graph, i, goal_);
+    if (resolved_[i]) min_exit_ = std::min(min_exit_, exit_cost_[i]);
+  }
+  if (resolved_frontiers_ < graph.numFrontierNodes()) min_exit_ = std::min(min_exit_, unresolved_bound_);
+}
+
+bool ScoredGraphPlanner::growWindow(const PlanningGraph& graph) {
+  if (std::isinf(grid_.exactRadius())) return false;
+  window_slack_ *= 2.0;
+  openWindow(graph);
+  return true;
+}
+
+void ScoredGraphPlanner::evaluateFrontier(const PlanningGraph& graph, NodeIndex i, const Eigen::Vector2d& goal) {
+  // addExitEdges' loop body, for one frontier.
+  const PlanningNode& v = graph.node(i);
+  FrontierEdge e;
+  e.id = v.id;
+  Eigen::Vector2d heading = goal - v.position;
+  if (!v.frontier_points.empty()) {
+    const CoarseGrid::Way way = grid_.way(v.frontier_points, params_.bin_lookahead);
+    if (way.route_point && (*way.route_point - v.position).norm() > 1e-6)
+      heading = *way.route_point - v.position;
+    e.safe_distance = way.distance;
+  } else {
+    e.safe_distance = grid_.safeDistance(graph, i);
+  }
+  if (!(e.safe_distance <= grid_.exactRadius())) return;  // beyond the window: > unresolved_bound_
+  e.bin = graph.headingBin(heading);
+  e.score = scoreOf(graph, i, e.bin);
+  e.z = z(e.score);
+  e.blacklisted = isBlacklisted(v.id);
+  e.cost = e.blacklisted ? kInf : exitCost(e.z, e.safe_distance);
+  touch(i);
+  if (!exact_exit_[i]) exit_cost_[i] = e.cost;
+  resolved_[i] = 1;
+  edge_of_[i] = static_cast<int32_t>(edges_.size());
+  edges_.push_back(e);
+  edge_nodes_.push_back(i);
+  ++resolved_frontiers_;
+  any_finite_ = any_finite_ || std::isfinite(e.safe_distance);
+}
+
+double ScoredGraphPlanner::exitOf(const PlanningGraph& graph, NodeIndex i) const {
+  if (!lazy_ || resolved_[i]) return exit_cost_[i];
+  const PlanningNode& v = graph.node(i);
+  if (!v.is_frontier || isBlacklisted(v.id)) return kInf;
+  if (std::isinf(grid_.exactRadius())) return kInf;  // (never: a whole grid resolves all)
+  // Its bin needs d~'s way, but no bin scores more than the node's best: a bound far
+  // tighter than z_lb's where scores are low (z = 139 at s = 0).
+  double s_max = params_.s_def;
+  if (graph.hasScores(i)) {
+    s_max = 0.0;
+    for (int k = 0; k < params_.n_bins; ++k) s_max = std::max(s_max, scoreOf(graph, i, k));
+  }
+  return exitCost(std::max(z_lb_, z(s_max)), grid_.exactRadius());
+}
+
+void ScoredGraphPlanner::resolveForCommitment(const PlanningGraph& graph, NodeIndex exit) {
+  // heldExit reads the exit costs of the held node and of the nodes within the commitment
+  // radius of where it was. One the window has not resolved reads +inf there, which is
+  // its true cost's verdict when that cost exceeds the keep bound; otherwise grow.
+  const std::optional<NodeId> held = commitment_.held();
+  if (!lazy_ || !held) return;
+  for (;;) {
+    if (unresolved_bound_ > commitment_.keepBound(dist_[exit] + exit_cost_[exit])) return;
+    nearby_.clear();
+    if (commitment_.params().radius > 0.0)
+      graph.nodesWithin(commitment_.heldPosition(), commitment_.params().radius, nearby_);
+    if (const std::optional<NodeIndex> h = graph.indexOf(*held)) nearby_.push_back(*h);
+    bool resolved = true;
+    for (NodeIndex c : nearby_) {
+      const PlanningNode& v = graph.node(c);
+      if (v.is_frontier && !resolved_[c] && !isBlacklisted(v.id)) resolved = false;
+    }
+    if (resolved || !growWindow(graph)) return;
+  }
+}
+
+void ScoredGraphPlanner::findRunnerUpLazy(const PlanningGraph& graph, NodeIndex exit, PlanResult& result) {
+  // findRunnerUp's answer: the least (cost, node index) of the frontiers, not exact exits,
+  // at least runner_up_separation from the chosen one, costing at most twice the plan
+  // (every exit cost is >= 0, so each such node lies within the bound and is settled
+  // there). The search goes on only while a node left could still cost less.
+  const double bound = 2.0 * result.cost;
+  const Eigen::Vector2d chosen = graph.node(exit).position;
+  const NodeIndex goal_node = static_cast<NodeIndex>(graph.numNodes());
+  for (;;) {
+    std::optional<NodeIndex> best;
+    double best_cost = kInf, pending = kInf;
+    const auto consider = [&](NodeIndex i) {
+      const PlanningNode& v = graph.node(i);
+      if (!v.is_frontier || exact_exit_[i] || (v.position - chosen).norm() < params_.runner_up_separation)
+        return;
+      if (!resolved_[i]) {  // costs more than this
+        pending = std::min(pending, dist_[i] + exitOf(graph, i));
+        return;
+      }
+      const double cost = dist_[i] + exit_cost_[i];
+      if (cost <= bound && (cost < best_cost || (cost == best_cost && i < *best))) {
+        best = i;
+        best_cost = cost;
+      }
+    };
+    const size_t touched = touched_.size();
+    for (size_t k = 0; k < touched; ++k)
+      if (settled_[touched_[k]]) consider(touched_[k]);
+    while (!queue_.empty()) {
+      const QueueEntry& front = queue_.front();
+      if (front.node == goal_node || settled_[front.node]) {
+        pop();
+        continue;
+      }
+      if (front.d + min_exit_ > std::min(best_cost, bound)) break;
+      const QueueEntry e = pop();
+      settle(graph, e.node, e.d);
+      consider(e.node);
+    }
+    if (!(pending <= std::min(best_cost, bound)) || !growWindow(graph)) {
+      if (best) result.runner_up = choiceOf(graph, result, *best);
+      return;
+    }
+  }
+}
+
+void ScoredGraphPlanner::reportNear(const PlanningGraph& graph, const Eigen::Vector2d& p,
+                                    const Eigen::Vector2d& goal) {
+  nearby_.clear();
+  graph.nodesWithin(p, params_.report_radius, nearby_);
+  for (NodeIndex i : nearby_) {
+    const PlanningNode& v = graph.node(i);
+    if (!v.is_frontier || edge_of_[i] >= 0) continue;
+    // Not resolved by the window: its d~ is more than the window's radius.
+    FrontierEdge e;
+    e.id = v.id;
+    e.bin = graph.headingBin(goal - v.position);
+    e.score = scoreOf(graph, i, e.bin);
+    e.z = z(e.score);
+    e.blacklisted = isBlacklisted(v.id);
+    e.safe_distance = kInf;
+    e.cost = kInf;
+    touch(i);
+    edge_of_[i] = static_cast<int32_t>(edges_.size());
+    edges_.push_back(e);
+    edge_nodes_.push_back(i);
+  }
+}
+
+void ScoredGraphPlanner::finishEdges(const PlanningGraph& graph, PlanResult& result) {
+  if (lazy_) {
+    reportNear(graph, robot_, goal_);
+    if (result.chosen) reportNear(graph, result.chosen->position, goal_);
+  }
+  std::vector<size_t> order(edges_.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return edge_nodes_[a] < edge_nodes_[b]; });
+  result.frontier_edges.clear();
+  result.frontier_edges.reserve(order.size());
+  for (size_t k : order) result.frontier_edges.push_back(edges_[k]);
 }
 
 }  // namespace wildos

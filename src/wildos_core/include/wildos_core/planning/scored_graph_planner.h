@@ -118,6 +118,16 @@ struct ScoredGraphPlannerParams {
   // [m] The runner-up of a plan (for the decision trace) is the best exit at least
   // this far from the chosen one: its neighbours on the same frontier are no choice.
   double runner_up_separation = 10.0;
+  // [m] Frontiers this near the robot or the chosen frontier always get their auxiliary
+  // edge in PlanResult::frontier_edges (the nodelet's decision record lists those within
+  // 15 m of the robot, its blacklist those within blacklist_radius, 5 m, of the chosen one).
+  double report_radius = 15.0;
+  // true: d~ of every frontier from one grid over the whole graph, every plan (the
+  // reference of the equivalence tests and benchmarks). false: the same decisions with
+  // d~ only of the frontiers that can still win (a grid window round the goal, grown
+  // when a frontier outside it might win), so that a plan's cost does not grow with the
+  // graph left behind the robot (issues 21, 25).
+  bool exhaustive = false;
 };
 
 // What the goal is to the plan. kReach: drive to it (Algorithm 9). kSearchAround: the
@@ -177,8 +187,11 @@ struct PlanResult {
   // The best exit at least runner_up_separation from the chosen one (a frontier or the
   // goal itself), among those costing up to twice as much; none beyond that.
   std::optional<FrontierChoice> runner_up;
-  // One per frontier node of the graph; empty when planning stopped before the
-  // search (invalid goal, goal reached, no start).
+  // In node order; empty when planning stopped before the search (invalid goal, goal
+  // reached, no start). Exhaustive: one per frontier node of the graph. Otherwise every
+  // frontier whose d~ the plan needed, and every one within report_radius of the robot
+  // or the chosen frontier (d~ and cost +inf for those of them the window did not reach:
+  // their d~ exceeds |robot - goal| + 30 m).
   std::vector<FrontierEdge> frontier_edges;
 };
 
@@ -221,6 +234,26 @@ class ScoredGraphPlanner {
   std::optional<NodeIndex> heldExit(const PlanningGraph& graph, const Eigen::Vector2d& robot, NodeIndex exit);
   FrontierChoice choiceOf(const PlanningGraph& graph, const PlanResult& result, NodeIndex exit) const;
   void findRunnerUp(const PlanningGraph& graph, NodeIndex exit, PlanResult& result);
+  // The lazy (windowed) exits, params.exhaustive false: see scored_graph_planner.cpp.
+  std::optional<NodeIndex> chooseExit(const PlanningGraph& graph, const Eigen::Vector2d& robot,
+                                      const Eigen::Vector2d& goal, GoalMode mode, NodeIndex start,
+                                      PlanResult& result);
+  void addExactExits(const PlanningGraph& graph, const Eigen::Vector2d& goal, GoalMode mode);
+  void openWindow(const PlanningGraph& graph);
+  bool growWindow(const PlanningGraph& graph);
+  void evaluateFrontier(const PlanningGraph& graph, NodeIndex i, const Eigen::Vector2d& goal);
+  double exitOf(const PlanningGraph& graph, NodeIndex i) const;
+  void resolveForCommitment(const PlanningGraph& graph, NodeIndex exit);
+  void findRunnerUpLazy(const PlanningGraph& graph, NodeIndex exit, PlanResult& result);
+  void reportNear(const PlanningGraph& graph, const Eigen::Vector2d& p, const Eigen::Vector2d& goal);
+  void resetScratch(size_t n);
+  void finishEdges(const PlanningGraph& graph, PlanResult& result);
+  void touch(NodeIndex i) {
+    if (!touched_mark_[i]) {
+      touched_mark_[i] = 1;
+      touched_.push_back(i);
+    }
+  }
   // Dijkstra from `start` to the auxiliary goal node; returns the exit node (the
   // last graph node of the best path) or none. Leaves the queue for resumeUntil.
   std::optional<NodeIndex> search(const PlanningGraph& graph, const Eigen::Vector2d& robot, NodeIndex start);
@@ -245,7 +278,26 @@ class ScoredGraphPlanner {
   std::vector<uint8_t> settled_;
   std::vector<NodeIndex> near_goal_;
   std::vector<NodeIndex> nearby_;
-  std::vector<int32_t> edge_of_;  // per node: its index in result.frontier_edges or -1
+  std::vector<int32_t> edge_of_;  // per node: its index in edges_ or -1
+  std::vector<FrontierEdge> edges_;  // this plan's frontier edges, as they were evaluated
+  std::vector<NodeIndex> edge_nodes_;  // the node of each of edges_
+  // Lazy exits. resolved_: the node's exit cost in exit_cost_ is exact (an exact exit, or a
+  // frontier whose d~ the window holds). A frontier not resolved costs more than
+  // unresolved_bound_ (z's least value times the window's exact radius).
+  bool lazy_ = false;
+  double z_lb_ = 0.0;           // the least z any score gives
+  double window_slack_ = 0.0;   // [m] window radius beyond |robot - goal|
+  double unresolved_bound_ = 0.0;
+  double min_exit_ = 0.0;       // the least exit cost any node can have
+  bool any_finite_ = false;     // a resolved frontier has a finite d~
+  Eigen::Vector2d robot_ = Eigen::Vector2d::Zero(), goal_ = Eigen::Vector2d::Zero();
+  size_t resolved_frontiers_ = 0;
+  std::vector<uint8_t> resolved_;
+  std::vector<NodeIndex> window_nodes_;
+  // Every node whose scratch entries this plan wrote: the next resets only those.
+  std::vector<NodeIndex> touched_;
+  std::vector<uint8_t> touched_mark_;
+  bool scratch_dirty_ = true;  // an exhaustive plan wrote every entry
   // The commitment let go of a frontier that was not blacklisted (set by heldExit).
   bool held_let_go_ = false;
   int grace_left_ = 0;
