@@ -238,13 +238,20 @@ ScoredGraphPlannerParams shippedParams() {
   return p;
 }
 
+// Beyond 2 km (issue 25's 10 km) the goal is 100 m beyond the head. exhaustive 1: d~ of
+// every frontier on a grid over the whole strip, as every plan did before the lazy exits
+// (the same decisions: test_scored_graph_planner_lazy; the `chosen` counter).
+Eigen::Vector2d stripGoal(double length) { return {std::max(2100.0, length + 100.0), 0.0}; }
+
 void BM_PlanStrip(benchmark::State& state) {
   const double length = static_cast<double>(state.range(0));
   const StripLayout layout = stripLayout(length, 5);
   PlanningGraph graph = stripGraph(layout);
   scoreStrip(graph, 6);
-  const Eigen::Vector2d robot(length - 2.0, 0.0), goal(2100.0, 0.0);
-  ScoredGraphPlanner planner(shippedParams());
+  const Eigen::Vector2d robot(length - 2.0, 0.0), goal = stripGoal(length);
+  ScoredGraphPlannerParams params = shippedParams();
+  params.exhaustive = state.range(1) != 0;
+  ScoredGraphPlanner planner(params);
   PlanResult result;
   for (auto _ : state) {
     result = planner.plan(graph, robot, goal);
@@ -255,10 +262,12 @@ void BM_PlanStrip(benchmark::State& state) {
   state.counters["frontiers"] = static_cast<double>(graph.numFrontierNodes());
   state.counters["grid_cells"] =
       static_cast<double>(planner.coarseGrid().width()) * planner.coarseGrid().height();
+  state.counters["window_cells"] = static_cast<double>(planner.coarseGrid().windowCells());
   state.counters["chosen"] = static_cast<double>(result.chosen_frontier.value_or(0));
 }
-BENCHMARK(BM_PlanStrip)->ArgName("metres")->Arg(100)->Arg(1000)->Arg(2000)
-    ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_PlanStrip)->ArgNames({"metres", "exhaustive"})
+    ->ArgsProduct({{100, 1000, 2000, 5000, 10000}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 // The nodelet's copy of a graph message into a PlanningGraph (toPlanningGraph), on the
 // same strips; bulk 1: the edges by PlanningGraph::addEdges (now), 0: by addEdge (before).
@@ -270,8 +279,8 @@ void BM_CopyStrip(benchmark::State& state) {
   }
   state.counters["edges"] = static_cast<double>(layout.edges.size());
 }
-BENCHMARK(BM_CopyStrip)->ArgNames({"metres", "bulk"})->ArgsProduct({{100, 1000, 2000}, {0, 1}})
-    ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_CopyStrip)->ArgNames({"metres", "bulk"})->ArgsProduct({{100, 1000, 2000, 5000, 10000}, {1}})
+    ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 // What the planner nodelet does per graph message on the strips, in the planner's core:
 // copy the message into a PlanningGraph, hand it to the plugin, plan. before 1: the
@@ -299,6 +308,33 @@ void BM_MessageStrip(benchmark::State& state) {
 }
 BENCHMARK(BM_MessageStrip)->ArgNames({"metres", "before"})->ArgsProduct({{100, 1000, 2000}, {1, 0}})
     ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
+
+// One planning cycle of the nodelet per graph message, on the strips up to 10 km: the
+// copy of the message into a PlanningGraph (with its scores), the move into the plugin
+// and the plan, exhaustive 1 (before) or lazy exits 0 (now). Issue 25's target: 10 km /
+// 100 m <= 1.3.
+void BM_PlanCycleStrip(benchmark::State& state) {
+  const double length = static_cast<double>(state.range(0));
+  const StripLayout layout = stripLayout(length, 5);
+  const Eigen::Vector2d robot(length - 2.0, 0.0), goal = stripGoal(length);
+  ScoredGraphPlannerParams params = shippedParams();
+  params.exhaustive = state.range(1) != 0;
+  ScoredGraphPlanner planner(params);
+  PlanningGraph held;  // the plugin's problem_.graph
+  PlanResult result;
+  for (auto _ : state) {
+    PlanningGraph graph = stripGraph(layout);
+    scoreStrip(graph, 6);
+    held = std::move(graph);
+    result = planner.plan(held, robot, goal);
+    benchmark::DoNotOptimize(result.cost);
+  }
+  state.counters["nodes"] = static_cast<double>(layout.nodes.size());
+  state.counters["chosen"] = static_cast<double>(result.chosen_frontier.value_or(0));
+}
+BENCHMARK(BM_PlanCycleStrip)->ArgNames({"metres", "exhaustive"})
+    ->ArgsProduct({{100, 1000, 2000, 5000, 10000}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

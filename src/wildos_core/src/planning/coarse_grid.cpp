@@ -102,7 +102,8 @@ void CoarseGrid::buildWindow(const PlanningGraph& graph, const Eigen::Vector2d& 
   const double y0 = std::max(0.0, std::ceil(g.y() - half / cs));
   const double x1 = std::min(double(width_ - 1), std::floor(g.x() + half / cs));
   const double y1 = std::min(double(height_ - 1), std::floor(g.y() + half / cs));
-  if (x0 == 0.0 && y0 == 0.0 && x1 == width_ - 1 && y1 == height_ - 1) return build(graph);
+  // Most of the grid anyway: the whole grid costs hardly more and resolves everything.
+  if (2.0 * (x1 - x0 + 1.0) * (y1 - y0 + 1.0) >= double(width_) * double(height_)) return build(graph);
   exact_radius_ = radius;
   if (!(x0 <= x1 && y0 <= y1)) {  // nothing of the grid within reach: every distance is > radius
     wx0_ = wy0_ = ww_ = wh_ = 0;

@@ -62,7 +62,7 @@ class CoarseGrid {
   // short stays within the window), and a larger one only says that build()'s is larger
   // too. Why: a plan needs d~ only of the frontiers that can still win, and a full grid
   // costs the length of the whole graph (docs/BENCHMARKS.md). A window that covers the
-  // grid is build() itself (exactRadius() +inf). Throws as build() does.
+  // grid, or half of it, is build() itself (exactRadius() +inf). Throws as build() does.
   void buildWindow(const PlanningGraph& graph, const Eigen::Vector2d& goal, double radius);
   // +inf after build(); after buildWindow, distances <= this are exact.
   double exactRadius() const { return exact_radius_; }
