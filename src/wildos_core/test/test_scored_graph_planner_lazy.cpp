@@ -13,6 +13,7 @@
 
 #include "strip_graph.h"
 #include "wildos_core/planning/scored_graph_planner.h"
+#include "wildos_core/planning/visual_cost_layer.h"
 
 namespace wildos {
 namespace {
@@ -170,11 +171,14 @@ ScoredGraphPlannerParams shipped() {
   return p;
 }
 
-void runDrive(const ScoredGraphPlannerParams& base, unsigned seed, int steps) {
+void runDrive(const ScoredGraphPlannerParams& base, unsigned seed, int steps,
+              const VisualCostLayer* layer = nullptr) {
   ScoredGraphPlannerParams lazy_params = base, ref_params = base;
   lazy_params.exhaustive = false;
   ref_params.exhaustive = true;
   ScoredGraphPlanner lazy(lazy_params), ref(ref_params);
+  lazy.setVisualCostLayer(layer);
+  ref.setVisualCostLayer(layer);
   Drive drive(seed);
   std::mt19937 rng(seed + 1000);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -225,6 +229,21 @@ TEST(ScoredGraphPlannerLazy, SameAsExhaustiveVanilla) {
   p.constant_z = 2.0;
   p.distance_weight = 1.0;
   for (unsigned seed = 21; seed <= 23; ++seed) runDrive(p, seed, 60);
+}
+
+// A river the cameras saw across the way, 60 m ahead of the start (with a ford, or
+// without one over 400 m): the window is laid over the layer's blocked cells as the
+// whole grid is, and the plan is the same.
+TEST(ScoredGraphPlannerLazy, SameAsExhaustiveWithAVisualLayer) {
+  for (const bool ford : {true, false}) {
+    VisualCostLayer layer;
+    std::vector<GroundSample> river;
+    for (double y = -200.0; y < 200.0; y += 0.5)
+      if (!ford || y < 10.0 || y > 14.0) river.push_back({{60.5, y}, 0.05f});
+    for (int k = 0; k < layer.params().min_observations; ++k) layer.integrate(river);
+    ASSERT_TRUE(layer.blocked(Eigen::Vector2d(60.5, -50.25)));
+    for (unsigned seed = 31; seed <= 33; ++seed) runDrive(shipped(), seed, 25, &layer);
+  }
 }
 
 // On the soak's strip the lazy plan's grid is a window near the head of the strip, not
