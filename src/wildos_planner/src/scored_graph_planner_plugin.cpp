@@ -28,6 +28,9 @@ void ScoredGraphPlannerPlugin::initialize(const std::string&, const ros::NodeHan
   nh.param("commitment_cost_ratio", p.commitment.cost_ratio, p.commitment.cost_ratio);
   nh.param("commitment_radius", p.commitment.radius, p.commitment.radius);
   nh.param("commitment_grace_plans", p.commitment.grace_plans, p.commitment.grace_plans);
+  // true: d~ of every frontier every plan, as before the lazy exits (same decisions, the
+  // cost grows with the graph): for comparing, e.g. in a soak.
+  nh.param("exhaustive", p.exhaustive, p.exhaustive);
   configure(p);
 }
 
