@@ -93,6 +93,27 @@ struct Rig {
     }
     return !text.empty() && errorsContaining(text) > 0;
   }
+  // Valid sets, one a second, until one is answered (the infos are latched and TF static:
+  // the first sets may come before them).
+  wildos_msgs::VisionMaps::ConstPtr firstAnswer(int sets = 20) {
+    wildos_msgs::VisionMaps::ConstPtr maps;
+    for (int k = 0; k < sets && !maps; ++k) {
+      const ros::Time stamp = ros::Time::now();
+      publish(stamp);
+      maps = waitFor(stamp, 1.0);
+    }
+    return maps;
+  }
+  // How many of `sets` valid sets are answered.
+  size_t answered(int sets) {
+    size_t n = 0;
+    for (int k = 0; k < sets; ++k) {
+      const ros::Time stamp = ros::Time::now();
+      publish(stamp);
+      n += waitFor(stamp, 1.0) != nullptr;
+    }
+    return n;
+  }
   // Spins until a message for this stamp arrived or the wall-clock budget is spent.
   wildos_msgs::VisionMaps::ConstPtr waitFor(const ros::Time& stamp, double seconds) {
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
@@ -111,13 +132,7 @@ struct Rig {
 TEST(ExploRFMNodelet, PublishesVisionMapsOfTheImageSizeForTheThreeCameras) {
   Rig rig;
   ASSERT_TRUE(rig.connected());
-  wildos_msgs::VisionMaps::ConstPtr maps;
-  // The infos are latched and TF static; a few sets let them arrive first.
-  for (int k = 0; k < 20 && !maps; ++k) {
-    const ros::Time stamp = ros::Time::now();
-    rig.publish(stamp);
-    maps = rig.waitFor(stamp, 1.0);
-  }
+  const wildos_msgs::VisionMaps::ConstPtr maps = rig.firstAnswer();
   ASSERT_TRUE(maps);
   EXPECT_EQ(maps->header.frame_id, "map");
   EXPECT_EQ(maps->query, "red");
@@ -166,13 +181,7 @@ TEST(ExploRFMNodelet, GivesNoMapsForABadEncodingOrSizeAndKeepsRunning) {
     EXPECT_FALSE(rig.waitFor(end_of_time, 1.0));
   }
   EXPECT_TRUE(rig.waitForLine("is past 2038", 5.0));
-  wildos_msgs::VisionMaps::ConstPtr maps;
-  for (int k = 0; k < 10 && !maps; ++k) {
-    const ros::Time good = ros::Time::now();
-    rig.publish(good);
-    maps = rig.waitFor(good, 1.0);
-  }
-  EXPECT_TRUE(maps) << "no vision maps after the bad images: did the nodelet die?";
+  EXPECT_TRUE(rig.firstAnswer(10)) << "no vision maps after the bad images: did the nodelet die?";
   EXPECT_TRUE(rig.bad_maps.empty()) << "the nodelet with a corrupt model published";
 }
 
@@ -182,13 +191,7 @@ TEST(ExploRFMNodelet, ASetFromTheFarFutureDoesNotHoldTheNextSetsBack) {
   Rig rig;
   ASSERT_TRUE(rig.connected());
   rig.waitForLine("", 1.0);
-  wildos_msgs::VisionMaps::ConstPtr first;
-  for (int k = 0; k < 20 && !first; ++k) {
-    const ros::Time stamp = ros::Time::now();
-    rig.publish(stamp);
-    first = rig.waitFor(stamp, 1.0);
-  }
-  ASSERT_TRUE(first);
+  ASSERT_TRUE(rig.firstAnswer());
   // The front camera's image a year ahead, the other two now.
   const ros::Time now = ros::Time::now(), ahead = now + ros::Duration(3.15e7);
   rig.publish(ahead, "rgb8", kW, 1);
@@ -196,13 +199,7 @@ TEST(ExploRFMNodelet, ASetFromTheFarFutureDoesNotHoldTheNextSetsBack) {
   rig.publish(now, "rgb8", kW, 2);
   EXPECT_FALSE(rig.waitFor(ahead, 1.0));
   EXPECT_TRUE(rig.waitForLine("ahead of the clock", 5.0)) << "the set from the future never reached it";
-  size_t answered = 0;
-  for (int k = 0; k < 5; ++k) {
-    const ros::Time stamp = ros::Time::now();
-    rig.publish(stamp);
-    answered += rig.waitFor(stamp, 1.0) != nullptr;
-  }
-  EXPECT_GE(answered, 3u) << "valid sets after one from the future were not answered";
+  EXPECT_GE(rig.answered(5), 3u) << "valid sets after one from the future were not answered";
 }
 
 TEST(ExploRFMNodelet, StampsOutOfOrderOnOneCameraDoNotHoldTheNextSetsBack) {
@@ -210,13 +207,7 @@ TEST(ExploRFMNodelet, StampsOutOfOrderOnOneCameraDoNotHoldTheNextSetsBack) {
   // others come in order; afterwards valid sets must be answered again.
   Rig rig;
   ASSERT_TRUE(rig.connected());
-  wildos_msgs::VisionMaps::ConstPtr first;
-  for (int k = 0; k < 20 && !first; ++k) {
-    const ros::Time stamp = ros::Time::now();
-    rig.publish(stamp);
-    first = rig.waitFor(stamp, 1.0);
-  }
-  ASSERT_TRUE(first);
+  ASSERT_TRUE(rig.firstAnswer());
   for (int k = 0; k < 30; ++k) {
     const ros::Time now = ros::Time::now();
     const double offsets[] = {-3.0, 30.0, -0.5, 0.05, -100.0, 2.0};
@@ -227,13 +218,7 @@ TEST(ExploRFMNodelet, StampsOutOfOrderOnOneCameraDoNotHoldTheNextSetsBack) {
     ros::WallDuration(0.03).sleep();
   }
   ros::WallDuration(1.0).sleep();
-  size_t answered = 0;
-  for (int k = 0; k < 8; ++k) {
-    const ros::Time stamp = ros::Time::now();
-    rig.publish(stamp);
-    answered += rig.waitFor(stamp, 1.0) != nullptr;
-  }
-  EXPECT_GE(answered, 4u) << "valid sets after stamps out of order were not answered";
+  EXPECT_GE(rig.answered(8), 4u) << "valid sets after stamps out of order were not answered";
 }
 
 TEST(ExploRFMNodelet, OutlivesModelsLibtorchFailsOnAndSaysSoOnce) {
