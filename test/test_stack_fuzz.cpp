@@ -326,8 +326,12 @@ TEST_F(StackFuzz, TheManagerOutlivesEveryInputAndEachStageStillAnswersCorrectly)
   // frontier node, and the planner a finite local goal near the graph. The planner is reset
   // first: the fuzz made no progress toward its graphs' frontiers for 20 s, and the blacklist
   // that rightly came of it may cover the line graph's frontier.
+  // And the goal estimate withdrawn (the triangulation's reset says "none"): a valid one the
+  // fuzz sent near the start would rightly be the planner's goal.
   ASSERT_TRUE(ros::service::waitForService("planner/reset", ros::Duration(10.0)));
-  std_srvs::Empty planner_reset;
+  ASSERT_TRUE(ros::service::waitForService("triangulation/reset", ros::Duration(10.0)));
+  std_srvs::Empty planner_reset, withdraw;
+  ASSERT_TRUE(ros::service::call("triangulation/reset", withdraw));
   ASSERT_TRUE(ros::service::call("planner/reset", planner_reset));
   for (int k = 0; k < 3; ++k) {
     prior_pub_.publish(pose(60.0, 0.0, ros::Time::now()));
@@ -383,7 +387,11 @@ TEST_F(StackFuzz, TheManagerOutlivesEveryInputAndEachStageStillAnswersCorrectly)
   ASSERT_TRUE(finite(local_goal.pose.position));
   EXPECT_GT(local_goal.pose.position.x, -3.0);  // on the line graph (0..15 m) or its frontier
   EXPECT_LT(local_goal.pose.position.x, 20.0);
-  EXPECT_LT(std::abs(local_goal.pose.position.y), 3.0);
+  EXPECT_LT(std::abs(local_goal.pose.position.y), 3.0)
+      << "planner: " << (status ? status->status + ", goal (" + std::to_string(status->goal.x) + ", " +
+                                      std::to_string(status->goal.y) + ") from " + status->goal_source +
+                                      ", frontier " + std::to_string(status->chosen_frontier)
+                                : std::string("no status"));
   if (status) {
     EXPECT_NE(status->status, "invalid_problem");
   }

@@ -965,6 +965,28 @@ TEST(ScoredGraphPlanner, ANeighbourBehindTheRobotDoesNotCarryTheExploredHeldFron
   EXPECT_EQ(planner.plan(explored, at_a, goal).chosen_frontier, NodeId(3));  // grace over
 }
 
+TEST(ScoredGraphPlanner, GraceDoesNotReplayThePathOfAGraphTheHeldNodeIsNotIn) {
+  // A new graph (after a reset, or another source's) without the held node: the last path
+  // lies on the old one, so the plan is the new graph's own from the first cycle.
+  ScoredGraphPlannerParams params;
+  params.commitment.enabled = true;
+  params.commitment.radius = 10.0;
+  params.commitment.grace_plans = 8;
+  ScoredGraphPlanner planner(params);
+  Fork f;
+  f.score(0.9f, 0.5f);
+  ASSERT_EQ(planner.plan(f.graph, f.robot, f.goal).chosen_frontier, NodeId(1));
+  PlanningGraph other;
+  other.addNode(20, {0.5, 0.5}, 0.0f, false);
+  other.addNode(21, {-9.5, 0.5}, 0.0f, true, at(-10.5, 0.5));
+  other.addEdge(20, 21, 10.0f);
+  other.setScores(21, std::vector<float>(16, 0.5f), 1.0f);
+  const PlanResult r = planner.plan(other, f.robot, f.goal);
+  EXPECT_EQ(r.chosen_frontier, NodeId(21));
+  EXPECT_FALSE(r.held_by_commitment);
+  EXPECT_LT(r.local_goal.x(), f.robot.x());
+}
+
 TEST(ScoredGraphPlanner, GraceKeepsTheLastPathUntilTheNextFrontierAppears) {
   // A is explored and no frontier has appeared near it yet: without grace the planner
   // turns round to B at once; with grace it keeps on A's path for grace_plans plans.

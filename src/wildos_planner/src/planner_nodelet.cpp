@@ -356,7 +356,8 @@ bool PlannerNodelet::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Respons
   progress_time_ = ros::Time();
   goals_->reset();
   trace_.reset();
-  NODELET_INFO("planner reset: blacklist and given-up goals cleared, no search around g0");
+  if (planner_) planner_->clear();
+  NODELET_INFO("planner reset: blacklist, given-up goals and commitment cleared, no search around g0");
   return true;
 }
 

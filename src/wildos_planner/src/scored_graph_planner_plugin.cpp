@@ -42,6 +42,10 @@ std::optional<wildos::PlannerTuning> ScoredGraphPlannerPlugin::tuning() const {
   return wildos::plannerTuning(planner_ ? planner_->params() : wildos::ScoredGraphPlannerParams(), 0.0, 0.0);
 }
 
+void ScoredGraphPlannerPlugin::clear() {
+  if (planner_) planner_->resetCommitment();
+}
+
 void ScoredGraphPlannerPlugin::tune(const wildos::PlannerTuning& tuning) {
   // Validated first (throws): a refused change leaves the running planner as it was. The
   // new planner starts without a held frontier: the hold was judged with the old costs.

@@ -374,10 +374,12 @@ std::optional<NodeIndex> ScoredGraphPlanner::heldExit(const PlanningGraph& graph
     }
   }
   if (kept && commitment_.keep(kept_cost, best)) return kept;
-  // Let go (unless the held node was blacklisted): the grace keeps the last path a few
-  // plans more, against frontiers that flicker — the next one ahead not added yet, or
-  // the held one dear for a moment as the map changed under it.
-  held_let_go_ = !(h && isBlacklisted(graph.node(*h).id));
+  // Let go: the grace keeps the last path a few plans more, against frontiers that
+  // flicker — the next one ahead not added yet, or the held one dear for a moment as the
+  // map changed under it. Not when the held node was blacklisted, nor when it is not in
+  // this graph at all: the last path may not lie on it (the fuzzer's stack replayed a
+  // path of the graph before a reset).
+  held_let_go_ = h && !isBlacklisted(graph.node(*h).id);
   return std::nullopt;
 }
 

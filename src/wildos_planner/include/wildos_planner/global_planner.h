@@ -97,6 +97,9 @@ class GlobalPlanner {
   // (alpha, epsilon, commitment, its cost ratio, d_local; the blacklisting is the
   // nodelet's), or none for a planner without them.
   virtual std::optional<wildos::PlannerTuning> tuning() const { return std::nullopt; }
+  // Forgets what the plugin keeps from plan to plan (a commitment, the grace's last path):
+  // the nodelet's ~reset calls it, so that the next plan depends on the next graph only.
+  virtual void clear() {}
   // Applies them from the next solve(); throws std::invalid_argument with the reason, and
   // changes nothing, when they are refused.
   virtual void tune(const wildos::PlannerTuning&) {

@@ -21,6 +21,7 @@ class ScoredGraphPlannerPlugin : public GlobalPlanner {
   PlannerData plannerData() const override;
   std::optional<wildos::PlannerTuning> tuning() const override;
   void tune(const wildos::PlannerTuning& tuning) override;
+  void clear() override;
 
   // For tests and tools that have no ROS parameters.
   void configure(const wildos::ScoredGraphPlannerParams& params);
