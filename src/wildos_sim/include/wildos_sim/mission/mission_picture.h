@@ -29,9 +29,16 @@ struct MissionDrawing {
   std::string caption;
 };
 
-// pixels_per_metre is lowered automatically so that the picture stays below
-// max_side pixels on its longer side.
+// pixels_per_metre is lowered automatically so that the map stays below max_side pixels
+// on its longer side. Below the map a footer of kFooterHeight pixels holds the legend and
+// a scale bar; a north arrow stands in the map's top right corner (REP 103: y is north).
 cv::Mat drawMission(const World& world, const WorldRaster& raster, const MissionDrawing& drawing,
                     double pixels_per_metre = 8.0, int max_side = 2400);
+
+constexpr int kFooterHeight = 46;
+
+// The scale bar's length [m]: 1, 2 or 5 times a power of ten, at most a quarter of the
+// picture's width.
+double scaleBarMetres(double width_m);
 
 }  // namespace wildos_sim
