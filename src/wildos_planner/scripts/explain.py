@@ -131,8 +131,10 @@ def draw(run_dir, records, turning):
         return None
     img = Image.open(picture).convert("RGB")
     (x0, y0), (x1, y1) = res["world_min"], res["world_max"]
-    sx, sy = img.width / (x1 - x0), img.height / (y1 - y0)
-    px = lambda p: ((p[0] - x0) * sx, (y1 - p[1]) * sy)
+    # One scale on both axes (the picture's pixels are square): the legend's footer below
+    # the map is not part of the world.
+    sx = img.width / (x1 - x0)
+    px = lambda p: ((p[0] - x0) * sx, (y1 - p[1]) * sx)
     overlay_visual_layer(img, os.path.join(run_dir, "visual_layer.pgm"), px, sx)
     d = ImageDraw.Draw(img)
     r = max(4, int(1.0 * sx))
