@@ -15,7 +15,6 @@ import time
 import unittest
 import xmlrpc.client
 
-import rosgraph
 import rospy
 import rostest
 from rospy.msg import AnyMsg
@@ -23,8 +22,10 @@ from std_msgs.msg import String
 
 
 def pid_of(node):
-    master = rosgraph.Master("/test_two_managers")
-    code, _, pid = xmlrpc.client.ServerProxy(master.lookupNode(node)).getPid("/test_two_managers")
+    code, _, uri = rospy.get_master().lookupNode(node)
+    if code != 1:
+        return None
+    code, _, pid = xmlrpc.client.ServerProxy(uri).getPid("/test_two_managers")
     return pid if code == 1 else None
 
 
@@ -67,7 +68,8 @@ class TwoManagers(unittest.TestCase):
         return done()
 
     def state(self):
-        publishers, subscribers, _ = rosgraph.Master("/test_two_managers").getSystemState()
+        code, _, (publishers, subscribers, _) = rospy.get_master().getSystemState()
+        self.assertEqual(code, 1)
         return dict(publishers), dict(subscribers)
 
     def test_the_search_succeeds_with_the_vision_in_a_second_process(self):
